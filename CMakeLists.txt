@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.20)
+project(ccbn VERSION 0.1.0 LANGUAGES C CXX)
+
+# Capacity-constrained blue-noise sampling on surfaces.
+# Targets, arrows one way:  ccbn_core  <-  ccbn_render  <-  ccbn (CLI, OSMesa)
+#                                                      <-  ccbn-viewer (GLFW, ImGui)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CCBN_BUILD_TESTS "Build the test suite" ON)
+option(CCBN_BUILD_VIEWER "Build the GLFW/ImGui viewer" ON)
+set(CCBN_SANITIZE "" CACHE STRING "Sanitizers for every target: '', 'address,undefined' or 'thread'")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/third_party/cmake)
+include(CcbnWarnings)
+include(CcbnSanitizers)
+include(CcbnDependencies)
+
+add_subdirectory(src/core)
+add_subdirectory(src/render)
+add_subdirectory(src/cli)
+if(CCBN_BUILD_VIEWER)
+  add_subdirectory(src/viewer)
+endif()
+
+if(CCBN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

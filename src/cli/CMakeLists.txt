@@ -1,0 +1,8 @@
+# The command line tool: core + render (headless OSMesa snapshots), never ImGui.
+add_executable(ccbn
+  bench_command.cpp
+  cli_common.cpp
+  main.cpp
+  rpd_command.cpp)
+target_link_libraries(ccbn PRIVATE ccbn_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+ccbn_warnings(ccbn)

@@ -1,0 +1,26 @@
+#pragma once
+// Pieces every subcommand of the command line shares.
+#include <memory>
+#include <string>
+#include <tbb/global_control.h>
+#include <vector>
+
+#include "io/point_set_io.h"
+#include "mesh/mesh_loader.h"
+
+namespace ccbn::cli {
+
+/// Limits TBB to `threads` workers for the life of the object (0: all cores).
+std::unique_ptr<tbb::global_control> limit_threads(int threads);
+
+/// Sites for a run: from a file, or `random` points on the surface with
+/// (optionally) random small weights of the order of 1/10 the cell area.
+PointSet sites_for_run(const SurfaceMesh& mesh, const std::string& points_path, int random, unsigned long seed,
+                       bool random_weights);
+
+/// Peak resident memory of this process, in MiB.
+double peak_memory_mib();
+
+double median(std::vector<double> values);
+
+}  // namespace ccbn::cli

@@ -1,0 +1,23 @@
+// ccbn: the command line over the core engine.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "bench_command.h"
+#include "rpd_command.h"
+#include "util/errors.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"ccbn: capacity-constrained blue-noise sampling on surfaces"};
+    app.require_subcommand(1);
+    ccbn::cli::add_rpd_command(app);
+    ccbn::cli::add_bench_command(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const std::exception& e) {
+        std::cerr << "ccbn: " << e.what() << '\n';
+        return 1;
+    }
+    return 0;
+}

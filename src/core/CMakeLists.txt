@@ -1,0 +1,21 @@
+# The core library: geometry, restricted power diagram, sampling, I/O.
+# No GL, GLFW or ImGui here (checked by the test no_gl_in_core).
+add_library(ccbn_core STATIC
+  analysis/capacity_statistics.cpp
+  io/ply_reader.cpp
+  io/point_set_io.cpp
+  mesh/mesh_loader.cpp
+  mesh/mesh_topology.cpp
+  mesh/off_header_fix.cpp
+  mesh/surface_mesh.cpp
+  rpd/clip_polygon.cpp
+  rpd/lifted_sites.cpp
+  rpd/polygon_integrals.cpp
+  rpd/restricted_power_diagram.cpp
+  rpd/site_neighbourhoods.cpp
+  rpd/triangle_clipper.cpp
+  sampling/random_surface_points.cpp
+  util/atomic_file.cpp)
+target_include_directories(ccbn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE ccbn::openmesh nanoflann::nanoflann)
+ccbn_warnings(ccbn_core)

@@ -1,0 +1,32 @@
+#pragma once
+// Reading meshes from OFF, OBJ, PLY and STL (through OpenMesh) into a
+// SurfaceMesh, with the checks that turn bad files into one-line errors.
+#include <string>
+
+#include "mesh/mesh_topology.h"
+#include "mesh/surface_mesh.h"
+
+namespace ccbn {
+
+struct LoadedMesh {
+    SurfaceMesh mesh;
+    MeshTopology topology;
+    int polygons_triangulated = 0;  ///< input faces with more than three corners
+};
+
+/// Loads a mesh file; the density is 1 per vertex unless the PLY file carries a
+/// vertex property `density` or `density_path` names a text file of one value
+/// per vertex.
+/// \throw InputError naming the file and the reason (missing, unknown format,
+///        malformed, empty, non-finite coordinates, zero area, bad density).
+LoadedMesh load_mesh(const std::string& path, const std::string& density_path = "");
+
+/// Reads one density value per vertex from a text file (whitespace separated).
+/// \throw InputError on a count mismatch or a non-positive / non-finite value.
+std::vector<double> load_density_file(const std::string& path, int vertex_count);
+
+/// Checks a mesh for the conditions every algorithm relies on.
+/// \throw InputError naming `source`.
+void validate_mesh(const SurfaceMesh& mesh, const std::string& source);
+
+}  // namespace ccbn

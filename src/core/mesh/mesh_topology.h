@@ -1,0 +1,27 @@
+#pragma once
+// Counts of what a mesh file holds that users should know about but that
+// ccbn handles: degenerate faces, boundaries, non-manifold edges, components.
+#include <string>
+
+#include "mesh/surface_mesh.h"
+
+namespace ccbn {
+
+struct MeshTopology {
+    int vertices = 0;
+    int triangles = 0;
+    int distinct_positions = 0;  ///< vertices after merging equal coordinates
+    int degenerate_triangles = 0;
+    int boundary_edges = 0;
+    int non_manifold_edges = 0;  ///< edges with more than two triangles
+    int components = 0;          ///< connected through shared positions
+};
+
+/// Computes the counts on vertices merged by exact position, so that a reader
+/// that split non-manifold vertices does not hide them.
+MeshTopology analyze_topology(const SurfaceMesh& mesh);
+
+/// One line for a console: "926 vertices, 1848 triangles, 0 boundary edges, ...".
+std::string describe(const MeshTopology& topology);
+
+}  // namespace ccbn

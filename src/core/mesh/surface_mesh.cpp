@@ -1,0 +1,46 @@
+#include "mesh/surface_mesh.h"
+
+#include <Eigen/Geometry>
+
+namespace ccbn {
+
+static Vec3 doubled_area_vector(const SurfaceMesh& mesh, int t) {
+    const Vec3& a = mesh.corner(t, 0);
+    return (mesh.corner(t, 1) - a).cross(mesh.corner(t, 2) - a);
+}
+
+double triangle_area(const SurfaceMesh& mesh, int t) { return 0.5 * doubled_area_vector(mesh, t).norm(); }
+
+Vec3 triangle_normal(const SurfaceMesh& mesh, int t) {
+    Vec3 n = doubled_area_vector(mesh, t);
+    double len = n.norm();
+    return len > 0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+double surface_area(const SurfaceMesh& mesh) {
+    double sum = 0;
+    for (int t = 0; t < mesh.triangle_count(); ++t) sum += triangle_area(mesh, t);
+    return sum;
+}
+
+double density_integral(const SurfaceMesh& mesh) {
+    double sum = 0;
+    for (int t = 0; t < mesh.triangle_count(); ++t) {
+        const Triangle& tri = mesh.triangles[t];
+        double mean = (mesh.density[tri[0]] + mesh.density[tri[1]] + mesh.density[tri[2]]) / 3.0;
+        sum += triangle_area(mesh, t) * mean;
+    }
+    return sum;
+}
+
+double bounding_diagonal(const SurfaceMesh& mesh) {
+    if (mesh.positions.empty()) return 0;
+    Vec3 lo = mesh.positions[0], hi = lo;
+    for (const Vec3& p : mesh.positions) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    return (hi - lo).norm();
+}
+
+}  // namespace ccbn

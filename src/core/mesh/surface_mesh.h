@@ -1,0 +1,33 @@
+#pragma once
+// The surface every algorithm works on: a triangle soup with one density value
+// per vertex, interpolated linearly over each triangle. Plain arrays, no
+// topology: the restricted power diagram needs none, and non-manifold input
+// stays usable as it is.
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+namespace ccbn {
+
+using Vec3 = Eigen::Vector3d;
+using Triangle = std::array<int, 3>;
+
+struct SurfaceMesh {
+    std::vector<Vec3> positions;
+    std::vector<Triangle> triangles;
+    std::vector<double> density;  ///< one strictly positive value per vertex
+
+    int vertex_count() const { return static_cast<int>(positions.size()); }
+    int triangle_count() const { return static_cast<int>(triangles.size()); }
+    const Vec3& corner(int t, int k) const { return positions[triangles[t][k]]; }
+};
+
+double triangle_area(const SurfaceMesh& mesh, int t);
+Vec3 triangle_normal(const SurfaceMesh& mesh, int t);  ///< unit, or zero if degenerate
+double surface_area(const SurfaceMesh& mesh);
+/// Integral of the linear density over the surface (m_gamma in the paper).
+double density_integral(const SurfaceMesh& mesh);
+/// Axis-aligned bounding box diagonal length.
+double bounding_diagonal(const SurfaceMesh& mesh);
+
+}  // namespace ccbn

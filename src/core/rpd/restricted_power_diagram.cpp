@@ -1,0 +1,134 @@
+#include "rpd/restricted_power_diagram.h"
+
+#include <algorithm>
+#include <chrono>
+#include <tbb/parallel_for.h>
+
+#include "rpd/lifted_sites.h"
+#include "rpd/site_neighbourhoods.h"
+#include "rpd/triangle_clipper.h"
+
+namespace ccbn {
+namespace {
+
+// Fixed batch boundaries make the summation order, and so the result bits,
+// independent of the number of threads.
+constexpr int kTrianglesPerBatch = 256;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::vector<int> vertex_owners(const SurfaceMesh& mesh, const LiftedSites& lifted) {
+    std::vector<int> owner(mesh.positions.size());
+    tbb::parallel_for(tbb::blocked_range<int>(0, mesh.vertex_count(), 512), [&](const tbb::blocked_range<int>& r) {
+        for (int v = r.begin(); v != r.end(); ++v) owner[v] = lifted.nearest(mesh.positions[v]);
+    });
+    return owner;
+}
+
+std::vector<TriangleBatch> clip_all_triangles(const ClipContext& context) {
+    const int triangles = context.mesh.triangle_count();
+    const int batches = (triangles + kTrianglesPerBatch - 1) / kTrianglesPerBatch;
+    std::vector<TriangleBatch> results(batches);
+    tbb::parallel_for(tbb::blocked_range<int>(0, batches, 1), [&](const tbb::blocked_range<int>& r) {
+        TriangleClipper clipper(context);
+        for (int b = r.begin(); b != r.end(); ++b) {
+            int end = std::min(triangles, (b + 1) * kTrianglesPerBatch);
+            for (int t = b * kTrianglesPerBatch; t < end; ++t) clipper.clip(t, results[b]);
+        }
+    });
+    return results;
+}
+
+void sum_cells(const std::vector<TriangleBatch>& batches, RestrictedPowerDiagram& rpd) {
+    for (const TriangleBatch& batch : batches) {
+        rpd.certificate_fallbacks += batch.fallbacks;
+        for (const PieceRecord& piece : batch.pieces) {
+            rpd.capacity[piece.site] += piece.mass;
+            rpd.first_moment[piece.site] += piece.first_moment;
+            rpd.energy[piece.site] += piece.energy;
+        }
+    }
+}
+
+void sum_neighbours(const std::vector<TriangleBatch>& batches, RestrictedPowerDiagram& rpd) {
+    const int n = rpd.site_count();
+    std::vector<std::vector<std::pair<int, double>>> upper(n);  // per i: (j > i, H_ij)
+    for (const TriangleBatch& batch : batches)
+        for (const HessianRecord& h : batch.hessian) {
+            auto& row = upper[h.i];
+            auto it = std::find_if(row.begin(), row.end(), [&](const auto& e) { return e.first == h.j; });
+            if (it == row.end()) row.emplace_back(h.j, h.hessian);
+            else it->second += h.hessian;
+        }
+    for (int i = 0; i < n; ++i) {
+        std::sort(upper[i].begin(), upper[i].end());
+        for (const auto& [j, h] : upper[i]) {
+            rpd.neighbours.push_back({i, j, h});
+            ++rpd.valence[i];
+            ++rpd.valence[j];
+        }
+    }
+}
+
+void gather_geometry(const std::vector<TriangleBatch>& batches, RestrictedPowerDiagram& rpd) {
+    for (const TriangleBatch& batch : batches) {
+        const int offset = static_cast<int>(rpd.piece_points.size());
+        for (size_t p = 0; p < batch.pieces.size(); ++p) {
+            const PieceRecord& piece = batch.pieces[p];
+            rpd.pieces.push_back({piece.site, batch.piece_triangle[p], offset + piece.first_point, piece.point_count});
+        }
+        rpd.piece_points.insert(rpd.piece_points.end(), batch.points.begin(), batch.points.end());
+        rpd.piece_edge_labels.insert(rpd.piece_edge_labels.end(), batch.labels.begin(), batch.labels.end());
+    }
+}
+
+}  // namespace
+
+double RestrictedPowerDiagram::total_capacity() const {
+    double sum = 0;
+    for (double m : capacity) sum += m;
+    return sum;
+}
+
+int RestrictedPowerDiagram::empty_cells() const {
+    return static_cast<int>(std::count_if(capacity.begin(), capacity.end(), [](double m) { return m <= 0; }));
+}
+
+Vec3 RestrictedPowerDiagram::barycenter(int i, const Vec3& site) const {
+    return capacity[i] > 0 ? Vec3(first_moment[i] / capacity[i]) : site;
+}
+
+RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh, const std::vector<Vec3>& sites,
+                                                        const std::vector<double>& weights,
+                                                        const RpdOptions& options) {
+    const int n = static_cast<int>(sites.size());
+    RestrictedPowerDiagram rpd;
+    rpd.capacity.assign(n, 0.0);
+    rpd.first_moment.assign(n, Vec3::Zero());
+    rpd.energy.assign(n, 0.0);
+    rpd.valence.assign(n, 0);
+    if (n == 0) return rpd;
+
+    auto start = std::chrono::steady_clock::now();
+    LiftedSites lifted(sites, weights);
+    SiteNeighbourhoods neighbourhoods(lifted, options.site_neighbours);
+    std::vector<int> owner = vertex_owners(mesh, lifted);
+    rpd.timings.neighbourhoods = seconds_since(start);
+
+    start = std::chrono::steady_clock::now();
+    ClipContext context{mesh,  sites, weights, lifted, neighbourhoods, owner, options.keep_geometry,
+                        1e-12 * bounding_diagonal(mesh)};
+    std::vector<TriangleBatch> batches = clip_all_triangles(context);
+    rpd.timings.clipping = seconds_since(start);
+
+    start = std::chrono::steady_clock::now();
+    sum_cells(batches, rpd);
+    sum_neighbours(batches, rpd);
+    if (options.keep_geometry) gather_geometry(batches, rpd);
+    rpd.timings.reduction = seconds_since(start);
+    return rpd;
+}
+
+}  // namespace ccbn

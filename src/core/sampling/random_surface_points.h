@@ -1,0 +1,13 @@
+#pragma once
+// Points drawn at random on the surface with probability proportional to
+// density x area: exactly n points, reproducible from the seed.
+#include <cstdint>
+#include <vector>
+
+#include "mesh/surface_mesh.h"
+
+namespace ccbn {
+
+std::vector<Vec3> random_surface_points(const SurfaceMesh& mesh, int n, std::uint64_t seed);
+
+}  // namespace ccbn

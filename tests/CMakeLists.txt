@@ -1,0 +1,28 @@
+include(GoogleTest)
+
+add_executable(ccbn_tests
+  test_mesh_loading.cpp
+  test_point_set_io.cpp
+  test_restricted_power_diagram.cpp)
+target_link_libraries(ccbn_tests PRIVATE ccbn_core GTest::gtest_main)
+target_compile_definitions(ccbn_tests PRIVATE
+  CCBN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  CCBN_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
+ccbn_warnings(ccbn_tests)
+gtest_discover_tests(ccbn_tests DISCOVERY_TIMEOUT 60)
+
+# Tests of concurrent code, also run under ThreadSanitizer by .ci/run.
+add_executable(ccbn_threaded_tests
+  test_rpd_threads.cpp)
+target_link_libraries(ccbn_threaded_tests PRIVATE ccbn_core GTest::gtest_main)
+ccbn_warnings(ccbn_threaded_tests)
+gtest_discover_tests(ccbn_threaded_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threaded)
+
+# The command line, run as a user would (exit codes, one-line errors, JSON).
+add_test(NAME cli_end_to_end
+  COMMAND ${CMAKE_COMMAND} -DCCBN=$<TARGET_FILE:ccbn> -DASSETS=${PROJECT_SOURCE_DIR}/assets
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_end_to_end.cmake)
+
+# The architecture rule: the core library never includes GL, GLFW or ImGui.
+add_test(NAME no_gl_in_core
+  COMMAND ${CMAKE_COMMAND} -DCORE=${PROJECT_SOURCE_DIR}/src/core -P ${CMAKE_CURRENT_SOURCE_DIR}/no_gl_in_core.cmake)

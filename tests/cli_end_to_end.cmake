@@ -1,0 +1,66 @@
+# Runs the ccbn command line as a user would and checks what it prints,
+# writes and returns. Arguments: CCBN (binary), ASSETS, WORK (scratch folder).
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+
+function(expect_contains text needle what)
+  string(FIND "${text}" "${needle}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${what}: expected '${needle}' in:\n${text}")
+  endif()
+endfunction()
+
+# JSON output with every key, and the capacities file in input order.
+execute_process(COMMAND ${CCBN} rpd ${ASSETS}/sphere966.off --random 500 --seed 3 --json --cells-out ${WORK}/cells.txt
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ccbn rpd failed (${rc}): ${err}")
+endif()
+foreach(key n mass sum_capacity capacity_rel_std empty_cells seconds)
+  expect_contains("${out}" "\"${key}\"" "rpd --json")
+endforeach()
+string(JSON n GET "${out}" n)
+string(JSON mass GET "${out}" mass)
+string(JSON sum GET "${out}" sum_capacity)
+if(NOT n EQUAL 500)
+  message(FATAL_ERROR "expected n = 500, got ${n}")
+endif()
+file(STRINGS ${WORK}/cells.txt cells)
+list(LENGTH cells lines)
+if(NOT lines EQUAL 500)
+  message(FATAL_ERROR "cells-out has ${lines} lines, expected 500")
+endif()
+
+# Points given as a file reproduce the same diagram as the sites they hold.
+file(WRITE ${WORK}/pts.xyz "0 0 10\n0 0 -10\n10 0 0\n-10 0 0\n0 10 0\n0 -10 0\n")
+execute_process(COMMAND ${CCBN} rpd ${ASSETS}/sphere966.off --points ${WORK}/pts.xyz --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ccbn rpd --points failed: ${err}")
+endif()
+string(JSON n GET "${out}" n)
+string(JSON std GET "${out}" capacity_rel_std)
+if(NOT n EQUAL 6 OR std GREATER 0.02)
+  message(FATAL_ERROR "six axis sites on the sphere: n=${n}, rel std ${std} (expected about equal cells)")
+endif()
+
+# Bad input: non-zero exit, one line naming the file, no output file written.
+file(WRITE ${WORK}/bad.off "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n")
+foreach(args "rpd;${WORK}/bad.off;--random;10" "rpd;${WORK}/missing.off;--random;10"
+             "rpd;${ASSETS}/sphere966.off;--points;${WORK}/missing.xyz"
+             "rpd;${ASSETS}/sphere966.off")
+  execute_process(COMMAND ${CCBN} ${args} --cells-out ${WORK}/never.txt
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "expected failure for: ${args}")
+  endif()
+  string(STRIP "${err}" err)
+  string(FIND "${err}" "\n" newline)
+  if(NOT newline EQUAL -1 OR err STREQUAL "")
+    message(FATAL_ERROR "expected one error line for ${args}, got:\n${err}")
+  endif()
+  if(EXISTS ${WORK}/never.txt)
+    message(FATAL_ERROR "a failed run left an output file: ${args}")
+  endif()
+endforeach()
+message(STATUS "cli end-to-end checks passed")

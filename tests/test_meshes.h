@@ -1,0 +1,87 @@
+#pragma once
+// Small generated meshes for the tests: an icosphere, a bumpy open grid and
+// a two-component mesh. Built here so that tests do not depend on files.
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "mesh/surface_mesh.h"
+
+namespace ccbn::test {
+
+inline SurfaceMesh icosahedron() {
+    const double p = (1 + std::sqrt(5.0)) / 2;
+    SurfaceMesh m;
+    m.positions = {{-1, p, 0}, {1, p, 0}, {-1, -p, 0}, {1, -p, 0}, {0, -1, p}, {0, 1, p},
+                   {0, -1, -p}, {0, 1, -p}, {p, 0, -1}, {p, 0, 1}, {-p, 0, -1}, {-p, 0, 1}};
+    for (Vec3& v : m.positions) v.normalize();
+    m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                   {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                   {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+    m.density.assign(m.positions.size(), 1.0);
+    return m;
+}
+
+/// Unit icosphere: each subdivision splits every triangle in four and
+/// projects the new vertices to the sphere (symmetric under the icosahedral group).
+inline SurfaceMesh icosphere(int subdivisions) {
+    SurfaceMesh m = icosahedron();
+    for (int s = 0; s < subdivisions; ++s) {
+        std::map<std::pair<int, int>, int> midpoint;
+        auto middle = [&](int a, int b) {
+            auto key = std::minmax(a, b);
+            auto it = midpoint.find(key);
+            if (it != midpoint.end()) return it->second;
+            m.positions.push_back((m.positions[a] + m.positions[b]).normalized());
+            return midpoint[key] = static_cast<int>(m.positions.size()) - 1;
+        };
+        std::vector<Triangle> next;
+        for (const Triangle& t : m.triangles) {
+            int ab = middle(t[0], t[1]), bc = middle(t[1], t[2]), ca = middle(t[2], t[0]);
+            next.push_back({t[0], ab, ca});
+            next.push_back({t[1], bc, ab});
+            next.push_back({t[2], ca, bc});
+            next.push_back({ab, bc, ca});
+        }
+        m.triangles = next;
+    }
+    m.density.assign(m.positions.size(), 1.0);
+    return m;
+}
+
+/// An open, bumpy height field over [0,1]^2 with cells x cells quads.
+inline SurfaceMesh bumpy_grid(int cells) {
+    SurfaceMesh m;
+    for (int j = 0; j <= cells; ++j)
+        for (int i = 0; i <= cells; ++i) {
+            double x = double(i) / cells, y = double(j) / cells;
+            m.positions.emplace_back(x, y, 0.15 * std::sin(3 * x) * std::cos(2 * y));
+        }
+    auto id = [&](int i, int j) { return j * (cells + 1) + i; };
+    for (int j = 0; j < cells; ++j)
+        for (int i = 0; i < cells; ++i) {
+            m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+            m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        }
+    m.density.assign(m.positions.size(), 1.0);
+    return m;
+}
+
+/// Two disjoint pieces: an icosphere and a grid beside it.
+inline SurfaceMesh two_components() {
+    SurfaceMesh a = icosphere(1), b = bumpy_grid(4);
+    int offset = a.vertex_count();
+    for (Vec3 p : b.positions) a.positions.push_back(p + Vec3(1.5, -0.5, 0.2));
+    for (Triangle t : b.triangles) a.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+    a.density.assign(a.positions.size(), 1.0);
+    return a;
+}
+
+/// Random density in [0.5, 2] per vertex.
+inline void randomize_density(SurfaceMesh& mesh, unsigned seed) {
+    std::mt19937 engine(seed);
+    std::uniform_real_distribution<double> u(0.5, 2.0);
+    for (double& rho : mesh.density) rho = u(engine);
+}
+
+}  // namespace ccbn::test

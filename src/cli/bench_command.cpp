@@ -18,6 +18,7 @@ struct BenchRpdArguments {
     unsigned long seed = 1;
     int threads = 0;
     int runs = 7;
+    int neighbours = RpdOptions{}.site_neighbours;
     bool json = false;
 };
 
@@ -27,10 +28,12 @@ void run_bench_rpd(const BenchRpdArguments& args) {
     PointSet sites = sites_for_run(loaded.mesh, "", args.random, args.seed, true);
     if (args.runs < 1) throw InputError("--runs", "must be at least 1");
 
+    RpdOptions options;
+    options.site_neighbours = args.neighbours;
     std::vector<double> total, hoods, clipping, reduction;
     int fallbacks = 0;
     for (int run = 0; run < args.runs; ++run) {
-        RestrictedPowerDiagram rpd = compute_restricted_power_diagram(loaded.mesh, sites.points, sites.weights);
+        RestrictedPowerDiagram rpd = compute_restricted_power_diagram(loaded.mesh, sites.points, sites.weights, options);
         total.push_back(rpd.timings.total());
         hoods.push_back(rpd.timings.neighbourhoods);
         clipping.push_back(rpd.timings.clipping);
@@ -74,6 +77,7 @@ void add_bench_command(CLI::App& app) {
     rpd->add_option("--seed", args->seed, "Seed");
     rpd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     rpd->add_option("--runs", args->runs, "Number of timed runs");
+    rpd->add_option("--neighbours", args->neighbours, "k of the per-site 4D neighbourhoods");
     rpd->add_flag("--json", args->json, "Print one JSON object");
     rpd->callback([args] { run_bench_rpd(*args); });
 }

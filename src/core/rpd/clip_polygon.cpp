@@ -3,16 +3,16 @@
 namespace ccbn {
 
 void ClipPolygon::assign_triangle(const SurfaceMesh& mesh, int t) {
-    clear();
-    for (int k = 0; k < 3; ++k) push(mesh.corner(t, k), mesh.density[mesh.triangles[t][k]], kTriangleSide);
+    reserve(3);
+    for (int k = 0; k < 3; ++k) set(k, mesh.corner(t, k), mesh.density[mesh.triangles[t][k]], kTriangleSide);
+    count = 3;
 }
 
 bool clip_by_bisector(const ClipPolygon& in, const Vec3& xs, double ws, const Vec3& xj, double wj, int j,
                       ClipPolygon& out) {
     const Vec3 e = xj - xs;
     const double offset = e.squaredNorm() + ws - wj;
-    const int n = in.size();
-    // Side values, computed once per vertex; small fixed buffer for the usual sizes.
+    const int n = in.count;
     double side_small[32];
     std::vector<double> side_large;
     double* side = side_small;
@@ -27,19 +27,21 @@ bool clip_by_bisector(const ClipPolygon& in, const Vec3& xs, double ws, const Ve
     }
     if (!any_outside) return false;
 
-    out.clear();
+    out.reserve(n + 1);  // a convex polygon gains at most one vertex per cut
+    int m = 0;
     for (int k = 0; k < n; ++k) {
         int next = k + 1 == n ? 0 : k + 1;
         bool inside = side[k] <= 0, next_inside = side[next] <= 0;
-        if (inside) out.push(in.points[k], in.density[k], in.edge_label[k]);
+        if (inside) out.set(m++, in.points[k], in.density[k], in.edge_label[k]);
         if (inside != next_inside) {
             double u = side[k] / (side[k] - side[next]);
             Vec3 p = in.points[k] + u * (in.points[next] - in.points[k]);
             double rho = in.density[k] + u * (in.density[next] - in.density[k]);
             // Leaving the half-space starts a bisector edge; entering resumes edge k.
-            out.push(p, rho, inside ? j : in.edge_label[k]);
+            out.set(m++, p, rho, inside ? j : in.edge_label[k]);
         }
     }
+    out.count = m;
     return true;
 }
 

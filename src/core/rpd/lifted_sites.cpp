@@ -31,6 +31,7 @@ LiftedSites::LiftedSites(const std::vector<Vec3>& sites, const std::vector<doubl
     for (size_t i = 0; i < sites.size(); ++i)
         lifted_[i] = Vec4(sites[i].x(), sites[i].y(), sites[i].z(), std::sqrt(max_weight_ - weights[i]));
     tree_ = std::make_unique<Tree>(lifted_);
+    spatial_order_.assign(tree_->index.vAcc.begin(), tree_->index.vAcc.end());
 }
 
 LiftedSites::~LiftedSites() = default;

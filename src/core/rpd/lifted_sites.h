@@ -33,8 +33,13 @@ public:
     /// their squared 4D distances into `squared_distances`; returns the count.
     int nearest_k(const Vec4& q, int k, std::vector<int>& indices, std::vector<double>& squared_distances) const;
 
+    /// The sites in the kd-tree's leaf order: queries issued in this order
+    /// walk the tree coherently (far fewer cache misses than input order).
+    const std::vector<int>& spatial_order() const { return spatial_order_; }
+
 private:
     struct Tree;
+    std::vector<int> spatial_order_;
     std::vector<Vec4> lifted_;
     double max_weight_ = 0;
     std::unique_ptr<Tree> tree_;

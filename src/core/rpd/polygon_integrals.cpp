@@ -5,23 +5,16 @@
 namespace ccbn {
 namespace {
 
-// Integral over a triangle of rho |x - c|^2 with rho and x linear:
-// sum over corner triples (a, b, c) of rho_c (y_a . y_b) * integral(l_a l_b l_c),
-// where integral(l_a l_b l_c) = area/10, area/30 or area/60 for 3, 2 or 1
-// distinct... repeated indices (2 A n_a! n_b! n_c! / 5!).
+// Integral over a triangle of rho |x - c|^2 with rho and x linear, y_a = x_a - c:
+// with integral(l_a l_b l_c) = A/60 (1 + d_ab + d_bc + d_ac + 2 d_ab d_bc),
+//   = A/60 sum_c rho_c (|Y|^2 + sum_a |y_a|^2 + 2 y_c.Y + 2 |y_c|^2),  Y = y_0 + y_1 + y_2.
 double triangle_second_moment(const Vec3 y[3], const double rho[3], double area) {
-    double gram[3][3];
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) gram[a][b] = y[a].dot(y[b]);
-    double sum = 0;
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-            for (int c = 0; c < 3; ++c) {
-                int equal_pairs = (a == b) + (b == c) + (a == c);
-                double weight = equal_pairs == 3 ? 6.0 : (equal_pairs == 1 ? 2.0 : 1.0);
-                sum += rho[c] * gram[a][b] * weight;
-            }
-    return sum * area / 60.0;
+    const Vec3 sum = y[0] + y[1] + y[2];
+    const double squares[3] = {y[0].squaredNorm(), y[1].squaredNorm(), y[2].squaredNorm()};
+    const double common = sum.squaredNorm() + squares[0] + squares[1] + squares[2];
+    double total = 0;
+    for (int c = 0; c < 3; ++c) total += rho[c] * (common + 2 * y[c].dot(sum) + 2 * squares[c]);
+    return total * area / 60.0;
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace ccbn {
 
 struct RpdOptions {
     bool keep_geometry = false;  ///< store the cell polygons (for drawing)
-    int site_neighbours = 20;    ///< k of the per-site 4D neighbourhoods
+    int site_neighbours = 32;    ///< k of the per-site 4D neighbourhoods
 };
 
 struct RpdTimings {

@@ -15,7 +15,8 @@ SiteNeighbourhoods::SiteNeighbourhoods(const LiftedSites& lifted, int k)
     tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& range) {
         std::vector<int> found;
         std::vector<double> squared;
-        for (int i = range.begin(); i != range.end(); ++i) {
+        for (int r = range.begin(); r != range.end(); ++r) {
+            const int i = lifted.spatial_order()[r];
             int got = lifted.nearest_k(lifted.lifted(i), k_ + 1, found, squared);
             int* out = indices_.data() + size_t(i) * k_;
             int kept = 0;

@@ -1,13 +1,16 @@
 #pragma once
 // Clips one mesh triangle into the power cells that reach it.
 //
-// Completeness: the candidate sites come from a 4D neighbourhood (of the
-// owner of a corner, or of the triangle's centroid) with a radius R that
-// bounds every site left out. For a point x of the triangle and a left-out
-// site j,  |lift(x) - lift_j| >= R - |lift(x) - center|,  so if
-//   R - max_corner |lift(v) - center|  >=  sqrt(max_piece_vertex pow(v, owner) + W)
-// no left-out site can win anywhere in the triangle (both sides bound convex
-// functions by their values at polygon corners). Otherwise the search widens.
+// Which cells: every corner's owner is exact (kd-tree), and the cells met in
+// a convex triangle form a connected adjacency graph, so a breadth-first walk
+// over the bisector edges from the corner owners finds them all.
+//
+// Each cell's piece: clip the triangle by the bisectors with the site's 4D
+// neighbours, nearest first. A neighbour j at lifted distance d_j with
+//   d_j >= 2 max_{v in piece} |lift(v) - lift_s|
+// cannot cut the piece (|lift(x) - lift_j| >= d_j - |lift(x) - lift_s|), nor
+// can any farther site, so the clipping stops there (Geogram's security
+// radius). If the stored neighbourhood runs out first, a wider search runs.
 #include <vector>
 
 #include "rpd/clip_polygon.h"
@@ -54,24 +57,26 @@ struct ClipContext {
 class TriangleClipper {
 public:
     explicit TriangleClipper(const ClipContext& context) : ctx_(context) {}
+    TriangleClipper(const TriangleClipper&) = delete;  // front_ and back_ point into buffers_
+    TriangleClipper& operator=(const TriangleClipper&) = delete;
     void clip(int t, TriangleBatch& out);
 
 private:
-    bool clip_with_candidates(int t, const Vec4& center, double radius, TriangleBatch& out);
     void clip_cell(int t, int s, const Vec3& normal, TriangleBatch& out);
+    /// Clips front_ by the neighbours of s in `order` from `first`; true once certified.
+    bool clip_by_neighbours(int s, const int* order, int count, double radius);
     void record_piece(int t, int s, const Vec3& normal, const ClipPolygon& cell, TriangleBatch& out);
-    void collect_corner_neighbourhood(int t);
-    void collect_nearest_to_centroid(int t, int k, Vec4& center, double& radius);
     bool visited(int s) const;
+    double max_lifted_squared(int s) const;  ///< max over front_'s vertices of |lift(v) - lift_s|^2
 
     const ClipContext& ctx_;
-    std::vector<int> candidates_;
     std::vector<int> visited_;
     std::vector<int> queue_;
-    std::vector<double> squared_;
-    ClipPolygon front_, back_;
-    double max_piece_power_ = 0;  ///< max over piece vertices of pow(v, owner) + W
-    double covered_area_ = 0;
+    std::vector<int> wide_;
+    std::vector<double> wide_squared_;
+    ClipPolygon buffers_[2];
+    ClipPolygon* front_ = &buffers_[0];  ///< the piece being clipped
+    ClipPolygon* back_ = &buffers_[1];
 };
 
 }  // namespace ccbn

@@ -2,13 +2,17 @@ cmake_minimum_required(VERSION 3.20)
 project(ccbn VERSION 0.1.0 LANGUAGES C CXX)
 
 # Capacity-constrained blue-noise sampling on surfaces.
-# Targets, arrows one way:  ccbn_core  <-  ccbn_render  <-  ccbn (CLI, OSMesa)
-#                                                      <-  ccbn-viewer (GLFW, ImGui)
+# Targets, arrows one way:
+#   ccbn_core (no GL)  <-  ccbn_render (GL 3.3, no GL library)  <-  ccbn_scene (core -> scenes)
+#   ccbn_headless (render + OSMesa)  <-  ccbn (command line)
+#   ccbn-viewer (render + scene + GLFW + ImGui + libGL)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# All executables side by side: the viewer finds the command line next to it.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -25,6 +29,8 @@ include(CcbnDependencies)
 
 add_subdirectory(src/core)
 add_subdirectory(src/render)
+add_subdirectory(src/scene)
+add_subdirectory(src/headless)
 add_subdirectory(src/cli)
 if(CCBN_BUILD_VIEWER)
   add_subdirectory(src/viewer)

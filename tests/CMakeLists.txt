@@ -18,6 +18,20 @@ target_link_libraries(ccbn_threaded_tests PRIVATE ccbn_core GTest::gtest_main)
 ccbn_warnings(ccbn_threaded_tests)
 gtest_discover_tests(ccbn_threaded_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threaded)
 
+# Headless pictures through OSMesa.
+add_executable(ccbn_render_tests
+  test_headless_rendering.cpp)
+target_link_libraries(ccbn_render_tests PRIVATE ccbn_core ccbn_scene ccbn_headless GTest::gtest_main)
+ccbn_warnings(ccbn_render_tests)
+gtest_discover_tests(ccbn_render_tests DISCOVERY_TIMEOUT 60)
+
+# The window under a virtual X display.
+if(TARGET ccbn-viewer)
+  add_test(NAME viewer_window_under_xvfb
+    COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:ccbn-viewer> -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_window.png -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_window.cmake)
+endif()
+
 # The command line, run as a user would (exit codes, one-line errors, JSON).
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -DCCBN=$<TARGET_FILE:ccbn> -DASSETS=${PROJECT_SOURCE_DIR}/assets

@@ -4,6 +4,7 @@
 
 #include "bench_command.h"
 #include "rpd_command.h"
+#include "snapshot_command.h"
 #include "util/errors.h"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     ccbn::cli::add_rpd_command(app);
     ccbn::cli::add_bench_command(app);
+    ccbn::cli::add_snapshot_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,10 +1,13 @@
 #include "io/point_set_io.h"
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "io/ply_reader.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace ccbn {
@@ -67,6 +70,87 @@ PointSet read_point_set(const std::string& path) {
         if (!set.points[i].allFinite() || !std::isfinite(set.weights[i]))
             throw InputError(path, "point " + std::to_string(i) + " has a non-finite value");
     return set;
+}
+
+}  // namespace ccbn
+
+namespace ccbn {
+namespace {
+
+template <class T>
+void write_raw(std::ostream& out, T value) {
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));  // little-endian machine: the file's order
+    out.write(bytes, sizeof(T));
+}
+
+void write_ply(std::ostream& out, bool binary, const std::vector<Vec3>& points, const std::vector<double>& weights,
+               const PointColumns& columns) {
+    out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\ncomment ccbn point set\n"
+        << "element vertex " << points.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
+        << "property double weight\n";
+    for (const auto& [name, values] : columns.doubles) out << "property double " << name << "\n";
+    for (const auto& [name, values] : columns.ints) out << "property int " << name << "\n";
+    out << "end_header\n" << std::setprecision(17);
+    for (size_t i = 0; i < points.size(); ++i) {
+        double row[4] = {points[i].x(), points[i].y(), points[i].z(), weights[i]};
+        if (binary) {
+            for (double v : row) write_raw(out, v);
+            for (const auto& column : columns.doubles) write_raw(out, (*column.second)[i]);
+            for (const auto& column : columns.ints) write_raw(out, static_cast<std::int32_t>((*column.second)[i]));
+            continue;
+        }
+        out << row[0] << ' ' << row[1] << ' ' << row[2] << ' ' << row[3];
+        for (const auto& column : columns.doubles) out << ' ' << (*column.second)[i];
+        for (const auto& column : columns.ints) out << ' ' << (*column.second)[i];
+        out << '\n';
+    }
+}
+
+void write_text(std::ostream& out, char separator, bool header, const std::vector<Vec3>& points,
+                const std::vector<double>& weights, const PointColumns& columns) {
+    out << std::setprecision(17);
+    if (header) {
+        out << "x,y,z,weight";
+        for (const auto& column : columns.doubles) out << ',' << column.first;
+        for (const auto& column : columns.ints) out << ',' << column.first;
+        out << '\n';
+    }
+    for (size_t i = 0; i < points.size(); ++i) {
+        out << points[i].x() << separator << points[i].y() << separator << points[i].z() << separator << weights[i];
+        for (const auto& column : columns.doubles) out << separator << (*column.second)[i];
+        for (const auto& column : columns.ints) out << separator << (*column.second)[i];
+        out << '\n';
+    }
+}
+
+}  // namespace
+
+PointFileFormat point_format_for(const std::string& path, bool ascii) {
+    auto ends_with = [&](const char* ext) {
+        size_t n = std::strlen(ext);
+        return path.size() >= n && path.compare(path.size() - n, n, ext) == 0;
+    };
+    if (ends_with(".ply")) return ascii ? PointFileFormat::AsciiPly : PointFileFormat::BinaryPly;
+    if (ends_with(".xyz")) return PointFileFormat::Xyz;
+    if (ends_with(".csv")) return PointFileFormat::Csv;
+    throw InputError(path, "unknown point file extension (expected .ply, .xyz or .csv)");
+}
+
+void write_point_set(const std::string& path, PointFileFormat format, const std::vector<Vec3>& points,
+                     const std::vector<double>& weights, const PointColumns& columns) {
+    const bool binary = format == PointFileFormat::BinaryPly;
+    write_file_atomically(
+        path,
+        [&](std::ostream& out) {
+            if (format == PointFileFormat::BinaryPly || format == PointFileFormat::AsciiPly)
+                write_ply(out, binary, points, weights, columns);
+            else if (format == PointFileFormat::Csv)
+                write_text(out, ',', true, points, weights, columns);
+            else  // .xyz stays "x y z w", the form read_point_set reads back
+                write_text(out, ' ', false, points, weights, PointColumns{});
+        },
+        binary);
 }
 
 }  // namespace ccbn

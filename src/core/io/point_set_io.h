@@ -18,4 +18,22 @@ struct PointSet {
 ///        empty, non-finite values).
 PointSet read_point_set(const std::string& path);
 
+/// Extra per-point columns written after x, y, z, weight (all doubles), e.g.
+/// "capacity" or "target"; integer columns (e.g. "class") are written as int.
+struct PointColumns {
+    std::vector<std::pair<std::string, const std::vector<double>*>> doubles;
+    std::vector<std::pair<std::string, const std::vector<int>*>> ints;
+};
+
+enum class PointFileFormat { BinaryPly, AsciiPly, Xyz, Csv };
+
+/// From the extension: .ply (binary unless `ascii`), .xyz, .csv.
+/// \throw InputError for another extension.
+PointFileFormat point_format_for(const std::string& path, bool ascii);
+
+/// Writes atomically, 17 significant digits in text formats.
+/// \throw OutputError naming the path.
+void write_point_set(const std::string& path, PointFileFormat format, const std::vector<Vec3>& points,
+                     const std::vector<double>& weights, const PointColumns& columns = {});
+
 }  // namespace ccbn

@@ -1,0 +1,94 @@
+#include "snapshot_command.h"
+
+#include <iostream>
+
+#include "cli_common.h"
+#include "headless/headless_snapshot.h"
+#include "render/camera.h"
+#include "rpd/restricted_power_diagram.h"
+#include "scene/scene_builder.h"
+#include "util/errors.h"
+
+namespace ccbn::cli {
+namespace {
+
+struct SnapshotArguments {
+    std::string mesh, points, color, view, size = "1280x960", output, save_view, points_out;
+    int random = 0;
+    unsigned long seed = 1;
+    float point_size = 4;
+    int supersample = 2;
+    bool no_points = false, no_boundaries = false, wireframe = false;
+};
+
+void run_snapshot(const SnapshotArguments& args) {
+    LoadedMesh loaded = load_mesh(args.mesh);
+    headless::SnapshotRequest request;
+    std::tie(request.width, request.height) = headless::parse_image_size(args.size);
+    if (args.supersample < 1 || args.supersample > 4) throw InputError("--supersample", "must be 1 to 4");
+    request.supersample = args.supersample;
+    if (!args.view.empty()) {
+        request.camera = render::load_camera(args.view);
+        request.fit_camera = false;
+    }
+    request.draw.point_size = args.point_size;
+    request.draw.show_points = !args.no_points;
+    request.draw.show_cell_boundaries = !args.no_boundaries;
+    request.draw.show_wireframe = args.wireframe;
+
+    const bool has_sites = !args.points.empty() || args.random > 0;
+    scene::SceneStyle style;
+    style.coloring = scene::parse_coloring(args.color.empty() ? (has_sites ? "cells" : "plain") : args.color);
+    PointSet sites;
+    RestrictedPowerDiagram rpd;
+    scene::SceneData data;
+    data.mesh = &loaded.mesh;
+    if (has_sites) {
+        sites = sites_for_run(loaded.mesh, args.points, args.random, args.seed, false);
+        RpdOptions options;
+        options.keep_geometry = true;
+        rpd = compute_restricted_power_diagram(loaded.mesh, sites.points, sites.weights, options);
+        data.sites = &sites.points;
+        data.rpd = &rpd;
+    }
+    if (!args.points_out.empty()) {
+        if (!has_sites) throw InputError("--points-out", "needs --points or --random");
+        PointColumns columns;
+        columns.doubles.push_back({"capacity", &rpd.capacity});
+        write_point_set(args.points_out, point_format_for(args.points_out, false), sites.points, sites.weights, columns);
+    }
+    render::Scene scene = scene::build_scene(data, style);
+    render::Image image = headless::render_snapshot(scene, request);
+    render::write_png(image, args.output);
+    if (!args.save_view.empty()) {
+        render::Camera used = request.camera;
+        if (request.fit_camera) used.fit(scene.bounds_min, scene.bounds_max);
+        render::save_camera(used, args.save_view);
+    }
+    std::cerr << "ccbn: wrote " << args.output << " (" << request.width << "x" << request.height << ")\n";
+}
+
+}  // namespace
+
+void add_snapshot_command(CLI::App& app) {
+    auto args = std::make_shared<SnapshotArguments>();
+    CLI::App* cmd = app.add_subcommand("snapshot", "Render a picture headless (OSMesa), no display needed");
+    cmd->add_option("mesh", args->mesh, "Mesh file")->required();
+    cmd->add_option("--points", args->points, "Sites (PLY or text, with optional weights)");
+    cmd->add_option("--random", args->random, "Use N random sites instead");
+    cmd->add_option("--seed", args->seed, "Seed for --random");
+    cmd->add_option("--color", args->color, "plain, cells, error, valence, density or class");
+    cmd->add_option("--view", args->view, "Camera JSON (as saved by the viewer or --save-view)");
+    cmd->add_option("--save-view", args->save_view, "Write the camera used to this JSON file");
+    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT");
+    cmd->add_option("--point-size", args->point_size, "Point diameter in pixels");
+    cmd->add_option("--supersample", args->supersample, "Antialiasing factor (1-4)");
+    cmd->add_flag("--no-points", args->no_points, "Hide the points");
+    cmd->add_flag("--no-boundaries", args->no_boundaries, "Hide the cell boundaries");
+    cmd->add_flag("--wireframe", args->wireframe, "Draw the mesh edges");
+    cmd->add_option("--points-out", args->points_out, "Also write the sites (PLY/XYZ/CSV with capacity)");
+    cmd->add_option("-o,--output", args->output, "PNG file to write")->required();
+    cmd->callback([args] { run_snapshot(*args); });
+}
+
+}  // namespace ccbn::cli

@@ -1,0 +1,25 @@
+#pragma once
+// One picture of a scene, rendered offscreen through OSMesa with the same
+// renderer and shaders as the window.
+#include <string>
+
+#include "render/camera.h"
+#include "render/renderer.h"
+#include "render/scene.h"
+
+namespace ccbn::headless {
+
+struct SnapshotRequest {
+    int width = 1280, height = 960;
+    int supersample = 2;  ///< render at this multiple and average down (antialiasing)
+    bool fit_camera = true;
+    render::Camera camera;
+    render::DrawOptions draw;
+};
+
+render::Image render_snapshot(const render::Scene& scene, const SnapshotRequest& request);
+
+/// "1280x720" -> (1280, 720). \throw InputError for other forms or sizes out of [16, 8192].
+std::pair<int, int> parse_image_size(const std::string& text);
+
+}  // namespace ccbn::headless

@@ -1,0 +1,77 @@
+#include "render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace ccbn::render {
+
+glm::vec3 Camera::eye() const {
+    glm::vec3 dir(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+    return target + distance * dir;
+}
+
+glm::mat4 Camera::view() const { return glm::lookAt(eye(), target, up); }
+
+glm::mat4 Camera::projection(float aspect) const {
+    return glm::perspective(fov_y, aspect, std::max(1e-4f, distance * 0.01f), distance * 100.0f);
+}
+
+void Camera::orbit(float dx, float dy) {
+    yaw -= dx;
+    pitch = std::clamp(pitch + dy, -1.55f, 1.55f);
+}
+
+void Camera::pan(float dx, float dy) {
+    glm::vec3 forward = glm::normalize(target - eye());
+    glm::vec3 right = glm::normalize(glm::cross(forward, up));
+    glm::vec3 true_up = glm::cross(right, forward);
+    float scale = 2 * distance * std::tan(fov_y / 2);
+    target += scale * (-dx * right + dy * true_up);
+}
+
+void Camera::zoom(float factor) { distance = std::max(1e-5f, distance * factor); }
+
+void Camera::fit(const Float3& lo, const Float3& hi) {
+    glm::vec3 a(lo[0], lo[1], lo[2]), b(hi[0], hi[1], hi[2]);
+    target = 0.5f * (a + b);
+    float radius = std::max(1e-6f, 0.5f * glm::length(b - a));
+    distance = radius / std::sin(fov_y / 2) * 0.9f;  // bounding spheres are loose: fill the view
+}
+
+Camera load_camera(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, "cannot open the view file");
+    try {
+        nlohmann::json j = nlohmann::json::parse(in);
+        Camera c;
+        auto vec = [](const nlohmann::json& v) { return glm::vec3(v.at(0).get<float>(), v.at(1).get<float>(), v.at(2).get<float>()); };
+        c.target = vec(j.at("target"));
+        c.distance = j.at("distance").get<float>();
+        c.yaw = j.at("yaw").get<float>();
+        c.pitch = j.at("pitch").get<float>();
+        c.fov_y = j.value("fov_y", c.fov_y);
+        if (j.contains("up")) c.up = vec(j["up"]);
+        if (!(c.distance > 0) || !(c.fov_y > 0 && c.fov_y < 3.1f)) throw InputError(path, "distance or fov_y out of range");
+        return c;
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(path, std::string("not a valid view file: ") + e.what());
+    }
+}
+
+void save_camera(const Camera& c, const std::string& path) {
+    nlohmann::json j = {{"target", {c.target.x, c.target.y, c.target.z}},
+                        {"distance", c.distance},
+                        {"yaw", c.yaw},
+                        {"pitch", c.pitch},
+                        {"fov_y", c.fov_y},
+                        {"up", {c.up.x, c.up.y, c.up.z}}};
+    write_file_atomically(path, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
+}
+
+}  // namespace ccbn::render

@@ -1,0 +1,33 @@
+#pragma once
+// An orbit camera: a target point, a distance, two angles and a field of view.
+// Saved to and loaded from a small JSON file so figures are reproducible.
+#include <glm/glm.hpp>
+#include <string>
+
+#include "render/scene.h"
+
+namespace ccbn::render {
+
+struct Camera {
+    glm::vec3 target{0, 0, 0};
+    float distance = 3;
+    float yaw = 0.6f;    ///< radians about the up axis
+    float pitch = 0.35f; ///< radians above the horizon
+    float fov_y = 0.7f;  ///< radians
+    glm::vec3 up{0, 1, 0};
+
+    glm::vec3 eye() const;
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+
+    void orbit(float dx, float dy);          ///< angles in radians
+    void pan(float dx, float dy);            ///< in units of the view height
+    void zoom(float factor);                 ///< distance *= factor
+    void fit(const Float3& lo, const Float3& hi);
+};
+
+/// \throw std::runtime_error naming the file on malformed JSON.
+Camera load_camera(const std::string& path);
+void save_camera(const Camera& camera, const std::string& path);
+
+}  // namespace ccbn::render

@@ -1,0 +1,25 @@
+#pragma once
+// An RGBA8 image in memory, top row first, and its PNG file.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ccbn::render {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;  ///< width * height * 4, top row first
+
+    const std::uint8_t* pixel(int x, int y) const { return &rgba[(size_t(y) * width + x) * 4]; }
+};
+
+/// Flips rows (GL reads bottom row first).
+Image flipped_vertically(const Image& image);
+/// Averages factor x factor blocks (supersampling antialias).
+Image downsampled(const Image& image, int factor);
+/// Writes a PNG atomically. \throw OutputError naming the path.
+void write_png(const Image& image, const std::string& path);
+/// Reads a PNG (for tests). \throw InputError naming the path.
+Image read_png(const std::string& path);
+
+}  // namespace ccbn::render

@@ -1,0 +1,46 @@
+#pragma once
+// Draws a Scene with OpenGL 3.3 core in whatever context is current (a GLFW
+// window or an OSMesa buffer). Holds GPU copies only; re-uploads when the
+// scene's version changes.
+#include <memory>
+
+#include "render/camera.h"
+#include "render/image.h"
+#include "render/scene.h"
+
+namespace ccbn::render {
+
+struct DrawOptions {
+    bool show_surface = true;
+    bool show_cell_boundaries = true;
+    bool show_points = true;
+    bool show_wireframe = false;
+    bool show_color_bar = true;
+    float point_size = 5;  ///< pixels
+    Rgb background{1, 1, 1};
+    Rgb boundary_color{0.08f, 0.08f, 0.08f};
+    Rgb wireframe_color{0.35f, 0.35f, 0.4f};
+};
+
+class Renderer {
+public:
+    /// \pre a current OpenGL 3.3 core context. \throw GLError.
+    Renderer();
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    void set_scene(SceneHandle scene);
+    const SceneHandle& scene() const { return scene_; }
+    void draw(const Camera& camera, int width, int height, const DrawOptions& options);
+    /// The current framebuffer, top row first.
+    Image read_pixels(int width, int height) const;
+
+private:
+    struct Gpu;
+    std::unique_ptr<Gpu> gpu_;
+    SceneHandle scene_;
+    std::uint64_t uploaded_version_ = ~0ull;
+};
+
+}  // namespace ccbn::render

@@ -1,0 +1,51 @@
+#pragma once
+// What the renderer draws: plain, immutable geometry with colours. It knows
+// nothing of where the data came from (optimizer, file, test): the scene
+// builder in src/scene turns core results into one of these.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace ccbn::render {
+
+using Float3 = std::array<float, 3>;
+using Rgb = std::array<float, 3>;
+
+/// Triangles with per-vertex normals and colours (the shaded surface, or the
+/// cell pieces fanned into triangles).
+struct TriangleSoup {
+    std::vector<Float3> positions;  ///< three per triangle
+    std::vector<Float3> normals;
+    std::vector<Rgb> colors;
+};
+
+struct LineSet {
+    std::vector<Float3> endpoints;  ///< two per segment
+};
+
+struct PointCloud {
+    std::vector<Float3> positions;
+    std::vector<Rgb> colors;
+};
+
+/// A colour legend for the view: a ramp from `low` to `high`.
+struct ColorBar {
+    bool visible = false;
+    std::vector<Rgb> ramp;  ///< evenly spaced samples from low to high
+    double low = 0, high = 0;
+};
+
+struct Scene {
+    TriangleSoup surface;
+    LineSet cell_boundaries;
+    LineSet wireframe;
+    PointCloud points;
+    ColorBar color_bar;
+    Float3 bounds_min{0, 0, 0}, bounds_max{0, 0, 0};
+    std::uint64_t version = 0;  ///< bumped on every change, so uploads happen once
+};
+
+using SceneHandle = std::shared_ptr<const Scene>;
+
+}  // namespace ccbn::render

@@ -1,0 +1,154 @@
+#include "scene/scene_builder.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "scene/colormaps.h"
+#include "util/errors.h"
+
+namespace ccbn::scene {
+namespace {
+
+using render::Float3;
+using render::Rgb;
+
+Float3 to_float(const Vec3& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
+
+std::vector<Vec3> vertex_normals(const SurfaceMesh& mesh) {
+    std::vector<Vec3> normals(mesh.positions.size(), Vec3::Zero());
+    for (int t = 0; t < mesh.triangle_count(); ++t) {
+        Vec3 n = (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0));
+        for (int v : mesh.triangles[t]) normals[v] += n;  // area weighted
+    }
+    for (Vec3& n : normals) n = n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 0, 1);
+    return normals;
+}
+
+void add_mesh_surface(const SurfaceMesh& mesh, bool by_density, const Rgb& plain, render::Scene& scene) {
+    std::vector<Vec3> normals = vertex_normals(mesh);
+    auto [lo, hi] = std::minmax_element(mesh.density.begin(), mesh.density.end());
+    double span = *hi - *lo;
+    for (int t = 0; t < mesh.triangle_count(); ++t)
+        for (int v : mesh.triangles[t]) {
+            scene.surface.positions.push_back(to_float(mesh.positions[v]));
+            scene.surface.normals.push_back(to_float(normals[v]));
+            double rel = span > 0 ? (mesh.density[v] - *lo) / span : 0.5;
+            scene.surface.colors.push_back(by_density ? sequential(rel) : plain);
+        }
+    if (by_density) {
+        scene.color_bar.visible = true;
+        for (int k = 0; k <= 16; ++k) scene.color_bar.ramp.push_back(sequential(k / 16.0));
+        scene.color_bar.low = *lo;
+        scene.color_bar.high = *hi;
+    }
+}
+
+std::vector<double> relative_errors(const SceneData& data) {
+    const RestrictedPowerDiagram& rpd = *data.rpd;
+    const int n = rpd.site_count();
+    double uniform = rpd.total_capacity() / n;
+    std::vector<double> error(n);
+    for (int i = 0; i < n; ++i) {
+        double target = data.target_capacity ? (*data.target_capacity)[i] : uniform;
+        error[i] = (rpd.capacity[i] - target) / target;
+    }
+    return error;
+}
+
+std::vector<Rgb> cell_colors(const SceneData& data, const SceneStyle& style, render::Scene& scene) {
+    const RestrictedPowerDiagram& rpd = *data.rpd;
+    const int n = rpd.site_count();
+    std::vector<Rgb> colors(n);
+    if (style.coloring == CellColoring::CapacityError) {
+        std::vector<double> error = relative_errors(data);
+        double range = style.error_range;
+        if (range <= 0)
+            for (double e : error) range = std::max(range, std::abs(e));
+        if (range <= 0) range = 1e-12;
+        for (int i = 0; i < n; ++i) colors[i] = diverging(error[i] / range);
+        scene.color_bar.visible = true;
+        for (int k = 0; k <= 16; ++k) scene.color_bar.ramp.push_back(diverging(k / 8.0 - 1));
+        scene.color_bar.low = -range;
+        scene.color_bar.high = range;
+        return colors;
+    }
+    for (int i = 0; i < n; ++i) {
+        switch (style.coloring) {
+            case CellColoring::Valence: colors[i] = valence_color(rpd.valence[i]); break;
+            case CellColoring::Class: colors[i] = class_color(data.site_class ? (*data.site_class)[i] : 0); break;
+            default: colors[i] = random_color(i);
+        }
+    }
+    return colors;
+}
+
+void add_cell_pieces(const SceneData& data, const std::vector<Rgb>& colors, render::Scene& scene) {
+    const RestrictedPowerDiagram& rpd = *data.rpd;
+    for (const CellPiece& piece : rpd.pieces) {
+        Float3 normal = to_float(triangle_normal(*data.mesh, piece.triangle));
+        const Vec3* p = &rpd.piece_points[piece.first_vertex];
+        for (int k = 1; k + 1 < piece.vertex_count; ++k)
+            for (const Vec3* q : {&p[0], &p[k], &p[k + 1]}) {
+                scene.surface.positions.push_back(to_float(*q));
+                scene.surface.normals.push_back(normal);
+                scene.surface.colors.push_back(colors[piece.site]);
+            }
+    }
+}
+
+void add_cell_boundaries(const RestrictedPowerDiagram& rpd, render::Scene& scene) {
+    for (const CellPiece& piece : rpd.pieces)
+        for (int k = 0; k < piece.vertex_count; ++k) {
+            int label = rpd.piece_edge_labels[piece.first_vertex + k];
+            if (label < 0 || label < piece.site) continue;  // each bisector edge once
+            int next = k + 1 == piece.vertex_count ? 0 : k + 1;
+            scene.cell_boundaries.endpoints.push_back(to_float(rpd.piece_points[piece.first_vertex + k]));
+            scene.cell_boundaries.endpoints.push_back(to_float(rpd.piece_points[piece.first_vertex + next]));
+        }
+}
+
+void add_wireframe(const SurfaceMesh& mesh, render::Scene& scene) {
+    for (const Triangle& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) {
+            if (t[k] > t[(k + 1) % 3]) continue;  // shared edges once (manifold case)
+            scene.wireframe.endpoints.push_back(to_float(mesh.positions[t[k]]));
+            scene.wireframe.endpoints.push_back(to_float(mesh.positions[t[(k + 1) % 3]]));
+        }
+}
+
+}  // namespace
+
+CellColoring parse_coloring(const std::string& name) {
+    if (name == "plain") return CellColoring::Plain;
+    if (name == "cells") return CellColoring::Cells;
+    if (name == "error") return CellColoring::CapacityError;
+    if (name == "valence") return CellColoring::Valence;
+    if (name == "density") return CellColoring::Density;
+    if (name == "class") return CellColoring::Class;
+    throw InputError("--color", "unknown colouring '" + name + "' (plain, cells, error, valence, density, class)");
+}
+
+render::Scene build_scene(const SceneData& data, const SceneStyle& style) {
+    render::Scene scene;
+    const SurfaceMesh& mesh = *data.mesh;
+    Vec3 lo = mesh.positions[0], hi = lo;
+    for (const Vec3& p : mesh.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    scene.bounds_min = to_float(lo);
+    scene.bounds_max = to_float(hi);
+
+    bool draw_cells = data.rpd && !data.rpd->pieces.empty() && style.coloring != CellColoring::Plain &&
+                      style.coloring != CellColoring::Density;
+    if (draw_cells) add_cell_pieces(data, cell_colors(data, style, scene), scene);
+    else add_mesh_surface(mesh, style.coloring == CellColoring::Density, style.plain_color, scene);
+    if (data.rpd) add_cell_boundaries(*data.rpd, scene);
+    add_wireframe(mesh, scene);
+    if (data.sites)
+        for (size_t i = 0; i < data.sites->size(); ++i) {
+            scene.points.positions.push_back(to_float((*data.sites)[i]));
+            scene.points.colors.push_back({0.12f, 0.12f, 0.14f});
+        }
+    return scene;
+}
+
+}  // namespace ccbn::scene

@@ -1,0 +1,111 @@
+// ccbn-viewer: a GLFW window with Dear ImGui panels over the ccbn engine.
+#include <CLI/CLI.hpp>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <iostream>
+
+#include "headless_fallback.h"
+#include "viewer_app.h"
+
+namespace {
+
+struct Arguments {
+    std::string mesh;
+    int frames = -1;
+    std::string screenshot;
+    int width = 1280, height = 720;
+};
+
+std::string glfw_error_text;
+void remember_glfw_error(int, const char* description) { glfw_error_text = description; }
+
+ccbn::viewer::ViewerApp* app_for_drop = nullptr;
+void on_drop(GLFWwindow*, int count, const char** paths) {
+    if (app_for_drop && count > 0) app_for_drop->request_load(paths[0]);
+}
+
+GLFWwindow* open_window(const Arguments& args) {
+    glfwSetErrorCallback(remember_glfw_error);
+    if (!glfwInit()) return nullptr;
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    GLFWwindow* window = glfwCreateWindow(args.width, args.height, "ccbn-viewer", nullptr, nullptr);
+    if (!window) {
+        glfwTerminate();
+        return nullptr;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(args.frames > 0 ? 0 : 1);
+    return window;
+}
+
+int run_window(GLFWwindow* window, const Arguments& args) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    int status = 0;
+    {
+        ccbn::viewer::ViewerApp app(window);
+        app_for_drop = &app;
+        glfwSetDropCallback(window, on_drop);
+        if (!args.mesh.empty() && !app.load_mesh(args.mesh)) std::cerr << "ccbn-viewer: " << app.last_error() << '\n';
+        for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
+            glfwPollEvents();
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            app.frame();
+            ImGui::Render();
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (args.frames > 0 && frame + 1 >= args.frames) {
+                if (!args.screenshot.empty()) {
+                    app.save_screenshot(args.screenshot);
+                    std::cerr << "ccbn-viewer: wrote " << args.screenshot << '\n';
+                }
+                break;
+            }
+            glfwSwapBuffers(window);
+        }
+        app_for_drop = nullptr;
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App cli{"ccbn-viewer: watch, tune and export capacity-constrained blue-noise sampling"};
+    Arguments args;
+    cli.add_option("mesh", args.mesh, "Mesh file to open");
+    cli.add_option("--frames", args.frames, "Run this many frames, then exit (scripted checks)");
+    cli.add_option("--screenshot", args.screenshot, "With --frames: save the window to this PNG at the end");
+    cli.add_option("--width", args.width, "Window width");
+    cli.add_option("--height", args.height, "Window height");
+    CLI11_PARSE(cli, argc, argv);
+    try {
+        GLFWwindow* window = open_window(args);
+        if (!window) {
+            if (args.mesh.empty()) {
+                std::cerr << "ccbn-viewer: no display (" << glfw_error_text << ") and no mesh given\n";
+                return 1;
+            }
+            return ccbn::viewer::run_headless_fallback(args.mesh, glfw_error_text);
+        }
+        return run_window(window, args);
+    } catch (const std::exception& e) {
+        std::cerr << "ccbn-viewer: " << e.what() << '\n';
+        return 1;
+    }
+}

@@ -1,0 +1,103 @@
+// Headless (OSMesa) pictures checked by what they show: coverage, colours,
+// boundary pixels. Same renderer and shaders as the window.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "headless/headless_snapshot.h"
+#include "rpd/restricted_power_diagram.h"
+#include "sampling/random_surface_points.h"
+#include "scene/scene_builder.h"
+#include "test_meshes.h"
+
+namespace ccbn {
+namespace {
+
+bool is_background(const std::uint8_t* p) { return p[0] > 250 && p[1] > 250 && p[2] > 250; }
+
+double covered_share(const render::Image& image) {
+    size_t covered = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) covered += !is_background(image.pixel(x, y));
+    return double(covered) / (double(image.width) * image.height);
+}
+
+headless::SnapshotRequest small_request(int w, int h) {
+    headless::SnapshotRequest request;
+    request.width = w;
+    request.height = h;
+    request.supersample = 1;
+    request.draw.show_color_bar = false;
+    return request;
+}
+
+TEST(HeadlessRendering, SphereCoversItsProjectedDisk) {
+    SurfaceMesh sphere = test::icosphere(4);
+    scene::SceneData data;
+    data.mesh = &sphere;
+    scene::SceneStyle style;
+    style.coloring = scene::CellColoring::Plain;
+    render::Scene scene = scene::build_scene(data, style);
+    headless::SnapshotRequest request = small_request(400, 300);
+    request.fit_camera = false;
+    request.camera.target = {0, 0, 0};
+    request.camera.distance = 4;
+    render::Image image = headless::render_snapshot(scene, request);
+    // Silhouette of a unit sphere seen from distance d: angular radius asin(1/d).
+    double radius_px = std::tan(std::asin(1.0 / 4)) / std::tan(request.camera.fov_y / 2) * (300 / 2.0);
+    double expected = M_PI * radius_px * radius_px / (400.0 * 300.0);
+    EXPECT_NEAR(covered_share(image), expected, 0.03 * expected);
+    // The centre is covered, the corners are not.
+    EXPECT_FALSE(is_background(image.pixel(200, 150)));
+    EXPECT_TRUE(is_background(image.pixel(2, 2)));
+}
+
+TEST(HeadlessRendering, KnownColourReadsBack) {
+    // One triangle facing the camera, colour (0.5, 0.2, 0.1): the surface
+    // shader gives colour * (0.3 + 0.7) + 0.12 specular head-on.
+    render::Scene scene;
+    for (auto p : {render::Float3{-1, -1, 0}, render::Float3{1, -1, 0}, render::Float3{0, 1, 0}}) {
+        scene.surface.positions.push_back(p);
+        scene.surface.normals.push_back({0, 0, 1});
+        scene.surface.colors.push_back({0.5f, 0.2f, 0.1f});
+    }
+    scene.bounds_min = {-1, -1, 0};
+    scene.bounds_max = {1, 1, 0};
+    headless::SnapshotRequest request = small_request(64, 64);
+    request.fit_camera = false;
+    request.camera.yaw = 0;
+    request.camera.pitch = 0;
+    request.camera.distance = 3;
+    render::Image image = headless::render_snapshot(scene, request);
+    const std::uint8_t* centre = image.pixel(32, 34);
+    EXPECT_NEAR(centre[0], 0.62 * 255, 3);
+    EXPECT_NEAR(centre[1], 0.32 * 255, 3);
+    EXPECT_NEAR(centre[2], 0.22 * 255, 3);
+}
+
+TEST(HeadlessRendering, CellBoundariesAppearOnlyWhenDrawn) {
+    SurfaceMesh sphere = test::icosphere(3);
+    std::vector<Vec3> sites = random_surface_points(sphere, 150, 3);
+    RpdOptions options;
+    options.keep_geometry = true;
+    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(sphere, sites, std::vector<double>(150, 0.0), options);
+    scene::SceneData data;
+    data.mesh = &sphere;
+    data.rpd = &rpd;
+    render::Scene scene = scene::build_scene(data, scene::SceneStyle{});
+    auto dark_pixels = [](const render::Image& image) {
+        int dark = 0;
+        for (size_t k = 0; k < image.rgba.size(); k += 4) dark += image.rgba[k] < 40 && image.rgba[k + 1] < 40 && image.rgba[k + 2] < 40;
+        return dark;
+    };
+    headless::SnapshotRequest request = small_request(300, 300);
+    request.draw.show_points = false;
+    int with = dark_pixels(headless::render_snapshot(scene, request));
+    request.draw.show_cell_boundaries = false;
+    int without = dark_pixels(headless::render_snapshot(scene, request));
+    EXPECT_GT(with, 1500);  // about 150 cells of boundary, a pixel wide
+    EXPECT_LT(without, 50);
+}
+
+}  // namespace
+}  // namespace ccbn

@@ -1,0 +1,17 @@
+# Starts the viewer in a virtual X display, runs frames, and checks the
+# screenshot shows the mesh and the panel. Arguments: VIEWER, MESH, OUT.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+file(REMOVE "${OUT}")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} --frames 8 --screenshot ${OUT}
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ccbn-viewer failed (${rc}):\n${err}")
+endif()
+if(NOT EXISTS "${OUT}")
+  message(FATAL_ERROR "no screenshot written:\n${err}")
+endif()
+file(SIZE "${OUT}" size)
+if(size LESS 20000)
+  message(FATAL_ERROR "screenshot too small to show a mesh and a panel (${size} bytes)")
+endif()
+message(STATUS "viewer screenshot ${size} bytes")

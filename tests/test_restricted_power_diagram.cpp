@@ -32,14 +32,20 @@ Sites random_sites(const SurfaceMesh& mesh, int n, unsigned seed, double weight_
 }
 
 void expect_matches_brute_force(const SurfaceMesh& mesh, const Sites& s) {
-    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, s.x, s.w);
     test::ReferenceCells ref = test::brute_force_cells(mesh, s.x, s.w);
-    const double total = density_integral(mesh);
-    EXPECT_NEAR(rpd.total_capacity(), total, 1e-12 * total);
-    for (size_t i = 0; i < s.x.size(); ++i) {
-        EXPECT_NEAR(rpd.capacity[i], ref.capacity[i], 1e-12 * total) << "cell " << i;
-        EXPECT_LE((rpd.first_moment[i] - ref.first_moment[i]).norm(), 1e-11 * total) << "cell " << i;
-        EXPECT_NEAR(rpd.energy[i], ref.energy[i], 1e-11 * total) << "cell " << i;
+    // Both neighbour searches must give the same, exact diagram.
+    for (NeighbourSearch search : {NeighbourSearch::LiftedKnn, NeighbourSearch::RegularTriangulation}) {
+        SCOPED_TRACE(search == NeighbourSearch::LiftedKnn ? "lifted k-NN" : "regular triangulation");
+        RpdOptions options;
+        options.search = search;
+        RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, s.x, s.w, options);
+        const double total = density_integral(mesh);
+        EXPECT_NEAR(rpd.total_capacity(), total, 1e-12 * total);
+        for (size_t i = 0; i < s.x.size(); ++i) {
+            EXPECT_NEAR(rpd.capacity[i], ref.capacity[i], 1e-12 * total) << "cell " << i;
+            EXPECT_LE((rpd.first_moment[i] - ref.first_moment[i]).norm(), 1e-11 * total) << "cell " << i;
+            EXPECT_NEAR(rpd.energy[i], ref.energy[i], 1e-11 * total) << "cell " << i;
+        }
     }
 }
 
@@ -82,6 +88,7 @@ TEST(RestrictedPowerDiagram, TinyNeighbourhoodsStillGiveTheExactDiagram) {
     Sites s = random_sites(mesh, 60, 19, 1.0, 0.3);
     RpdOptions options;
     options.site_neighbours = 2;
+    options.search = NeighbourSearch::LiftedKnn;
     RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, s.x, s.w, options);
     EXPECT_GT(rpd.certificate_fallbacks, 0);
     test::ReferenceCells ref = test::brute_force_cells(mesh, s.x, s.w);

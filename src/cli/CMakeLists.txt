@@ -3,7 +3,10 @@ add_executable(ccbn
   bench_command.cpp
   cli_common.cpp
   main.cpp
+  optimizer_options.cpp
+  optimizer_report.cpp
   rpd_command.cpp
+  sample_command.cpp
   snapshot_command.cpp)
 target_link_libraries(ccbn PRIVATE ccbn_core ccbn_scene ccbn_headless CLI11::CLI11 nlohmann_json::nlohmann_json)
 ccbn_warnings(ccbn)

@@ -19,6 +19,7 @@ struct BenchRpdArguments {
     int threads = 0;
     int runs = 7;
     int neighbours = RpdOptions{}.site_neighbours;
+    std::string search = "auto";
     bool json = false;
 };
 
@@ -30,6 +31,9 @@ void run_bench_rpd(const BenchRpdArguments& args) {
 
     RpdOptions options;
     options.site_neighbours = args.neighbours;
+    if (args.search == "lifted") options.search = NeighbourSearch::LiftedKnn;
+    else if (args.search == "rt") options.search = NeighbourSearch::RegularTriangulation;
+    else if (args.search != "auto") throw InputError("--search", "expected auto, lifted or rt");
     std::vector<double> total, hoods, clipping, reduction;
     int fallbacks = 0;
     for (int run = 0; run < args.runs; ++run) {
@@ -78,6 +82,7 @@ void add_bench_command(CLI::App& app) {
     rpd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     rpd->add_option("--runs", args->runs, "Number of timed runs");
     rpd->add_option("--neighbours", args->neighbours, "k of the per-site 4D neighbourhoods");
+    rpd->add_option("--search", args->search, "Neighbour search: auto, lifted (k-NN) or rt (regular triangulation)");
     rpd->add_flag("--json", args->json, "Print one JSON object");
     rpd->callback([args] { run_bench_rpd(*args); });
 }

@@ -4,6 +4,7 @@
 
 #include "bench_command.h"
 #include "rpd_command.h"
+#include "sample_command.h"
 #include "snapshot_command.h"
 #include "util/errors.h"
 
@@ -13,8 +14,11 @@ int main(int argc, char** argv) {
     ccbn::cli::add_rpd_command(app);
     ccbn::cli::add_bench_command(app);
     ccbn::cli::add_snapshot_command(app);
+    ccbn::cli::add_sample_command(app);
     try {
         app.parse(argc, argv);
+    } catch (const CLI::RuntimeError& e) {
+        return e.get_exit_code();  // the command has said why
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     } catch (const std::exception& e) {

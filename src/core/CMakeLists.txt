@@ -8,14 +8,22 @@ add_library(ccbn_core STATIC
   mesh/mesh_topology.cpp
   mesh/off_header_fix.cpp
   mesh/surface_mesh.cpp
+  optimize/capacity_optimizer.cpp
+  optimize/lbfgs_memory.cpp
+  optimize/newton_direction.cpp
+  optimize/optimizer_params.cpp
+  optimize/surface_projector.cpp
+  optimize/vertex_phase.cpp
+  optimize/weight_phase.cpp
   rpd/clip_polygon.cpp
   rpd/lifted_sites.cpp
   rpd/polygon_integrals.cpp
+  rpd/regular_triangulation_neighbourhoods.cpp
   rpd/restricted_power_diagram.cpp
   rpd/site_neighbourhoods.cpp
   rpd/triangle_clipper.cpp
   sampling/random_surface_points.cpp
   util/atomic_file.cpp)
 target_include_directories(ccbn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE ccbn::openmesh nanoflann::nanoflann)
+target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE ccbn::openmesh nanoflann::nanoflann CGAL::CGAL ccbn::cholmod)
 ccbn_warnings(ccbn_core)

@@ -1,5 +1,9 @@
 #include "mesh/mesh_loader.h"
 
+// GCC 12 flags OpenMesh's property containers (instantiated here) with a false
+// -Wmaybe-uninitialized; the warning is about library code, not ours.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <algorithm>
@@ -37,34 +41,16 @@ std::string read_whole_file(const std::string& path) {
 }
 
 /// OpenMesh reports problems on its own error stream; keep them out of the
-/// user's console and hand back what it said.
-class OpenMeshErrorCapture {
+/// user's console (our own message names the file and the reason).
+/// (Connecting omerr to a string stream instead leaks in OpenMesh 9.)
+class OpenMeshSilence {
 public:
-    OpenMeshErrorCapture() {
-        omerr().disconnect(std::cerr);
-        omerr().connect(captured_);
-    }
-    ~OpenMeshErrorCapture() {
-        omerr().flush();
-        omerr().disconnect(captured_);
-        omerr().connect(std::cerr);
-    }
-    std::string text() {
-        omerr().flush();
-        return captured_.str();
-    }
-
-private:
-    std::ostringstream captured_;
+    OpenMeshSilence() { omerr().disable(); }
+    ~OpenMeshSilence() { omerr().enable(); }
 };
 
-std::string first_line(const std::string& text) {
-    std::string line = text.substr(0, text.find('\n'));
-    return line.empty() ? "OpenMesh could not parse it" : line;
-}
-
 void read_with_openmesh(const std::string& path, const std::string& ext, PolyMesh& mesh, OpenMesh::IO::Options& options) {
-    OpenMeshErrorCapture capture;
+    OpenMeshSilence silence;
     bool ok = false;
     if (ext == "off") {
         std::istringstream text(normalize_off_text(read_whole_file(path), path));
@@ -73,7 +59,7 @@ void read_with_openmesh(const std::string& path, const std::string& ext, PolyMes
         read_whole_file(path);  // distinguishes "missing" from "malformed"
         ok = OpenMesh::IO::read_mesh(mesh, path, options);
     }
-    if (!ok) throw InputError(path, "cannot read the " + ext + " file: " + first_line(capture.text()));
+    if (!ok) throw InputError(path, "cannot read the file as " + ext + " (malformed or unsupported variant)");
 }
 
 std::vector<double> ply_density(PolyMesh& mesh) {

@@ -27,7 +27,9 @@ bool clip_by_bisector(const ClipPolygon& in, const Vec3& xs, double ws, const Ve
     }
     if (!any_outside) return false;
 
-    out.reserve(n + 1);  // a convex polygon gains at most one vertex per cut
+    // A convex polygon gains at most one vertex per cut; rounding can make a
+    // nearly degenerate one cross the line more often, never more than 2n.
+    out.reserve(2 * n);
     int m = 0;
     for (int k = 0; k < n; ++k) {
         int next = k + 1 == n ? 0 : k + 1;

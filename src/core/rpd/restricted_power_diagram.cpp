@@ -27,6 +27,16 @@ std::vector<int> vertex_owners(const SurfaceMesh& mesh, const LiftedSites& lifte
     return owner;
 }
 
+// The lifted certificate needs neighbourhoods wider than twice the lift
+// height sqrt(W - w); once the weights spread over more than a fraction of
+// the cell area, k nearest neighbours stop certifying and the exact regular
+// triangulation is cheaper.
+bool use_regular_triangulation(const SurfaceMesh& mesh, const std::vector<double>& weights, NeighbourSearch search) {
+    if (search != NeighbourSearch::Auto) return search == NeighbourSearch::RegularTriangulation;
+    auto [lo, hi] = std::minmax_element(weights.begin(), weights.end());
+    return *hi - *lo > 0.5 * surface_area(mesh) / weights.size();
+}
+
 std::vector<TriangleBatch> clip_all_triangles(const ClipContext& context) {
     const int triangles = context.mesh.triangle_count();
     const int batches = (triangles + kTrianglesPerBatch - 1) / kTrianglesPerBatch;
@@ -113,8 +123,12 @@ RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh,
 
     auto start = std::chrono::steady_clock::now();
     LiftedSites lifted(sites, weights);
-    SiteNeighbourhoods neighbourhoods(lifted, options.site_neighbours);
-    std::vector<int> owner = vertex_owners(mesh, lifted);
+    SiteNeighbourhoods neighbourhoods;
+    std::vector<int> owner;
+    rpd.used_regular_triangulation = use_regular_triangulation(mesh, weights, options.search);
+    neighbourhoods = rpd.used_regular_triangulation ? regular_triangulation_neighbourhoods(sites, weights)
+                                                    : lifted_neighbourhoods(lifted, options.site_neighbours);
+    owner = vertex_owners(mesh, lifted);  // the 4D nearest is exact for any weights
     rpd.timings.neighbourhoods = seconds_since(start);
 
     start = std::chrono::steady_clock::now();

@@ -9,9 +9,13 @@
 
 namespace ccbn {
 
+/// How the candidate neighbours of each cell are found (site_neighbourhoods.h).
+enum class NeighbourSearch { Auto, LiftedKnn, RegularTriangulation };
+
 struct RpdOptions {
     bool keep_geometry = false;  ///< store the cell polygons (for drawing)
-    int site_neighbours = 32;    ///< k of the per-site 4D neighbourhoods
+    NeighbourSearch search = NeighbourSearch::Auto;  ///< Auto: lifted k-NN while weights are small
+    int site_neighbours = 32;    ///< k of the lifted neighbourhoods
 };
 
 struct RpdTimings {
@@ -49,7 +53,8 @@ struct RestrictedPowerDiagram {
     std::vector<int> piece_edge_labels;  ///< neighbour site across edge k, or -1 on a triangle side
 
     RpdTimings timings;
-    int certificate_fallbacks = 0;  ///< triangles that needed a wider neighbour search
+    int certificate_fallbacks = 0;  ///< cells that needed a wider neighbour search
+    bool used_regular_triangulation = false;
 
     int site_count() const { return static_cast<int>(capacity.size()); }
     double total_capacity() const;

@@ -1,7 +1,11 @@
 #pragma once
-// For every site, its k nearest other sites in the 4D lift and the radius
-// that bounds every site left out: |lift_j - lift_i| >= radius(i) for all j
-// outside the list. That radius is what certifies a triangle's clipping.
+// The candidate neighbours of every site: the sites whose bisectors may bound
+// its power cell. Two ways to build them:
+//  - lifted k nearest neighbours (fast while the weights are small next to the
+//    spacing): nearest first, with a radius that bounds every site left out,
+//    so the clipping can stop early and knows when to widen;
+//  - CGAL's 3D regular triangulation: exactly the power neighbours, for any
+//    weights, no certificate needed.
 #include <limits>
 #include <vector>
 
@@ -9,19 +13,21 @@
 
 namespace ccbn {
 
-class SiteNeighbourhoods {
-public:
-    SiteNeighbourhoods(const LiftedSites& lifted, int k);
+struct SiteNeighbourhoods {
+    std::vector<int> offsets;  ///< neighbours of i: indices[offsets[i] .. offsets[i+1])
+    std::vector<int> indices;
+    std::vector<double> radius;  ///< lifted: every site left out is at least this far in 4D
+    bool exact = false;          ///< true: the lists are the power neighbours themselves
 
-    const int* begin(int i) const { return indices_.data() + size_t(i) * k_; }
-    int count(int i) const { return counts_[i]; }
-    double radius(int i) const { return radius_[i]; }
-
-private:
-    int k_;
-    std::vector<int> indices_;
-    std::vector<int> counts_;
-    std::vector<double> radius_;
+    const int* begin(int i) const { return indices.data() + offsets[i]; }
+    int count(int i) const { return offsets[i + 1] - offsets[i]; }
 };
+
+/// The k nearest lifted sites of each site (sorted by 4D distance).
+SiteNeighbourhoods lifted_neighbourhoods(const LiftedSites& lifted, int k);
+
+/// Power neighbours from the regular triangulation (hidden sites have none).
+SiteNeighbourhoods regular_triangulation_neighbourhoods(const std::vector<Vec3>& sites,
+                                                        const std::vector<double>& weights);
 
 }  // namespace ccbn

@@ -46,23 +46,24 @@ bool TriangleClipper::clip_by_neighbours(int s, const int* order, int count, dou
     const Vec3& xs = ctx_.sites[s];
     const double ws = ctx_.weights[s];
     const Vec4& ls = ctx_.lifted.lifted(s);
-    double reach = max_lifted_squared(s);
+    const bool exact = ctx_.neighbourhoods.exact;
+    double reach = exact ? 0.0 : max_lifted_squared(s);
     for (int r = 0; r < count; ++r) {
         int j = order[r];
-        if ((ctx_.lifted.lifted(j) - ls).squaredNorm() >= 4 * reach) return true;
+        if (!exact && (ctx_.lifted.lifted(j) - ls).squaredNorm() >= 4 * reach) return true;
         if (clip_by_bisector(*front_, xs, ws, ctx_.sites[j], ctx_.weights[j], j, *back_)) {
             std::swap(front_, back_);
             if (front_->empty()) return true;
-            reach = max_lifted_squared(s);
+            if (!exact) reach = max_lifted_squared(s);
         }
     }
-    return radius * radius >= 4 * reach;  // everything left out is beyond the radius
+    return exact || radius * radius >= 4 * reach;  // everything left out is beyond the radius
 }
 
 void TriangleClipper::clip_cell(int t, int s, const Vec3& normal, TriangleBatch& out) {
     front_->assign_triangle(ctx_.mesh, t);
     const SiteNeighbourhoods& hoods = ctx_.neighbourhoods;
-    if (!clip_by_neighbours(s, hoods.begin(s), hoods.count(s), hoods.radius(s))) {
+    if (!clip_by_neighbours(s, hoods.begin(s), hoods.count(s), hoods.radius[s])) {
         // Rare: the stored neighbourhood is too small for this piece. Widen
         // the search around s and clip again (clipping twice is harmless).
         ++out.fallbacks;

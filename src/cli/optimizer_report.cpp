@@ -1,0 +1,63 @@
+#include "optimizer_report.h"
+
+namespace ccbn::cli {
+
+nlohmann::json optimizer_report(const CapacityOptimizer& optimizer, const std::string& mesh_path, std::uint64_t seed,
+                                double wall_seconds) {
+    const OptimizerState& s = optimizer.state();
+    const OptimizerParams& p = optimizer.params();
+    nlohmann::json history = nlohmann::json::array();
+    for (const HistoryRow& row : s.history)
+        history.push_back({{"step", row.step},
+                           {"phase", to_string(row.phase)},
+                           {"F", row.functional},
+                           {"weight_gradient_norm", row.weight_gradient_norm},
+                           {"position_gradient_norm", row.position_gradient_norm},
+                           {"capacity_rel_std", row.capacity_rel_std},
+                           {"capacity_max_rel_err", row.capacity_max_rel_err}});
+    return {
+        {"mesh", mesh_path},
+        {"n", optimizer.points().size()},
+        {"seed", seed},
+        {"parameters",
+         {{"alpha1", p.alpha1},
+          {"theta1", p.theta1},
+          {"alpha2", p.alpha2},
+          {"theta2", p.theta2},
+          {"max_weight_iterations", p.max_weight_iterations},
+          {"max_vertex_iterations", p.max_vertex_iterations},
+          {"max_final_weight_iterations", p.max_final_weight_iterations},
+          {"init_lloyd_iterations", p.init_lloyd_iterations},
+          {"capacity_tolerance", p.capacity_tolerance},
+          {"vertex_step", to_string(p.vertex_step)},
+          {"step_rule", to_string(p.step_rule)},
+          {"solver", to_string(p.solver)},
+          {"noise", p.noise_sigma}}},
+        {"thresholds", {{"delta_w", s.delta_w}, {"delta_x", s.delta_x}}},
+        {"converged", s.converged},
+        {"message", s.message},
+        {"capacity_rel_std", s.capacity_rel_std},
+        {"capacity_max_rel_err", s.capacity_max_rel_err},
+        {"empty_cells", s.empty_cells},
+        {"F", s.functional},
+        {"iterations",
+         {{"steps", s.step},
+          {"init_lloyd", s.init_iterations},
+          {"outer", s.outer_iteration},
+          {"weight", s.weight_iterations},
+          {"vertex", s.vertex_iterations},
+          {"final_weight", s.final_weight_iterations},
+          {"newton_per_weight_phase", s.newton_per_weight_phase},
+          {"line_search_halvings", s.line_search_halvings},
+          {"bridges", s.bridges}}},
+        {"timings",
+         {{"rpd", s.timings.rpd},
+          {"linear_solve", s.timings.linear_solve},
+          {"projection", s.timings.projection},
+          {"other", s.timings.other},
+          {"total", wall_seconds}}},
+        {"history", history},
+    };
+}
+
+}  // namespace ccbn::cli

@@ -1,0 +1,226 @@
+#include "optimize/capacity_optimizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "sampling/random_surface_points.h"
+#include "util/errors.h"
+
+namespace ccbn {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// More points than this per triangle vertex is no longer sampling a surface.
+constexpr int kMaxPointsPerVertex = 64;
+constexpr int kMaxPoints = 20'000'000;
+
+}  // namespace
+
+const char* to_string(Phase phase) {
+    switch (phase) {
+        case Phase::Initializing: return "init";
+        case Phase::Weights: return "weights";
+        case Phase::Vertices: return "vertices";
+        case Phase::FinalWeights: return "final-weights";
+        case Phase::Randomizing: return "randomize";
+        case Phase::Done: return "done";
+        case Phase::Failed: return "failed";
+    }
+    return "?";
+}
+
+CapacityOptimizer::CapacityOptimizer(const SurfaceMesh& mesh, OptimizerSetup setup)
+    : mesh_(mesh), setup_(std::move(setup)), projector_(mesh) {
+    validate(setup_.params);
+    const int n = setup_.initial_points.empty() ? setup_.n : static_cast<int>(setup_.initial_points.size());
+    setup_.n = n;
+    if (n < 1) throw InputError("-n", "the number of points must be at least 1");
+    if (n > kMaxPoints || n > static_cast<long>(kMaxPointsPerVertex) * std::max(mesh.vertex_count(), 16))
+        throw InputError("-n", std::to_string(n) + " points are more than this mesh (" +
+                                   std::to_string(mesh.vertex_count()) + " vertices) can hold sensibly");
+    if (!setup_.target_ratio.empty() && static_cast<int>(setup_.target_ratio.size()) != n)
+        throw InputError("targets", "one target ratio per point is needed");
+    for (double r : setup_.target_ratio)
+        if (!(r > 0) || !std::isfinite(r)) throw InputError("targets", "target ratios must be positive");
+    total_mass_ = density_integral(mesh);
+    mean_cell_area_ = surface_area(mesh) / n;
+    start();
+}
+
+void CapacityOptimizer::set_params(const OptimizerParams& params) {
+    validate(params);
+    if (params.vertex_step != setup_.params.vertex_step) lbfgs_.clear();
+    setup_.params = params;
+    const int n = setup_.n;
+    state_.delta_w = params.alpha1 / n * std::pow(total_mass_, params.theta1);
+    state_.delta_x = params.alpha2 / n * std::pow(total_mass_, params.theta2);
+}
+
+void CapacityOptimizer::reset(std::uint64_t seed) {
+    setup_.seed = seed;
+    setup_.initial_points.clear();
+    start();
+}
+
+void CapacityOptimizer::start() {
+    const int n = setup_.n;
+    state_ = OptimizerState{};
+    set_params(setup_.params);
+    std::vector<Vec3> initial =
+        setup_.initial_points.empty() ? random_surface_points(mesh_, n, setup_.seed) : setup_.initial_points;
+    points_.clear();
+    point_triangle_.clear();
+    for (const SurfacePoint& p : projector_.closest_all(initial)) {
+        points_.push_back(p.position);
+        point_triangle_.push_back(p.triangle);
+    }
+    weights_.assign(n, 0.0);
+    double ratio_sum = 0;
+    for (int i = 0; i < n; ++i) ratio_sum += setup_.target_ratio.empty() ? 1.0 : setup_.target_ratio[i];
+    targets_.resize(n);
+    for (int i = 0; i < n; ++i)
+        targets_[i] = (setup_.target_ratio.empty() ? 1.0 : setup_.target_ratio[i]) * total_mass_ / ratio_sum;
+    lbfgs_.clear();
+    update_diagram();
+    if (setup_.params.init_lloyd_iterations == 0) start_weight_phase(Phase::Weights);
+    record_history();
+}
+
+bool CapacityOptimizer::step() {
+    if (finished()) return false;
+    auto start_time = std::chrono::steady_clock::now();
+    double accounted = state_.timings.rpd + state_.timings.linear_solve + state_.timings.projection;
+    try {
+        switch (state_.phase) {
+            case Phase::Initializing: step_initializing(); break;
+            case Phase::Weights:
+            case Phase::FinalWeights: step_weights(); break;
+            case Phase::Vertices: step_vertices(); break;
+            default: state_.phase = Phase::Done;
+        }
+    } catch (const SolverError& e) {
+        fail(e.what());
+    }
+    ++state_.step;
+    state_.last_step_seconds = seconds_since(start_time);
+    double measured = state_.timings.rpd + state_.timings.linear_solve + state_.timings.projection - accounted;
+    state_.timings.other += std::max(0.0, state_.last_step_seconds - measured);
+    record_history();
+    return !finished();
+}
+
+void CapacityOptimizer::step_initializing() {
+    lloyd_iteration();
+    ++state_.init_iterations;
+    if (state_.init_iterations >= setup_.params.init_lloyd_iterations) start_weight_phase(Phase::Weights);
+}
+
+void CapacityOptimizer::start_weight_phase(Phase phase) {
+    if (phase == Phase::Weights) {
+        std::fill(weights_.begin(), weights_.end(), 0.0);  // Algorithm 1, line 6
+        update_diagram();
+        state_.newton_per_weight_phase.push_back(0);
+    }
+    state_.phase = phase;
+    state_.phase_iteration = 0;
+    // KMT: the damped step keeps every cell at least half the smallest cell
+    // (or target) of the phase's start, so no cell empties.
+    double smallest_cell = *std::min_element(rpd_.capacity.begin(), rpd_.capacity.end());
+    double smallest_target = *std::min_element(targets_.begin(), targets_.end());
+    eps0_ = 0.5 * std::min(smallest_cell > 0 ? smallest_cell : smallest_target, smallest_target);
+}
+
+void CapacityOptimizer::step_weights() {
+    const bool final_phase = state_.phase == Phase::FinalWeights;
+    bool reached = state_.weight_gradient_norm <= state_.delta_w &&
+                   (!final_phase || state_.capacity_rel_std <= setup_.params.capacity_tolerance);
+    if (!reached) {
+        if (!newton_iteration()) return;
+        ++state_.phase_iteration;
+        if (final_phase) ++state_.final_weight_iterations;
+        else ++state_.weight_iterations, ++state_.newton_per_weight_phase.back();
+        reached = state_.weight_gradient_norm <= state_.delta_w &&
+                  (!final_phase || state_.capacity_rel_std <= setup_.params.capacity_tolerance);
+    }
+    if (final_phase) {
+        if (reached) {
+            state_.converged = true;
+            state_.phase = Phase::Done;
+        } else if (state_.phase_iteration >= setup_.params.max_final_weight_iterations) {
+            state_.message = "the final weight phase stopped at relative capacity std " +
+                             std::to_string(state_.capacity_rel_std) + " after " +
+                             std::to_string(state_.phase_iteration) + " Newton iterations";
+            state_.phase = Phase::Done;
+        }
+        return;
+    }
+    if (reached || state_.phase_iteration >= setup_.params.max_weight_iterations) {
+        state_.phase = Phase::Vertices;
+        state_.phase_iteration = 0;
+        lbfgs_.clear();
+    }
+}
+
+void CapacityOptimizer::step_vertices() {
+    if (setup_.params.max_vertex_iterations > 0 && state_.position_gradient_norm > state_.delta_x) {
+        if (setup_.params.vertex_step == VertexStep::Lloyd) lloyd_iteration();
+        else lbfgs_iteration();
+        ++state_.vertex_iterations;
+        ++state_.phase_iteration;
+    }
+    const bool reached = state_.position_gradient_norm <= state_.delta_x;
+    const bool drifted = state_.capacity_rel_std > setup_.params.max_vertex_drift;
+    if (!reached && !drifted && state_.phase_iteration < setup_.params.max_vertex_iterations) return;
+    ++state_.outer_iteration;
+    // Algorithm 1, line 10: the loop ends once the vertex threshold holds.
+    if (reached || state_.outer_iteration >= setup_.params.max_outer_iterations) start_weight_phase(Phase::FinalWeights);
+    else start_weight_phase(Phase::Weights);
+}
+
+void CapacityOptimizer::fail(const std::string& why) {
+    state_.phase = Phase::Failed;
+    state_.message = why;
+}
+
+RestrictedPowerDiagram CapacityOptimizer::diagram_of(const std::vector<Vec3>& x, const std::vector<double>& w) {
+    auto start_time = std::chrono::steady_clock::now();
+    RpdOptions options;
+    options.keep_geometry = setup_.keep_geometry;
+    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh_, x, w, options);
+    state_.timings.rpd += seconds_since(start_time);
+    return rpd;
+}
+
+void CapacityOptimizer::update_diagram() {
+    rpd_ = diagram_of(points_, weights_);
+    update_measures();
+}
+
+void CapacityOptimizer::update_measures() {
+    const int n = setup_.n;
+    const double mean = total_mass_ / n;
+    double squares = 0, max_rel = 0, gradient = 0;
+    for (int i = 0; i < n; ++i) {
+        double diff = rpd_.capacity[i] - targets_[i];
+        squares += diff * diff;
+        max_rel = std::max(max_rel, std::abs(diff) / targets_[i]);
+        gradient += diff * diff;
+    }
+    state_.capacity_rel_std = std::sqrt(squares / n) / mean;
+    state_.capacity_max_rel_err = max_rel;
+    state_.weight_gradient_norm = std::sqrt(gradient);
+    state_.position_gradient_norm = tangent_gradient().norm();
+    state_.functional = functional(rpd_, points_, weights_);
+    state_.empty_cells = rpd_.empty_cells();
+}
+
+void CapacityOptimizer::record_history() {
+    state_.history.push_back({state_.step, state_.phase, state_.functional, state_.weight_gradient_norm,
+                              state_.position_gradient_norm, state_.capacity_rel_std, state_.capacity_max_rel_err});
+}
+
+}  // namespace ccbn

@@ -1,0 +1,94 @@
+#pragma once
+// Algorithm 1 of the paper as a stepping object: each step() advances one
+// initial Lloyd iteration, one Newton iteration of the weights or one vertex
+// iteration, and the state can be read after it. Parameters may change
+// between steps. The batch command and the viewer's thread drive this same
+// object, so both run one code path.
+//
+// Not thread-safe: one thread owns it; others talk to that thread.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "optimize/lbfgs_memory.h"
+#include "optimize/optimizer_params.h"
+#include "optimize/optimizer_state.h"
+#include "optimize/surface_projector.h"
+#include "rpd/restricted_power_diagram.h"
+
+namespace ccbn {
+
+struct OptimizerSetup {
+    int n = 1000;
+    std::uint64_t seed = 1;
+    OptimizerParams params;
+    std::vector<double> target_ratio;  ///< theta_i per point (multi-capacity); empty: uniform
+    std::vector<Vec3> initial_points;  ///< optional: start here instead of random points
+    bool keep_geometry = false;        ///< keep cell polygons in diagram() (for drawing)
+};
+
+class CapacityOptimizer {
+public:
+    /// \throw InputError for n < 1, n too large for the mesh, or bad parameters.
+    CapacityOptimizer(const SurfaceMesh& mesh, OptimizerSetup setup);
+
+    /// Advances one iteration; returns false once the run is Done or Failed.
+    bool step();
+    bool finished() const { return state_.phase == Phase::Done || state_.phase == Phase::Failed; }
+
+    /// Takes effect at the next step. \throw InputError for bad values.
+    void set_params(const OptimizerParams& params);
+    const OptimizerParams& params() const { return setup_.params; }
+    /// Starts over from new random points (same mesh, parameters).
+    void reset(std::uint64_t seed);
+
+    const OptimizerState& state() const { return state_; }
+    const std::vector<Vec3>& points() const { return points_; }
+    const std::vector<double>& weights() const { return weights_; }
+    const std::vector<double>& targets() const { return targets_; }
+    const RestrictedPowerDiagram& diagram() const { return rpd_; }
+    const SurfaceMesh& mesh() const { return mesh_; }
+
+private:
+    void start();
+    void start_weight_phase(Phase phase);
+    void step_initializing();
+    void step_weights();
+    void step_vertices();
+    void finish_weight_iteration();
+    void finish_vertex_iteration();
+
+    // weight_phase.cpp
+    bool newton_iteration();
+    bool bridge_separated_cells(const std::vector<int>& piece_of_site, int pieces);
+    // vertex_phase.cpp
+    void lloyd_iteration();
+    void lbfgs_iteration();
+    Eigen::VectorXd tangent_gradient() const;
+    double functional(const RestrictedPowerDiagram& rpd, const std::vector<Vec3>& x,
+                      const std::vector<double>& w) const;
+    void move_points(const std::vector<Vec3>& proposed);
+
+    void update_diagram();
+    RestrictedPowerDiagram diagram_of(const std::vector<Vec3>& x, const std::vector<double>& w);
+    void update_measures();
+    void record_history();
+    void fail(const std::string& why);
+
+    const SurfaceMesh& mesh_;
+    OptimizerSetup setup_;
+    SurfaceProjector projector_;
+    double total_mass_ = 0;
+    double mean_cell_area_ = 0;
+    std::vector<Vec3> points_;
+    std::vector<int> point_triangle_;
+    std::vector<double> weights_;
+    std::vector<double> targets_;
+    RestrictedPowerDiagram rpd_;
+    double eps0_ = 0;  ///< KMT: the smallest cell the damped Newton step may leave
+    LbfgsMemory lbfgs_;
+    OptimizerState state_;
+};
+
+}  // namespace ccbn

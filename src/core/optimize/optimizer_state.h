@@ -1,0 +1,60 @@
+#pragma once
+// What a run of the optimizer reports after every step: the phase, the
+// counts, the functional and its gradients, the capacity error, timings and
+// the convergence history (the paper's Fig. 6).
+#include <string>
+#include <vector>
+
+namespace ccbn {
+
+enum class Phase { Initializing, Weights, Vertices, FinalWeights, Randomizing, Done, Failed };
+const char* to_string(Phase phase);
+
+struct HistoryRow {
+    int step = 0;
+    Phase phase = Phase::Initializing;
+    double functional = 0;             ///< F(X, W)
+    double weight_gradient_norm = 0;   ///< |m^c - m|
+    double position_gradient_norm = 0; ///< |grad_X F|, tangent parts
+    double capacity_rel_std = 0;
+    double capacity_max_rel_err = 0;
+};
+
+struct OptimizerTimings {
+    double rpd = 0;           ///< seconds in restricted power diagrams
+    double linear_solve = 0;  ///< Newton systems
+    double projection = 0;    ///< closest points on the surface
+    double other = 0;
+    double total() const { return rpd + linear_solve + projection + other; }
+};
+
+struct OptimizerState {
+    Phase phase = Phase::Initializing;
+    int step = 0;
+    int outer_iteration = 0;        ///< weight + vertex rounds of Algorithm 1
+    int phase_iteration = 0;        ///< iterations in the current phase
+    int init_iterations = 0;
+    int weight_iterations = 0;      ///< Newton iterations of the loop's weight phases
+    int vertex_iterations = 0;
+    int final_weight_iterations = 0;
+    int randomize_rounds = 0;
+    std::vector<int> newton_per_weight_phase;  ///< Newton iterations of each weight phase
+    int line_search_halvings = 0;
+    int bridges = 0;                ///< weight raises that reconnected separated cells
+
+    double functional = 0;
+    double weight_gradient_norm = 0;
+    double position_gradient_norm = 0;
+    double capacity_rel_std = 0;
+    double capacity_max_rel_err = 0;
+    int empty_cells = 0;
+    double delta_w = 0, delta_x = 0;  ///< the paper's thresholds for this mesh and n
+
+    bool converged = false;   ///< the final weight phase reached the capacity tolerance
+    std::string message;      ///< why the run stopped short, when it did
+    OptimizerTimings timings;
+    double last_step_seconds = 0;
+    std::vector<HistoryRow> history;
+};
+
+}  // namespace ccbn

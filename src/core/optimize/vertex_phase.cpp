@@ -1,0 +1,91 @@
+// The vertex phase of CapacityOptimizer: with the weights fixed, move the
+// points to lower F: a Lloyd step to the weighted barycenters, or one L-BFGS
+// iteration on F with tangent gradients; points go back onto the surface.
+#include <chrono>
+
+#include "optimize/capacity_optimizer.h"
+
+namespace ccbn {
+namespace {
+
+constexpr int kMaxBacktracks = 8;
+constexpr double kArmijo = 1e-4;
+
+Eigen::VectorXd flatten(const std::vector<Vec3>& points) {
+    Eigen::VectorXd x(3 * points.size());
+    for (size_t i = 0; i < points.size(); ++i) x.segment<3>(3 * i) = points[i];
+    return x;
+}
+
+}  // namespace
+
+Eigen::VectorXd CapacityOptimizer::tangent_gradient() const {
+    Eigen::VectorXd g(3 * points_.size());
+    for (size_t i = 0; i < points_.size(); ++i) {
+        Vec3 gi = 2 * rpd_.capacity[i] * (points_[i] - rpd_.barycenter(i, points_[i]));
+        Vec3 normal = triangle_normal(mesh_, point_triangle_[i]);
+        g.segment<3>(3 * i) = gi - gi.dot(normal) * normal;
+    }
+    return g;
+}
+
+double CapacityOptimizer::functional(const RestrictedPowerDiagram& rpd, const std::vector<Vec3>&,
+                                     const std::vector<double>& w) const {
+    double f = 0;
+    for (size_t i = 0; i < w.size(); ++i) f += rpd.energy[i] - w[i] * (rpd.capacity[i] - targets_[i]);
+    return f;
+}
+
+void CapacityOptimizer::move_points(const std::vector<Vec3>& proposed) {
+    auto start = std::chrono::steady_clock::now();
+    std::vector<SurfacePoint> projected = projector_.closest_all(proposed);
+    for (size_t i = 0; i < projected.size(); ++i) {
+        points_[i] = projected[i].position;
+        point_triangle_[i] = projected[i].triangle;
+    }
+    state_.timings.projection += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void CapacityOptimizer::lloyd_iteration() {
+    std::vector<Vec3> barycenters(points_.size());
+    for (size_t i = 0; i < points_.size(); ++i) barycenters[i] = rpd_.barycenter(i, points_[i]);
+    move_points(barycenters);
+    update_diagram();
+}
+
+void CapacityOptimizer::lbfgs_iteration() {
+    const Eigen::VectorXd g = tangent_gradient();
+    const Eigen::VectorXd x = flatten(points_);
+    // H0 = diag(1 / 2 m_i): the first step is the Lloyd step.
+    Eigen::VectorXd scale(g.size());
+    for (size_t i = 0; i < points_.size(); ++i)
+        scale.segment<3>(3 * i).setConstant(0.5 / std::max(rpd_.capacity[i], 1e-3 * targets_[i]));
+    Eigen::VectorXd d = lbfgs_.direction(g, scale);
+    if (g.dot(d) >= 0) {
+        lbfgs_.clear();
+        d = lbfgs_.direction(g, scale);
+    }
+    const std::vector<Vec3> saved_points = points_;
+    const std::vector<int> saved_triangles = point_triangle_;
+    const double f0 = state_.functional;
+    for (int attempt = 0, tau_halvings = 0; attempt < kMaxBacktracks; ++attempt, ++tau_halvings) {
+        const double tau = std::ldexp(1.0, -tau_halvings);
+        std::vector<Vec3> proposed(points_.size());
+        for (size_t i = 0; i < points_.size(); ++i) proposed[i] = saved_points[i] + tau * d.segment<3>(3 * i);
+        move_points(proposed);
+        RestrictedPowerDiagram rpd = diagram_of(points_, weights_);
+        if (functional(rpd, points_, weights_) <= f0 + kArmijo * tau * g.dot(d)) {
+            rpd_ = std::move(rpd);
+            update_measures();
+            lbfgs_.push(flatten(points_) - x, tangent_gradient() - g);
+            return;
+        }
+        points_ = saved_points;
+        point_triangle_ = saved_triangles;
+    }
+    // No decrease along the quasi-Newton direction: fall back to Lloyd.
+    lbfgs_.clear();
+    lloyd_iteration();
+}
+
+}  // namespace ccbn

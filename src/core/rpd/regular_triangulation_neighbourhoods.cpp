@@ -1,0 +1,51 @@
+// Power neighbours from CGAL's 3D regular triangulation (see site_neighbourhoods.h).
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_3.h>
+#include <CGAL/Regular_triangulation_vertex_base_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include "rpd/site_neighbourhoods.h"
+
+namespace ccbn {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<int, Kernel, CGAL::Regular_triangulation_vertex_base_3<Kernel>>;
+using CellBase = CGAL::Regular_triangulation_cell_base_3<Kernel>;
+using Tds = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
+using RegularTriangulation = CGAL::Regular_triangulation_3<Kernel, Tds>;
+using WeightedPoint = RegularTriangulation::Weighted_point;
+using BarePoint = RegularTriangulation::Bare_point;
+
+}  // namespace
+
+SiteNeighbourhoods regular_triangulation_neighbourhoods(const std::vector<Vec3>& sites,
+                                                        const std::vector<double>& weights) {
+    const int n = static_cast<int>(sites.size());
+    std::vector<std::pair<WeightedPoint, int>> input;
+    input.reserve(n);
+    for (int i = 0; i < n; ++i)
+        input.emplace_back(WeightedPoint(BarePoint(sites[i].x(), sites[i].y(), sites[i].z()), weights[i]), i);
+    RegularTriangulation rt(input.begin(), input.end());  // spatially sorted insertion
+
+    // Each finite edge once: count, then fill both directions (CSR).
+    SiteNeighbourhoods hoods;
+    hoods.exact = true;
+    hoods.radius.assign(n, std::numeric_limits<double>::infinity());
+    std::vector<std::pair<int, int>> edges;
+    edges.reserve(size_t(rt.number_of_vertices()) * 8);
+    for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e)
+        edges.emplace_back(e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info());
+    hoods.offsets.assign(n + 1, 0);
+    for (auto [a, b] : edges) ++hoods.offsets[a + 1], ++hoods.offsets[b + 1];
+    for (int i = 0; i < n; ++i) hoods.offsets[i + 1] += hoods.offsets[i];
+    hoods.indices.resize(hoods.offsets[n]);
+    std::vector<int> fill(hoods.offsets.begin(), hoods.offsets.end() - 1);
+    for (auto [a, b] : edges) {
+        hoods.indices[fill[a]++] = b;
+        hoods.indices[fill[b]++] = a;
+    }
+    return hoods;
+}
+
+}  // namespace ccbn

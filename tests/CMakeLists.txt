@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(ccbn_tests
   test_mesh_loading.cpp
   test_point_set_io.cpp
+  test_optimizer.cpp
   test_restricted_power_diagram.cpp)
 target_link_libraries(ccbn_tests PRIVATE ccbn_core GTest::gtest_main)
 target_compile_definitions(ccbn_tests PRIVATE

@@ -64,3 +64,46 @@ foreach(args "rpd;${WORK}/bad.off;--random;10" "rpd;${WORK}/missing.off;--random
   endif()
 endforeach()
 message(STATUS "cli end-to-end checks passed")
+
+# ccbn sample: a double-precision PLY that ccbn rpd reads back with the
+# reported capacity error, and a report with the history.
+execute_process(COMMAND ${CCBN} sample ${ASSETS}/sphere966.off -n 300 --seed 2 -o ${WORK}/s.ply --report ${WORK}/s.json --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ccbn sample failed (${rc}): ${err}")
+endif()
+file(READ ${WORK}/s.json report)
+string(JSON reported GET "${report}" capacity_rel_std)
+string(JSON rows LENGTH "${report}" history)
+string(JSON converged GET "${report}" converged)
+if(NOT converged OR rows LESS 5 OR reported GREATER 1e-6)
+  message(FATAL_ERROR "report: converged=${converged} rows=${rows} capacity_rel_std=${reported}")
+endif()
+execute_process(COMMAND ${CCBN} rpd ${ASSETS}/sphere966.off --points ${WORK}/s.ply --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(JSON measured GET "${out}" capacity_rel_std)
+math(EXPR dummy "0")
+if(NOT rc EQUAL 0 OR measured GREATER 1e-6)
+  message(FATAL_ERROR "rpd of the sampled points: rc=${rc} capacity_rel_std=${measured} (report ${reported}) ${err}")
+endif()
+file(READ ${WORK}/s.ply header LIMIT 300)
+expect_contains("${header}" "binary_little_endian" "sample PLY")
+expect_contains("${header}" "property double weight" "sample PLY")
+expect_contains("${header}" "property double capacity" "sample PLY")
+
+# Bad sampling arguments: one line, non-zero, no output.
+foreach(args "-n;0" "-n;10;--alpha1;-1" "-n;10;--vertex-step;newton" "-n;10;--capacity-tol;nan")
+  execute_process(COMMAND ${CCBN} sample ${ASSETS}/sphere966.off ${args} -o ${WORK}/never.ply --quiet
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  string(STRIP "${err}" err)
+  string(FIND "${err}" "\n" newline)
+  if(rc EQUAL 0 OR NOT newline EQUAL -1 OR EXISTS ${WORK}/never.ply)
+    message(FATAL_ERROR "sample ${args}: rc=${rc}, stderr:\n${err}")
+  endif()
+endforeach()
+execute_process(COMMAND ${CCBN} sample ${ASSETS}/sphere966.off -n 10 -o ${WORK}/no/such/dir/x.ply --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "sample into a missing folder succeeded")
+endif()
+message(STATUS "sample end-to-end checks passed")

@@ -1,11 +1,14 @@
 #include "bench_command.h"
 
+#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <tbb/info.h>
 
 #include "cli_common.h"
+#include "optimize/capacity_optimizer.h"
+#include "optimizer_options.h"
 #include "rpd/restricted_power_diagram.h"
 #include "util/errors.h"
 
@@ -69,6 +72,90 @@ void run_bench_rpd(const BenchRpdArguments& args) {
               << " MiB\n";
 }
 
+struct BenchSampleArguments {
+    std::string mesh;
+    int n = 10000;
+    unsigned long seed = 1;
+    int threads = 0;
+    int runs = 3;
+    bool json = false;
+};
+
+struct SampleRun {
+    double seconds;
+    OptimizerState state;
+};
+
+SampleRun run_optimizer(const std::shared_ptr<const SurfaceMesh>& mesh, const OptimizerSetup& setup) {
+    auto start = std::chrono::steady_clock::now();
+    CapacityOptimizer optimizer(mesh, setup);
+    while (optimizer.step()) {
+    }
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), optimizer.state()};
+}
+
+void run_bench_sample(const BenchSampleArguments& args, const OptimizerOptions& options) {
+    auto threads = limit_threads(args.threads);
+    auto mesh = std::make_shared<const SurfaceMesh>(load_mesh(args.mesh).mesh);
+    if (args.runs < 1) throw InputError("--runs", "must be at least 1");
+    OptimizerSetup full;
+    full.n = args.n;
+    full.seed = args.seed;
+    full.params = options.resolved();
+    // The weight optimization alone: Newton from the random points to the tolerance.
+    OptimizerSetup weights_only = full;
+    weights_only.params.init_lloyd_iterations = 0;
+    weights_only.params.max_vertex_iterations = 0;
+    weights_only.params.max_outer_iterations = 1;
+
+    std::vector<double> full_seconds, weight_seconds;
+    SampleRun last_full{}, last_weights{};
+    for (int run = 0; run < args.runs; ++run) {
+        last_weights = run_optimizer(mesh, weights_only);
+        weight_seconds.push_back(last_weights.seconds);
+        last_full = run_optimizer(mesh, full);
+        full_seconds.push_back(last_full.seconds);
+    }
+    const OptimizerState& s = last_full.state;
+    int worst_phase = 0;
+    for (int k : s.newton_per_weight_phase) worst_phase = std::max(worst_phase, k);
+    int used_threads = args.threads > 0 ? args.threads : tbb::info::default_concurrency();
+    nlohmann::json j = {{"mesh", args.mesh},
+                        {"n", args.n},
+                        {"threads", used_threads},
+                        {"runs", args.runs},
+                        {"sample_median_s", median(full_seconds)},
+                        {"weights_only_median_s", median(weight_seconds)},
+                        {"weights_only_newton_iterations", last_weights.state.weight_iterations + last_weights.state.final_weight_iterations},
+                        {"weights_only_capacity_rel_std", last_weights.state.capacity_rel_std},
+                        {"capacity_rel_std", s.capacity_rel_std},
+                        {"capacity_max_rel_err", s.capacity_max_rel_err},
+                        {"converged", s.converged},
+                        {"newton_per_weight_phase", s.newton_per_weight_phase},
+                        {"max_newton_per_weight_phase", worst_phase},
+                        {"final_weight_iterations", s.final_weight_iterations},
+                        {"vertex_iterations", s.vertex_iterations},
+                        {"rpd_s", s.timings.rpd},
+                        {"linear_solve_s", s.timings.linear_solve},
+                        {"projection_s", s.timings.projection},
+                        {"peak_memory_mib", peak_memory_mib()}};
+    if (args.json) {
+        std::cout << j.dump() << '\n';
+        return;
+    }
+    std::cout << std::setprecision(3) << "sample  " << args.mesh << "  n=" << args.n << "  threads=" << used_threads
+              << "  runs=" << args.runs << '\n'
+              << "  ccbn sample (Algorithm 1 + final weights): median " << median(full_seconds) << " s"
+              << "  (rpd " << s.timings.rpd << " s, solves " << s.timings.linear_solve << " s, projection "
+              << s.timings.projection << " s)\n"
+              << "  capacity rel std " << s.capacity_rel_std << ", max rel err " << s.capacity_max_rel_err
+              << ", Newton per weight phase " << j["newton_per_weight_phase"].dump() << ", final "
+              << s.final_weight_iterations << ", vertex iterations " << s.vertex_iterations << '\n'
+              << "  weights alone from random points: median " << median(weight_seconds) << " s to rel std "
+              << last_weights.state.capacity_rel_std << " in " << j["weights_only_newton_iterations"] << " Newton iterations\n"
+              << "  peak memory " << peak_memory_mib() << " MiB\n";
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
@@ -85,6 +172,18 @@ void add_bench_command(CLI::App& app) {
     rpd->add_option("--search", args->search, "Neighbour search: auto, lifted (k-NN) or rt (regular triangulation)");
     rpd->add_flag("--json", args->json, "Print one JSON object");
     rpd->callback([args] { run_bench_rpd(*args); });
+
+    auto sample_args = std::make_shared<BenchSampleArguments>();
+    auto options = std::make_shared<OptimizerOptions>();
+    CLI::App* sample = bench->add_subcommand("sample", "Time ccbn sample and the weight optimization alone");
+    sample->add_option("mesh", sample_args->mesh, "Mesh file")->required();
+    sample->add_option("-n", sample_args->n, "Number of points");
+    sample->add_option("--seed", sample_args->seed, "Seed");
+    sample->add_option("--threads", sample_args->threads, "Worker threads (0: all cores)");
+    sample->add_option("--runs", sample_args->runs, "Number of timed runs");
+    sample->add_flag("--json", sample_args->json, "Print one JSON object");
+    add_optimizer_options(sample, options);
+    sample->callback([sample_args, options] { run_bench_sample(*sample_args, *options); });
 }
 
 }  // namespace ccbn::cli

@@ -33,8 +33,9 @@ const char* to_string(Phase phase) {
     return "?";
 }
 
-CapacityOptimizer::CapacityOptimizer(const SurfaceMesh& mesh, OptimizerSetup setup)
-    : mesh_(mesh), setup_(std::move(setup)), projector_(mesh) {
+CapacityOptimizer::CapacityOptimizer(std::shared_ptr<const SurfaceMesh> mesh_ptr, OptimizerSetup setup)
+    : mesh_ptr_(std::move(mesh_ptr)), mesh_(*mesh_ptr_), setup_(std::move(setup)), projector_(mesh_) {
+    const SurfaceMesh& mesh = mesh_;
     validate(setup_.params);
     const int n = setup_.initial_points.empty() ? setup_.n : static_cast<int>(setup_.initial_points.size());
     setup_.n = n;
@@ -166,19 +167,24 @@ void CapacityOptimizer::step_weights() {
 }
 
 void CapacityOptimizer::step_vertices() {
-    if (setup_.params.max_vertex_iterations > 0 && state_.position_gradient_norm > state_.delta_x) {
-        if (setup_.params.vertex_step == VertexStep::Lloyd) lloyd_iteration();
-        else lbfgs_iteration();
-        ++state_.vertex_iterations;
-        ++state_.phase_iteration;
-    }
+    // The phase ends at the start of the next step, so that the state after
+    // each vertex iteration shows that iteration (the next weight phase
+    // resets the weights).
+    const OptimizerParams& p = setup_.params;
     const bool reached = state_.position_gradient_norm <= state_.delta_x;
-    const bool drifted = state_.capacity_rel_std > setup_.params.max_vertex_drift;
-    if (!reached && !drifted && state_.phase_iteration < setup_.params.max_vertex_iterations) return;
-    ++state_.outer_iteration;
-    // Algorithm 1, line 10: the loop ends once the vertex threshold holds.
-    if (reached || state_.outer_iteration >= setup_.params.max_outer_iterations) start_weight_phase(Phase::FinalWeights);
-    else start_weight_phase(Phase::Weights);
+    const bool drifted = state_.phase_iteration > 0 && state_.capacity_rel_std > p.max_vertex_drift;
+    if (reached || drifted || state_.phase_iteration >= p.max_vertex_iterations) {
+        ++state_.outer_iteration;
+        // Algorithm 1, line 10: the loop ends once the vertex threshold holds.
+        const bool loop_done = reached || state_.outer_iteration >= p.max_outer_iterations;
+        start_weight_phase(loop_done ? Phase::FinalWeights : Phase::Weights);
+        step_weights();
+        return;
+    }
+    if (p.vertex_step == VertexStep::Lloyd) lloyd_iteration();
+    else lbfgs_iteration();
+    ++state_.vertex_iterations;
+    ++state_.phase_iteration;
 }
 
 void CapacityOptimizer::fail(const std::string& why) {

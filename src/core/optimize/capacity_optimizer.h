@@ -31,7 +31,10 @@ struct OptimizerSetup {
 class CapacityOptimizer {
 public:
     /// \throw InputError for n < 1, n too large for the mesh, or bad parameters.
-    CapacityOptimizer(const SurfaceMesh& mesh, OptimizerSetup setup);
+    CapacityOptimizer(std::shared_ptr<const SurfaceMesh> mesh, OptimizerSetup setup);
+    /// Copies the mesh (the optimizer may outlive the caller's).
+    CapacityOptimizer(const SurfaceMesh& mesh, OptimizerSetup setup)
+        : CapacityOptimizer(std::make_shared<const SurfaceMesh>(mesh), std::move(setup)) {}
 
     /// Advances one iteration; returns false once the run is Done or Failed.
     bool step();
@@ -48,7 +51,7 @@ public:
     const std::vector<double>& weights() const { return weights_; }
     const std::vector<double>& targets() const { return targets_; }
     const RestrictedPowerDiagram& diagram() const { return rpd_; }
-    const SurfaceMesh& mesh() const { return mesh_; }
+    const SurfaceMesh& mesh() const { return *mesh_ptr_; }
 
 private:
     void start();
@@ -76,7 +79,8 @@ private:
     void record_history();
     void fail(const std::string& why);
 
-    const SurfaceMesh& mesh_;
+    std::shared_ptr<const SurfaceMesh> mesh_ptr_;
+    const SurfaceMesh& mesh_;  ///< *mesh_ptr_
     OptimizerSetup setup_;
     SurfaceProjector projector_;
     double total_mass_ = 0;

@@ -4,6 +4,8 @@
 #include <CGAL/Regular_triangulation_vertex_base_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <algorithm>
+
 #include "rpd/site_neighbourhoods.h"
 
 namespace ccbn {
@@ -45,6 +47,10 @@ SiteNeighbourhoods regular_triangulation_neighbourhoods(const std::vector<Vec3>&
         hoods.indices[fill[a]++] = b;
         hoods.indices[fill[b]++] = a;
     }
+    // CGAL's spatial sort shuffles with a global random state, so the edge
+    // order varies from call to call; sorted lists keep the clipping order,
+    // and so the result bits, the same.
+    for (int i = 0; i < n; ++i) std::sort(hoods.indices.begin() + hoods.offsets[i], hoods.indices.begin() + hoods.offsets[i + 1]);
     return hoods;
 }
 

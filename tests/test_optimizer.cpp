@@ -1,0 +1,163 @@
+// The capacity-constrained optimizer: convergence on several kinds of
+// surfaces (checked by an independent diagram of the result), monotone F in
+// vertex phases, determinism, and cells kept non-empty by the damped Newton.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "analysis/capacity_statistics.h"
+#include "mesh/mesh_loader.h"
+#include "optimize/capacity_optimizer.h"
+#include "test_meshes.h"
+#include "util/errors.h"
+
+namespace ccbn {
+namespace {
+
+/// Runs to the end and checks the capacities of the returned points and
+/// weights with a fresh diagram, not with the optimizer's own numbers.
+OptimizerState expect_converges(const SurfaceMesh& mesh, OptimizerSetup setup) {
+    CapacityOptimizer optimizer(mesh, setup);
+    int steps = 0;
+    while (optimizer.step() && ++steps < 500) {
+    }
+    EXPECT_LT(steps, 500) << "does not terminate";
+    const OptimizerState& s = optimizer.state();
+    EXPECT_EQ(s.phase, Phase::Done) << s.message;
+    EXPECT_TRUE(s.converged) << s.message;
+    RestrictedPowerDiagram check = compute_restricted_power_diagram(mesh, optimizer.points(), optimizer.weights());
+    const double mean = density_integral(mesh) / setup.n;
+    double squares = 0;
+    for (int i = 0; i < setup.n; ++i) squares += std::pow(check.capacity[i] - optimizer.targets()[i], 2);
+    EXPECT_LE(std::sqrt(squares / setup.n) / mean, setup.params.capacity_tolerance);
+    for (int i = 0; i < setup.n; ++i) EXPECT_NEAR(check.capacity[i], optimizer.targets()[i], 1e-4 * mean) << i;
+    return s;
+}
+
+OptimizerSetup setup_for(int n, std::uint64_t seed = 1) {
+    OptimizerSetup setup;
+    setup.n = n;
+    setup.seed = seed;
+    return setup;
+}
+
+TEST(CapacityOptimizer, ConvergesOnASphere) { expect_converges(test::icosphere(3), setup_for(300)); }
+
+TEST(CapacityOptimizer, ConvergesOnAGenusTwoSurface) {
+    LoadedMesh eight = load_mesh(CCBN_ASSETS_DIR "/eight.off");
+    ASSERT_EQ(eight.topology.boundary_edges, 0);
+    expect_converges(eight.mesh, setup_for(400));
+}
+
+TEST(CapacityOptimizer, ConvergesOnAnOpenSurfaceWithDensity) {
+    SurfaceMesh grid = test::bumpy_grid(12);
+    test::randomize_density(grid, 5);
+    expect_converges(grid, setup_for(250));
+}
+
+TEST(CapacityOptimizer, ConvergesOnTwoComponents) {
+    // The components' masses are no whole multiple of the cell size: some
+    // cell must span the gap, which the Newton system alone cannot create.
+    OptimizerState s = expect_converges(test::two_components(), setup_for(60, 3));
+    EXPECT_GT(s.bridges, 0);
+}
+
+TEST(CapacityOptimizer, ArmijoRuleAndLbfgsAndCgAlsoConverge) {
+    OptimizerSetup setup = setup_for(300, 2);
+    setup.params.step_rule = StepRule::Armijo;
+    setup.params.vertex_step = VertexStep::Lbfgs;
+    setup.params.solver = LinearSolver::ConjugateGradient;
+    expect_converges(test::icosphere(3), setup);
+}
+
+/// F(X) with the weights fixed must not increase over a vertex iteration.
+void expect_f_decreases_in_vertex_phases(VertexStep step) {
+    OptimizerSetup setup = setup_for(400, 4);
+    setup.params.vertex_step = step;
+    setup.params.max_vertex_drift = 10;  // let the phases run their course
+    CapacityOptimizer optimizer(test::icosphere(3), setup);
+    int checked = 0;
+    while (!optimizer.finished()) {
+        const Phase before = optimizer.state().phase;
+        const double f_before = optimizer.state().functional;
+        const int vertex_before = optimizer.state().vertex_iterations;
+        optimizer.step();
+        if (before == Phase::Vertices && optimizer.state().vertex_iterations > vertex_before) {
+            EXPECT_LE(optimizer.state().functional, f_before + 1e-12 * std::abs(f_before));
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 2);
+}
+
+TEST(CapacityOptimizer, FunctionalDecreasesInLloydVertexPhases) { expect_f_decreases_in_vertex_phases(VertexStep::Lloyd); }
+TEST(CapacityOptimizer, FunctionalDecreasesInLbfgsVertexPhases) { expect_f_decreases_in_vertex_phases(VertexStep::Lbfgs); }
+
+TEST(CapacityOptimizer, SameSeedSamePoints) {
+    SurfaceMesh mesh = test::icosphere(3);
+    auto run = [&](std::uint64_t seed) {
+        CapacityOptimizer optimizer(mesh, setup_for(200, seed));
+        while (optimizer.step()) {
+        }
+        return optimizer.points();
+    };
+    std::vector<Vec3> a = run(7), b = run(7), c = run(8);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]);
+    EXPECT_NE(a[0], c[0]);
+}
+
+TEST(CapacityOptimizer, DampedNewtonKeepsEveryCellNonEmptyFromVeryUnequalCells) {
+    // 90% of the points crowd into a small cap: cells differ by orders of
+    // magnitude, and a full Newton step would empty some of them.
+    SurfaceMesh sphere = test::icosphere(4);
+    OptimizerSetup setup = setup_for(200);
+    std::mt19937 engine(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 200; ++i) {
+        Vec3 p = i < 180 ? Vec3(0.15 * u(engine), 0.15 * u(engine), 1) : Vec3(u(engine), u(engine), u(engine));
+        setup.initial_points.push_back(p.normalized());
+    }
+    setup.params.init_lloyd_iterations = 0;
+    setup.params.max_vertex_iterations = 0;
+    setup.params.max_outer_iterations = 1;
+    CapacityOptimizer optimizer(sphere, setup);
+    ASSERT_EQ(optimizer.state().empty_cells, 0);
+    double first = optimizer.state().capacity_max_rel_err;
+    EXPECT_GT(first, 5.0);
+    while (optimizer.step()) ASSERT_EQ(optimizer.state().empty_cells, 0) << "step " << optimizer.state().step;
+    EXPECT_TRUE(optimizer.state().converged) << optimizer.state().message;
+}
+
+TEST(CapacityOptimizer, StepsReportStateAndTakeNewParameters) {
+    CapacityOptimizer optimizer(test::icosphere(3), setup_for(150));
+    EXPECT_EQ(optimizer.state().phase, Phase::Initializing);
+    optimizer.step();
+    EXPECT_EQ(optimizer.state().init_iterations, 1);
+    OptimizerParams p = optimizer.params();
+    p.capacity_tolerance = 1e-9;
+    optimizer.set_params(p);
+    while (optimizer.step()) {
+    }
+    EXPECT_LE(optimizer.state().capacity_rel_std, 1e-9);
+    EXPECT_EQ(optimizer.state().history.size(), size_t(optimizer.state().step + 1));
+    optimizer.reset(5);
+    EXPECT_EQ(optimizer.state().step, 0);
+    EXPECT_EQ(optimizer.state().phase, Phase::Initializing);
+}
+
+TEST(CapacityOptimizer, BadArgumentsAreRefused) {
+    SurfaceMesh mesh = test::icosphere(2);
+    EXPECT_THROW(CapacityOptimizer(mesh, setup_for(0)), InputError);
+    EXPECT_THROW(CapacityOptimizer(mesh, setup_for(1 << 24)), InputError);
+    OptimizerSetup bad = setup_for(50);
+    bad.params.alpha1 = -1;
+    EXPECT_THROW(CapacityOptimizer(mesh, bad), InputError);
+    bad = setup_for(50);
+    bad.params.capacity_tolerance = NAN;
+    EXPECT_THROW(CapacityOptimizer(mesh, bad), InputError);
+}
+
+}  // namespace
+}  // namespace ccbn

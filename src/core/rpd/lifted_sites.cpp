@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Cholesky>
 #include <nanoflann.hpp>
 
 namespace ccbn {
@@ -25,11 +26,38 @@ struct LiftedSites::Tree {
     }
 };
 
+namespace {
+
+/// The gradient g of the least-squares fit w_i ~ c + g.x_i (zero if the fit is degenerate).
+Vec3 weight_gradient(const std::vector<Vec3>& sites, const std::vector<double>& weights) {
+    if (sites.size() < 8) return Vec3::Zero();
+    Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
+    const Vec3 origin = sites[0];  // centred coordinates keep the system well scaled
+    for (size_t i = 0; i < sites.size(); ++i) {
+        Eigen::Vector4d row(1, sites[i].x() - origin.x(), sites[i].y() - origin.y(), sites[i].z() - origin.z());
+        normal += row * row.transpose();
+        rhs += row * weights[i];
+    }
+    Eigen::Vector4d fit = normal.ldlt().solve(rhs);
+    Vec3 g = fit.tail<3>();
+    return g.allFinite() ? g : Vec3::Zero();
+}
+
+}  // namespace
+
 LiftedSites::LiftedSites(const std::vector<Vec3>& sites, const std::vector<double>& weights) {
-    max_weight_ = weights.empty() ? 0.0 : *std::max_element(weights.begin(), weights.end());
+    const Vec3 t = -0.5 * weight_gradient(sites, weights);
+    std::vector<double> flat(weights.size());
+    for (size_t i = 0; i < weights.size(); ++i) flat[i] = weights[i] + 2 * t.dot(sites[i]);
+    double top = flat.empty() ? 0.0 : *std::max_element(flat.begin(), flat.end());
+    double bottom = flat.empty() ? 0.0 : *std::min_element(flat.begin(), flat.end());
+    spread_ = top - bottom;
     lifted_.resize(sites.size());
-    for (size_t i = 0; i < sites.size(); ++i)
-        lifted_[i] = Vec4(sites[i].x(), sites[i].y(), sites[i].z(), std::sqrt(max_weight_ - weights[i]));
+    for (size_t i = 0; i < sites.size(); ++i) {
+        Vec3 x = sites[i] + t;
+        lifted_[i] = Vec4(x.x(), x.y(), x.z(), std::sqrt(std::max(0.0, top - flat[i])));
+    }
     tree_ = std::make_unique<Tree>(lifted_);
     spatial_order_.assign(tree_->index.vAcc.begin(), tree_->index.vAcc.end());
 }

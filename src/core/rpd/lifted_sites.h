@@ -4,6 +4,12 @@
 //   |lift(x) - lift_i|^2 = |x - x_i|^2 - w_i + W = pow(x, i) + W,
 // so the power-nearest site is the nearest lifted point, and a kd-tree over
 // the lifted sites answers power queries, with bounds usable as certificates.
+//
+// The lift heights, and with them the neighbourhoods a certificate needs,
+// grow with the spread of the weights. A weight field that grows linearly in
+// space is free to remove: the sites (x_i + t, w_i + 2 t.x_i) have the same
+// power diagram as (x_i, w_i) (the change is -2 t.x + |t|^2 for every site),
+// so the lift uses the t that flattens the weights best (least squares).
 #include <memory>
 #include <vector>
 
@@ -21,9 +27,12 @@ public:
     LiftedSites& operator=(const LiftedSites&) = delete;
 
     int size() const { return static_cast<int>(lifted_.size()); }
-    double max_weight() const { return max_weight_; }
+    /// Spread of the flattened weights (max - min): the largest squared lift height.
+    double weight_spread() const { return spread_; }
     const Vec4& lifted(int i) const { return lifted_[i]; }
     static Vec4 lift_point(const Vec3& x) { return Vec4(x.x(), x.y(), x.z(), 0.0); }
+    /// |lift(x) - lift_i|^2 = pow(x, i) + (a term that depends on x only).
+    double lifted_squared_distance(const Vec3& x, int i) const { return (lift_point(x) - lifted_[i]).squaredNorm(); }
 
     /// Index of the power-nearest site to x (the smallest index among ties
     /// is not guaranteed, but the answer is deterministic).
@@ -41,7 +50,7 @@ private:
     struct Tree;
     std::vector<int> spatial_order_;
     std::vector<Vec4> lifted_;
-    double max_weight_ = 0;
+    double spread_ = 0;
     std::unique_ptr<Tree> tree_;
 };
 

@@ -31,10 +31,9 @@ std::vector<int> vertex_owners(const SurfaceMesh& mesh, const LiftedSites& lifte
 // height sqrt(W - w); once the weights spread over more than a fraction of
 // the cell area, k nearest neighbours stop certifying and the exact regular
 // triangulation is cheaper.
-bool use_regular_triangulation(const SurfaceMesh& mesh, const std::vector<double>& weights, NeighbourSearch search) {
+bool use_regular_triangulation(const SurfaceMesh& mesh, const LiftedSites& lifted, NeighbourSearch search) {
     if (search != NeighbourSearch::Auto) return search == NeighbourSearch::RegularTriangulation;
-    auto [lo, hi] = std::minmax_element(weights.begin(), weights.end());
-    return *hi - *lo > 0.5 * surface_area(mesh) / weights.size();
+    return lifted.weight_spread() > 0.5 * surface_area(mesh) / lifted.size();
 }
 
 std::vector<TriangleBatch> clip_all_triangles(const ClipContext& context) {
@@ -125,7 +124,7 @@ RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh,
     LiftedSites lifted(sites, weights);
     SiteNeighbourhoods neighbourhoods;
     std::vector<int> owner;
-    rpd.used_regular_triangulation = use_regular_triangulation(mesh, weights, options.search);
+    rpd.used_regular_triangulation = use_regular_triangulation(mesh, lifted, options.search);
     neighbourhoods = rpd.used_regular_triangulation ? regular_triangulation_neighbourhoods(sites, weights)
                                                     : lifted_neighbourhoods(lifted, options.site_neighbours);
     owner = vertex_owners(mesh, lifted);  // the 4D nearest is exact for any weights

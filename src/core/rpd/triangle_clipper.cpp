@@ -35,10 +35,9 @@ void TriangleClipper::clip(int t, TriangleBatch& out) {
 bool TriangleClipper::visited(int s) const { return std::find(visited_.begin(), visited_.end(), s) != visited_.end(); }
 
 double TriangleClipper::max_lifted_squared(int s) const {
-    const Vec3& xs = ctx_.sites[s];
-    const double lift = ctx_.lifted.max_weight() - ctx_.weights[s];
     double reach = 0;
-    for (int k = 0; k < front_->count; ++k) reach = std::max(reach, (front_->points[k] - xs).squaredNorm() + lift);
+    for (int k = 0; k < front_->count; ++k)
+        reach = std::max(reach, ctx_.lifted.lifted_squared_distance(front_->points[k], s));
     return reach;
 }
 

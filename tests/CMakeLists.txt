@@ -14,8 +14,9 @@ gtest_discover_tests(ccbn_tests DISCOVERY_TIMEOUT 60)
 
 # Tests of concurrent code, also run under ThreadSanitizer by .ci/run.
 add_executable(ccbn_threaded_tests
+  test_live_optimization.cpp
   test_rpd_threads.cpp)
-target_link_libraries(ccbn_threaded_tests PRIVATE ccbn_core GTest::gtest_main)
+target_link_libraries(ccbn_threaded_tests PRIVATE ccbn_core ccbn_live GTest::gtest_main)
 ccbn_warnings(ccbn_threaded_tests)
 gtest_discover_tests(ccbn_threaded_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threaded)
 

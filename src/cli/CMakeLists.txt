@@ -4,7 +4,6 @@ add_executable(ccbn
   cli_common.cpp
   main.cpp
   optimizer_options.cpp
-  optimizer_report.cpp
   rpd_command.cpp
   sample_command.cpp
   snapshot_command.cpp)

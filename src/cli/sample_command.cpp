@@ -9,7 +9,8 @@
 
 #include "cli_common.h"
 #include "optimizer_options.h"
-#include "optimizer_report.h"
+#include "io/optimizer_report.h"
+#include "optimize/capacity_optimizer.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
@@ -70,7 +71,7 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     columns.doubles.push_back({"target", &optimizer.targets()});
     write_point_set(args.output, format, optimizer.points(), optimizer.weights(), columns);
     if (!args.report.empty()) {
-        nlohmann::json report = optimizer_report(optimizer, args.mesh, args.seed, seconds);
+        nlohmann::json report = ccbn::optimizer_report(s, optimizer.params(), args.n, args.mesh, args.seed, seconds);
         write_file_atomically(args.report, [&](std::ostream& out) { out << std::setprecision(17) << report.dump(1) << '\n'; });
     }
     if (!args.quiet)

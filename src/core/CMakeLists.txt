@@ -2,6 +2,7 @@
 # No GL, GLFW or ImGui here (checked by the test no_gl_in_core).
 add_library(ccbn_core STATIC
   analysis/capacity_statistics.cpp
+  io/optimizer_report.cpp
   io/ply_reader.cpp
   io/point_set_io.cpp
   mesh/mesh_loader.cpp
@@ -25,5 +26,5 @@ add_library(ccbn_core STATIC
   sampling/random_surface_points.cpp
   util/atomic_file.cpp)
 target_include_directories(ccbn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE ccbn::openmesh nanoflann::nanoflann CGAL::CGAL ccbn::cholmod)
+target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json PRIVATE ccbn::openmesh nanoflann::nanoflann CGAL::CGAL CGAL::TBB_support ccbn::cholmod)
 ccbn_warnings(ccbn_core)

@@ -5,7 +5,9 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <iostream>
+#include <vector>
 
 #include "headless_fallback.h"
 #include "viewer_app.h"
@@ -17,6 +19,8 @@ struct Arguments {
     int frames = -1;
     std::string screenshot;
     int width = 1280, height = 720;
+    int n = 2000;
+    int seed = 1;
 };
 
 std::string glfw_error_text;
@@ -52,10 +56,11 @@ int run_window(GLFWwindow* window, const Arguments& args) {
     ImGui_ImplOpenGL3_Init("#version 330 core");
     int status = 0;
     {
-        ccbn::viewer::ViewerApp app(window);
+        ccbn::viewer::ViewerApp app(window, args.n, args.seed);
         app_for_drop = &app;
         glfwSetDropCallback(window, on_drop);
         if (!args.mesh.empty() && !app.load_mesh(args.mesh)) std::cerr << "ccbn-viewer: " << app.last_error() << '\n';
+        if (args.frames > 0) app.start_optimizer();  // scripted runs watch the optimizer work
         for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
             glfwPollEvents();
             ImGui_ImplOpenGL3_NewFrame();
@@ -66,9 +71,14 @@ int run_window(GLFWwindow* window, const Arguments& args) {
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             if (args.frames > 0 && frame + 1 >= args.frames) {
                 if (!args.screenshot.empty()) {
-                    app.save_screenshot(args.screenshot);
+                    app.save_screenshot(args.screenshot, true);
                     std::cerr << "ccbn-viewer: wrote " << args.screenshot << '\n';
                 }
+                std::vector<double> times(app.frame_times().begin() + std::min<size_t>(2, app.frame_times().size()),
+                                          app.frame_times().end());
+                std::sort(times.begin(), times.end());
+                double median_ms = times.empty() ? 0 : 1e3 * times[times.size() / 2];
+                std::cout << "ccbn-viewer: " << app.status_line() << " median_frame_ms " << median_ms << '\n';
                 break;
             }
             glfwSwapBuffers(window);
@@ -91,6 +101,8 @@ int main(int argc, char** argv) {
     cli.add_option("mesh", args.mesh, "Mesh file to open");
     cli.add_option("--frames", args.frames, "Run this many frames, then exit (scripted checks)");
     cli.add_option("--screenshot", args.screenshot, "With --frames: save the window to this PNG at the end");
+    cli.add_option("-n", args.n, "Number of points");
+    cli.add_option("--seed", args.seed, "Random seed");
     cli.add_option("--width", args.width, "Window width");
     cli.add_option("--height", args.height, "Window height");
     CLI11_PARSE(cli, argc, argv);

@@ -3,33 +3,57 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <cmath>
 #include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+#include <iomanip>
+#include <sstream>
 
+#include "io/optimizer_report.h"
+#include "io/point_set_io.h"
 #include "render/gl.h"
 #include "render/image.h"
-#include "sampling/random_surface_points.h"
+#include "util/atomic_file.h"
 
 namespace ccbn::viewer {
 namespace {
 
 const char* kColorings[] = {"plain", "cells", "error", "valence", "density", "class"};
 
+template <class F>
+void report_errors(std::string& error, F action) {
+    try {
+        action();
+        error.clear();
+    } catch (const std::exception& e) {
+        error = e.what();
+    }
+}
+
 }  // namespace
 
-ViewerApp::ViewerApp(GLFWwindow* window) : window_(window) {}
+ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_field_(n), seed_field_(seed) {
+    settings_.n = n_field_;
+    last_frame_ = glfwGetTime();
+}
 
 bool ViewerApp::load_mesh(const std::string& path) {
     try {
         LoadedMesh loaded = ccbn::load_mesh(path);
-        mesh_ = std::move(loaded);
+        auto mesh = std::make_shared<const SurfaceMesh>(std::move(loaded.mesh));
+        settings_.n = n_field_;
+        settings_.seed = static_cast<std::uint64_t>(seed_field_);
+        auto live = std::make_unique<live::LiveOptimization>(mesh, settings_, style_);
+        live_ = std::move(live);  // the previous run (if any) stops and joins here
+        mesh_ = mesh;
+        topology_ = loaded.topology;
         mesh_path_ = path;
         std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
-        sites_.clear();
-        weights_.clear();
-        rpd_.reset();
+        shown_.reset();
+        picked_ = -1;
         error_.clear();
-        rebuild_scene();
-        camera_.fit(renderer_.scene()->bounds_min, renderer_.scene()->bounds_max);
+        const render::Scene& scene = *live_->latest()->scene;
+        camera_.fit(scene.bounds_min, scene.bounds_max);
         return true;
     } catch (const std::exception& e) {
         error_ = e.what();
@@ -37,40 +61,48 @@ bool ViewerApp::load_mesh(const std::string& path) {
     }
 }
 
-void ViewerApp::rebuild_scene() {
-    if (!mesh_) return;
-    scene::SceneData data;
-    data.mesh = &mesh_->mesh;
-    if (!sites_.empty()) data.sites = &sites_;
-    if (rpd_) data.rpd = &*rpd_;
-    auto scene = std::make_shared<render::Scene>(scene::build_scene(data, style_));
-    scene->version = ++scene_version_;
-    renderer_.set_scene(scene);
+void ViewerApp::start_optimizer() {
+    if (live_) live_->start();
 }
 
-void ViewerApp::compute_random_sites() {
-    if (!mesh_) return;
-    sites_ = random_surface_points(mesh_->mesh, random_sites_, static_cast<std::uint64_t>(seed_));
-    weights_.assign(sites_.size(), 0.0);
-    RpdOptions options;
-    options.keep_geometry = true;
-    rpd_ = compute_restricted_power_diagram(mesh_->mesh, sites_, weights_, options);
-    rebuild_scene();
+std::string ViewerApp::status_line() const {
+    if (!live_) return "no mesh";
+    auto s = live_->latest();
+    std::ostringstream out;
+    out << "phase " << to_string(s->state.phase) << " step " << s->state.step << " n " << s->points.size()
+        << std::scientific << std::setprecision(3) << " capacity_rel_std " << s->state.capacity_rel_std
+        << " capacity_max_rel_err " << s->state.capacity_max_rel_err << " valence6 " << std::fixed
+        << s->valence6_share;
+    return out.str();
 }
 
 void ViewerApp::frame() {
+    const double now = glfwGetTime();
+    frame_times_.push_back(now - last_frame_);
+    last_frame_ = now;
     if (!pending_load_.empty()) {
         load_mesh(pending_load_);
         pending_load_.clear();
     }
-    handle_camera_input();
+    if (live_) {
+        auto latest = live_->latest();  // never waits for the optimizer
+        if (!shown_ || latest->version != shown_->version) {
+            shown_ = latest;
+            renderer_.set_scene(shown_->scene);
+        }
+    }
+    handle_input();
     int width = 0, height = 0;
     glfwGetFramebufferSize(window_, &width, &height);
     renderer_.draw(camera_, width, height, draw_);
+    if (!screenshot_with_panels_) {
+        view_pixels_.resize(size_t(width) * height * 4);
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, view_pixels_.data());
+    }
     draw_panels();
 }
 
-void ViewerApp::handle_camera_input() {
+void ViewerApp::handle_input() {
     double x = 0, y = 0;
     glfwGetCursorPos(window_, &x, &y);
     double dx = x - last_mouse_x_, dy = y - last_mouse_y_;
@@ -83,20 +115,50 @@ void ViewerApp::handle_camera_input() {
     bool left = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     bool right = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
+    if (ImGui::IsMouseClicked(0)) press_x_ = x, press_y_ = y;
+    if (ImGui::IsMouseReleased(0) && std::abs(x - press_x_) + std::abs(y - press_y_) < 3) pick(x, y);
     if (left && !shift) camera_.orbit(float(3.0 * dx / w), float(3.0 * dy / h));
     if (right || (left && shift)) camera_.pan(float(dx / h), float(dy / h));
     if (io.MouseWheel != 0) camera_.zoom(io.MouseWheel > 0 ? 0.9f : 1.0f / 0.9f);
-    if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F) && renderer_.scene())
-        camera_.fit(renderer_.scene()->bounds_min, renderer_.scene()->bounds_max);
+    if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F) && shown_)
+        camera_.fit(shown_->scene->bounds_min, shown_->scene->bounds_max);
+}
+
+void ViewerApp::pick(double x, double y) {
+    // The depth under the cursor gives the surface point; the nearest site wins.
+    if (!shown_) return;
+    int w = 1, h = 1, fw = 1, fh = 1;
+    glfwGetWindowSize(window_, &w, &h);
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    int px = int(x * fw / w), py = fh - 1 - int(y * fh / h);
+    float depth = 1;
+    glReadPixels(px, py, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+    if (depth >= 1.0f) {
+        picked_ = -1;
+        return;
+    }
+    glm::vec3 world = glm::unProject(glm::vec3(px, py, depth), camera_.view(), camera_.projection(float(fw) / fh),
+                                     glm::vec4(0, 0, fw, fh));
+    Vec3 p(world.x, world.y, world.z);
+    double best = INFINITY;
+    for (size_t i = 0; i < shown_->points.size(); ++i) {
+        const Vec3& q = shown_->points[i];
+        double d = (q - p).squaredNorm() - shown_->weights[i];  // the power cell under the cursor
+        if (d < best) best = d, picked_ = static_cast<int>(i);
+    }
 }
 
 void ViewerApp::draw_panels() {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(370, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("ccbn");
     mesh_panel();
+    optimizer_panel();
+    parameters_panel();
+    statistics_panel();
     view_panel();
-    sites_panel();
+    export_panel();
+    picked_panel();
     ImGui::End();
 }
 
@@ -106,57 +168,152 @@ void ViewerApp::mesh_panel() {
     if (ImGui::Button("Load")) load_mesh(path_field_);
     ImGui::SameLine();
     ImGui::TextDisabled("(or drop a file on the window)");
-    if (!error_.empty()) ImGui::TextColored(ImVec4(0.9f, 0.2f, 0.2f, 1), "%s", error_.c_str());
-    if (mesh_) ImGui::TextWrapped("%s", describe(mesh_->topology).c_str());
+    if (!error_.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", error_.c_str());
+    if (topology_) ImGui::TextWrapped("%s", describe(*topology_).c_str());
+}
+
+void ViewerApp::optimizer_panel() {
+    if (!live_ || !ImGui::CollapsingHeader("Optimizer", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::InputInt("n", &n_field_, 100, 1000);
+    ImGui::InputInt("seed", &seed_field_);
+    n_field_ = std::clamp(n_field_, 1, 2000000);
+    if (ImGui::Button(shown_ && shown_->running ? "Pause" : "Start")) {
+        if (shown_ && shown_->running) live_->pause();
+        else live_->start();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Step")) live_->step();
+    ImGui::SameLine();
+    if (ImGui::Button("Step weight")) live_->step_weights();
+    ImGui::SameLine();
+    if (ImGui::Button("Step vertex")) live_->step_vertices();
+    ImGui::SameLine();
+    if (ImGui::Button("Reset")) live_->reset(n_field_, static_cast<std::uint64_t>(seed_field_));
+    if (shown_ && !shown_->error.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", shown_->error.c_str());
+}
+
+void ViewerApp::parameters_panel() {
+    if (!live_ || !shown_ || !ImGui::CollapsingHeader("Parameters")) return;
+    OptimizerParams p = shown_->settings.params;
+    bool changed = false;
+    changed |= ImGui::InputDouble("alpha1", &p.alpha1, 0.01, 0.1, "%.4g");
+    changed |= ImGui::InputDouble("theta1", &p.theta1, 0.05, 0.2, "%.4g");
+    changed |= ImGui::InputDouble("alpha2", &p.alpha2, 0.01, 0.1, "%.4g");
+    changed |= ImGui::InputDouble("theta2", &p.theta2, 0.05, 0.2, "%.4g");
+    changed |= ImGui::InputDouble("capacity tol", &p.capacity_tolerance, 0, 0, "%.3g");
+    changed |= ImGui::InputDouble("vertex drift", &p.max_vertex_drift, 0.01, 0.1, "%.3g");
+    changed |= ImGui::InputDouble("noise sigma", &p.noise_sigma, 0.05, 0.1, "%.3g");
+    changed |= ImGui::InputInt("weight its", &p.max_weight_iterations);
+    changed |= ImGui::InputInt("vertex its", &p.max_vertex_iterations);
+    changed |= ImGui::InputInt("final its", &p.max_final_weight_iterations);
+    int vertex_step = static_cast<int>(p.vertex_step), rule = static_cast<int>(p.step_rule);
+    const char* steps[] = {"Lloyd", "L-BFGS"};
+    const char* rules[] = {"damped Newton (KMT)", "Armijo"};
+    if (ImGui::Combo("vertex step", &vertex_step, steps, 2)) p.vertex_step = static_cast<VertexStep>(vertex_step), changed = true;
+    if (ImGui::Combo("step rule", &rule, rules, 2)) p.step_rule = static_cast<StepRule>(rule), changed = true;
+    if (changed) live_->set_params(p);  // the thread applies it before its next step
+}
+
+void ViewerApp::statistics_panel() {
+    if (!shown_ || !ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const OptimizerState& s = shown_->state;
+    ImGui::Text("phase %s   step %d   outer %d", to_string(s.phase), s.step, s.outer_iteration);
+    ImGui::Text("Newton %d + %d final, vertex %d", s.weight_iterations, s.final_weight_iterations, s.vertex_iterations);
+    ImGui::Text("F %.6g", s.functional);
+    ImGui::Text("|m^c - m| %.3e (delta_w %.3e)", s.weight_gradient_norm, s.delta_w);
+    ImGui::Text("|grad_x F| %.3e (delta_x %.3e)", s.position_gradient_norm, s.delta_x);
+    ImGui::Text("capacity rel std %.3e   max %.3e", s.capacity_rel_std, s.capacity_max_rel_err);
+    ImGui::Text("valence 6: %.1f%%   empty cells %d", 100 * shown_->valence6_share, s.empty_cells);
+    ImGui::Text("last step %.1f ms", 1e3 * s.last_step_seconds);
+    if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
+    std::vector<float> log_std, functional;
+    for (const HistoryRow& row : s.history) {
+        log_std.push_back(float(std::log10(std::max(row.capacity_rel_std, 1e-16))));
+        functional.push_back(float(row.functional));
+    }
+    if (!log_std.empty()) {
+        ImGui::PlotLines("log10 cap std", log_std.data(), int(log_std.size()), 0, nullptr, FLT_MAX, FLT_MAX, ImVec2(0, 70));
+        ImGui::PlotLines("F", functional.data(), int(functional.size()), 0, nullptr, FLT_MAX, FLT_MAX, ImVec2(0, 70));
+    }
 }
 
 void ViewerApp::view_panel() {
     if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
     int coloring = static_cast<int>(style_.coloring);
-    if (ImGui::Combo("colour", &coloring, kColorings, IM_ARRAYSIZE(kColorings))) {
+    bool restyle = ImGui::Combo("colour", &coloring, kColorings, IM_ARRAYSIZE(kColorings));
+    float range = float(style_.error_range);
+    restyle |= ImGui::SliderFloat("error range (0: auto)", &range, 0.0f, 0.5f, "%.4f", ImGuiSliderFlags_Logarithmic);
+    if (restyle && live_) {
         style_.coloring = static_cast<scene::CellColoring>(coloring);
-        rebuild_scene();
+        style_.error_range = range;
+        live_->set_style(style_);
     }
+    if (shown_ && shown_->scene->color_bar.visible)
+        ImGui::Text("colour bar: %.3g (bottom) to %.3g (top)", shown_->scene->color_bar.low, shown_->scene->color_bar.high);
     ImGui::SliderFloat("point size", &draw_.point_size, 1, 20);
     ImGui::Checkbox("points", &draw_.show_points);
     ImGui::SameLine();
     ImGui::Checkbox("boundaries", &draw_.show_cell_boundaries);
     ImGui::SameLine();
     ImGui::Checkbox("wireframe", &draw_.show_wireframe);
-    if (ImGui::Button("Fit (F)") && renderer_.scene())
-        camera_.fit(renderer_.scene()->bounds_min, renderer_.scene()->bounds_max);
-    ImGui::InputText("view file", view_field_, sizeof view_field_);
-    if (ImGui::Button("Save view")) {
-        try {
-            render::save_camera(camera_, view_field_);
-        } catch (const std::exception& e) {
-            error_ = e.what();
-        }
-    }
+    if (ImGui::Button("Fit (F)") && shown_) camera_.fit(shown_->scene->bounds_min, shown_->scene->bounds_max);
     ImGui::SameLine();
-    if (ImGui::Button("Load view")) {
-        try {
-            camera_ = render::load_camera(view_field_);
-        } catch (const std::exception& e) {
-            error_ = e.what();
-        }
+    if (ImGui::Button("Reset view")) {
+        camera_ = render::Camera{};
+        if (shown_) camera_.fit(shown_->scene->bounds_min, shown_->scene->bounds_max);
     }
+    ImGui::InputText("view file", view_field_, sizeof view_field_);
+    if (ImGui::Button("Save view")) report_errors(message_, [&] { render::save_camera(camera_, view_field_); });
+    ImGui::SameLine();
+    if (ImGui::Button("Load view")) report_errors(message_, [&] { camera_ = render::load_camera(view_field_); });
 }
 
-void ViewerApp::sites_panel() {
-    if (!ImGui::CollapsingHeader("Sites", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    ImGui::InputInt("n", &random_sites_);
-    ImGui::InputInt("seed", &seed_);
-    random_sites_ = std::clamp(random_sites_, 1, 1000000);
-    if (ImGui::Button("Random sites + diagram")) compute_random_sites();
-    if (rpd_) ImGui::Text("%d sites, %d empty cells, %.1f ms", rpd_->site_count(), rpd_->empty_cells(),
-                          rpd_->timings.total() * 1e3);
+void ViewerApp::export_panel() {
+    if (!shown_ || !ImGui::CollapsingHeader("Export")) return;
+    ImGui::InputText("screenshot", screenshot_field_, sizeof screenshot_field_);
+    ImGui::Checkbox("with panels", &screenshot_with_panels_);
+    ImGui::SameLine();
+    if (ImGui::Button("Save PNG")) report_errors(message_, [&] { save_screenshot(screenshot_field_, screenshot_with_panels_); });
+    ImGui::InputText("points", points_field_, sizeof points_field_);
+    if (ImGui::Button("Save points"))
+        report_errors(message_, [&] {
+            PointColumns columns;
+            columns.doubles.push_back({"capacity", &shown_->diagram.capacity});
+            columns.doubles.push_back({"target", &shown_->targets});
+            write_point_set(points_field_, point_format_for(points_field_, false), shown_->points, shown_->weights, columns);
+        });
+    ImGui::InputText("report", report_field_, sizeof report_field_);
+    if (ImGui::Button("Save report"))
+        report_errors(message_, [&] {
+            nlohmann::json report = optimizer_report(shown_->state, shown_->settings.params, int(shown_->points.size()),
+                                                     mesh_path_, shown_->settings.seed, shown_->state.timings.total());
+            write_file_atomically(report_field_, [&](std::ostream& out) { out << report.dump(1) << '\n'; });
+        });
+    if (!message_.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", message_.c_str());
 }
 
-void ViewerApp::save_screenshot(const std::string& path) {
+void ViewerApp::picked_panel() {
+    if (!shown_ || picked_ < 0 || picked_ >= int(shown_->points.size())) return;
+    if (!ImGui::CollapsingHeader("Picked cell", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const int i = picked_;
+    double m = shown_->diagram.capacity[i], t = shown_->targets[i];
+    ImGui::Text("index %d   valence %d", i, shown_->diagram.valence[i]);
+    ImGui::Text("capacity %.6g   target %.6g", m, t);
+    ImGui::Text("relative error %.3e   weight %.4g", (m - t) / t, shown_->weights[i]);
+}
+
+void ViewerApp::save_screenshot(const std::string& path, bool with_panels) {
     int width = 0, height = 0;
     glfwGetFramebufferSize(window_, &width, &height);
-    render::write_png(renderer_.read_pixels(width, height), path);
+    if (with_panels || view_pixels_.size() != size_t(width) * height * 4) {
+        render::write_png(renderer_.read_pixels(width, height), path);
+        return;
+    }
+    render::Image image;
+    image.width = width;
+    image.height = height;
+    image.rgba = view_pixels_;
+    render::write_png(render::flipped_vertically(image), path);
 }
 
 }  // namespace ccbn::viewer

@@ -1,16 +1,16 @@
 #pragma once
-// The viewer's state and panels: wires the core (meshes, diagrams), the
-// scene builder and the renderer together. The window and ImGui setup live
-// in main.cpp; this class only draws a frame at a time.
+// The viewer's state and panels: wires the core (meshes), the optimizer
+// thread (src/live), the scene snapshots and the renderer together. The
+// window and ImGui setup live in main.cpp; this class draws one frame at a time.
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "live/live_optimization.h"
 #include "mesh/mesh_loader.h"
 #include "render/camera.h"
 #include "render/renderer.h"
-#include "rpd/restricted_power_diagram.h"
-#include "scene/scene_builder.h"
 
 struct GLFWwindow;
 
@@ -18,24 +18,31 @@ namespace ccbn::viewer {
 
 class ViewerApp {
 public:
-    explicit ViewerApp(GLFWwindow* window);
+    ViewerApp(GLFWwindow* window, int n, int seed);
 
     /// Loads a mesh; on failure keeps the current one and shows the error.
     bool load_mesh(const std::string& path);
-    void frame();
-    /// The whole window (with panels) as it was last drawn.
-    void save_screenshot(const std::string& path);
     void request_load(const std::string& path) { pending_load_ = path; }
+    void start_optimizer();
+    void frame();
+    /// The window as last drawn (with panels), or the 3D view alone.
+    void save_screenshot(const std::string& path, bool with_panels);
     const std::string& last_error() const { return error_; }
+    /// One line: phase, step, capacity error (printed by scripted runs).
+    std::string status_line() const;
+    const std::vector<double>& frame_times() const { return frame_times_; }
 
 private:
-    void handle_camera_input();
+    void handle_input();
+    void pick(double x, double y);
     void draw_panels();
     void mesh_panel();
     void view_panel();
-    void sites_panel();
-    void compute_random_sites();
-    void rebuild_scene();
+    void optimizer_panel();
+    void parameters_panel();
+    void statistics_panel();
+    void export_panel();
+    void picked_panel();
 
     GLFWwindow* window_;
     render::Renderer renderer_;
@@ -43,20 +50,29 @@ private:
     render::DrawOptions draw_;
     scene::SceneStyle style_;
 
-    std::optional<LoadedMesh> mesh_;
+    std::shared_ptr<const SurfaceMesh> mesh_;
+    std::optional<MeshTopology> topology_;
     std::string mesh_path_;
-    std::vector<Vec3> sites_;
-    std::vector<double> weights_;
-    std::optional<RestrictedPowerDiagram> rpd_;
+    std::unique_ptr<live::LiveOptimization> live_;
+    std::shared_ptr<const live::Snapshot> shown_;
+    live::RunSettings settings_;
 
-    std::string error_;
+    std::string error_, message_;
     std::string pending_load_;
     char path_field_[1024] = {0};
     char view_field_[1024] = "view.json";
-    int random_sites_ = 2000;
-    int seed_ = 1;
-    std::uint64_t scene_version_ = 0;
+    char screenshot_field_[1024] = "ccbn-screenshot.png";
+    char points_field_[1024] = "ccbn-points.ply";
+    char report_field_[1024] = "ccbn-report.json";
+    bool screenshot_with_panels_ = true;
+    int n_field_ = 2000;
+    int seed_field_ = 1;
+    int picked_ = -1;
     double last_mouse_x_ = 0, last_mouse_y_ = 0;
+    double press_x_ = 0, press_y_ = 0;
+    std::vector<double> frame_times_;
+    double last_frame_ = 0;
+    std::vector<unsigned char> view_pixels_;  ///< 3D view before the panels, for screenshots without them
 };
 
 }  // namespace ccbn::viewer

@@ -114,6 +114,22 @@ bool CapacityOptimizer::step() {
     return !finished();
 }
 
+void CapacityOptimizer::manual_weight_step() {
+    try {
+        if (newton_iteration()) ++state_.step;
+    } catch (const SolverError& e) {
+        fail(e.what());
+    }
+    record_history();
+}
+
+void CapacityOptimizer::manual_vertex_step() {
+    if (setup_.params.vertex_step == VertexStep::Lloyd) lloyd_iteration();
+    else lbfgs_iteration();
+    ++state_.step;
+    record_history();
+}
+
 void CapacityOptimizer::step_initializing() {
     lloyd_iteration();
     ++state_.init_iterations;

@@ -40,6 +40,12 @@ public:
     bool step();
     bool finished() const { return state_.phase == Phase::Done || state_.phase == Phase::Failed; }
 
+    /// One Newton iteration of the weights, or one vertex iteration, outside
+    /// the schedule of Algorithm 1 (the viewer's "step" buttons); the phase
+    /// is left as it is.
+    void manual_weight_step();
+    void manual_vertex_step();
+
     /// Takes effect at the next step. \throw InputError for bad values.
     void set_params(const OptimizerParams& params);
     const OptimizerParams& params() const { return setup_.params; }

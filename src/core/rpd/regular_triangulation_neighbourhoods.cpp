@@ -1,6 +1,7 @@
 // Power neighbours from CGAL's 3D regular triangulation (see site_neighbourhoods.h).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
+#include <CGAL/Spatial_lock_grid_3.h>
 #include <CGAL/Regular_triangulation_vertex_base_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
@@ -14,8 +15,10 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<int, Kernel, CGAL::Regular_triangulation_vertex_base_3<Kernel>>;
 using CellBase = CGAL::Regular_triangulation_cell_base_3<Kernel>;
-using Tds = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
-using RegularTriangulation = CGAL::Regular_triangulation_3<Kernel, Tds>;
+// Parallel insertion with TBB (CGAL locks a grid of cells over the bounding box).
+using Tds = CGAL::Triangulation_data_structure_3<VertexBase, CellBase, CGAL::Parallel_tag>;
+using RegularTriangulation =
+    CGAL::Regular_triangulation_3<Kernel, Tds, CGAL::Spatial_lock_grid_3<CGAL::Tag_priority_blocking>>;
 using WeightedPoint = RegularTriangulation::Weighted_point;
 using BarePoint = RegularTriangulation::Bare_point;
 
@@ -28,7 +31,10 @@ SiteNeighbourhoods regular_triangulation_neighbourhoods(const std::vector<Vec3>&
     input.reserve(n);
     for (int i = 0; i < n; ++i)
         input.emplace_back(WeightedPoint(BarePoint(sites[i].x(), sites[i].y(), sites[i].z()), weights[i]), i);
-    RegularTriangulation rt(input.begin(), input.end());  // spatially sorted insertion
+    Vec3 lo = sites[0], hi = sites[0];
+    for (const Vec3& p : sites) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    RegularTriangulation::Lock_data_structure locks(CGAL::Bbox_3(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()), 50);
+    RegularTriangulation rt(input.begin(), input.end(), &locks);  // spatially sorted, parallel insertion
 
     // Each finite edge once: count, then fill both directions (CSR).
     SiteNeighbourhoods hoods;

@@ -1,11 +1,9 @@
-#include "optimizer_report.h"
+#include "io/optimizer_report.h"
 
-namespace ccbn::cli {
+namespace ccbn {
 
-nlohmann::json optimizer_report(const CapacityOptimizer& optimizer, const std::string& mesh_path, std::uint64_t seed,
-                                double wall_seconds) {
-    const OptimizerState& s = optimizer.state();
-    const OptimizerParams& p = optimizer.params();
+nlohmann::json optimizer_report(const OptimizerState& s, const OptimizerParams& p, int n, const std::string& mesh_path,
+                                std::uint64_t seed, double wall_seconds) {
     nlohmann::json history = nlohmann::json::array();
     for (const HistoryRow& row : s.history)
         history.push_back({{"step", row.step},
@@ -17,7 +15,7 @@ nlohmann::json optimizer_report(const CapacityOptimizer& optimizer, const std::s
                            {"capacity_max_rel_err", row.capacity_max_rel_err}});
     return {
         {"mesh", mesh_path},
-        {"n", optimizer.points().size()},
+        {"n", n},
         {"seed", seed},
         {"parameters",
          {{"alpha1", p.alpha1},
@@ -60,4 +58,4 @@ nlohmann::json optimizer_report(const CapacityOptimizer& optimizer, const std::s
     };
 }
 
-}  // namespace ccbn::cli
+}  // namespace ccbn

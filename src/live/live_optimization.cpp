@@ -1,0 +1,184 @@
+#include "live/live_optimization.h"
+
+#include <chrono>
+
+namespace ccbn::live {
+namespace {
+
+double valence6_share(const RestrictedPowerDiagram& rpd) {
+    int six = 0, counted = 0;
+    for (size_t i = 0; i < rpd.valence.size(); ++i) {
+        if (rpd.capacity[i] <= 0) continue;
+        ++counted;
+        six += rpd.valence[i] == 6;
+    }
+    return counted ? double(six) / counted : 0.0;
+}
+
+}  // namespace
+
+LiveOptimization::LiveOptimization(std::shared_ptr<const SurfaceMesh> mesh, RunSettings settings,
+                                   scene::SceneStyle style)
+    : mesh_(std::move(mesh)), settings_(settings), style_(style) {
+    // The first snapshot is published here, so latest() is never empty.
+    OptimizerSetup setup;
+    setup.n = settings_.n;
+    setup.seed = settings_.seed;
+    setup.params = settings_.params;
+    setup.keep_geometry = true;
+    optimizer_ = std::make_unique<CapacityOptimizer>(mesh_, setup);
+    publish();
+    thread_ = std::thread([this] { thread_main(); });
+}
+
+LiveOptimization::~LiveOptimization() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        pending_.quit = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+}
+
+void LiveOptimization::start() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.running = true;
+    changed_.notify_all();
+}
+
+void LiveOptimization::pause() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.running = false;
+    pending_.manual = Manual::None;
+    changed_.notify_all();
+}
+
+void LiveOptimization::step() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.running = false;
+    pending_.manual = Manual::Step;
+    changed_.notify_all();
+}
+
+void LiveOptimization::step_weights() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.running = false;
+    pending_.manual = Manual::Weights;
+    changed_.notify_all();
+}
+
+void LiveOptimization::step_vertices() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.running = false;
+    pending_.manual = Manual::Vertices;
+    changed_.notify_all();
+}
+
+void LiveOptimization::reset(int n, std::uint64_t seed) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    RunSettings next = pending_.reset.value_or(RunSettings{});
+    next.n = n;
+    next.seed = seed;
+    next.params = pending_.params.value_or(latest()->settings.params);
+    pending_.reset = next;
+    pending_.running = false;
+    pending_.manual = Manual::None;
+    changed_.notify_all();
+}
+
+void LiveOptimization::set_params(const OptimizerParams& params) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.params = params;
+    changed_.notify_all();
+}
+
+void LiveOptimization::set_style(const scene::SceneStyle& style) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.style = style;
+    changed_.notify_all();
+}
+
+std::shared_ptr<const Snapshot> LiveOptimization::wait_newer(std::uint64_t version, double seconds) const {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return latest()->version > version; });
+    return latest();
+}
+
+void LiveOptimization::thread_main() {
+    for (;;) {
+        Pending work;
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            changed_.wait(lock, [&] { return pending_.has_work(); });
+            work = pending_;
+            // Commands are consumed; the running flag persists until paused.
+            pending_.manual = Manual::None;
+            pending_.reset.reset();
+            pending_.params.reset();
+            pending_.style.reset();
+        }
+        if (work.quit) return;
+        std::string error;
+        try {
+            if (work.reset) {
+                settings_ = *work.reset;
+                OptimizerSetup setup;
+                setup.n = settings_.n;
+                setup.seed = settings_.seed;
+                setup.params = settings_.params;
+                setup.keep_geometry = true;
+                optimizer_ = std::make_unique<CapacityOptimizer>(mesh_, setup);
+            }
+            if (work.params) {
+                optimizer_->set_params(*work.params);
+                settings_.params = *work.params;
+            }
+            if (work.style) style_ = *work.style;
+            running_ = work.running;
+            switch (work.manual) {
+                case Manual::Step: optimizer_->step(); break;
+                case Manual::Weights: optimizer_->manual_weight_step(); break;
+                case Manual::Vertices: optimizer_->manual_vertex_step(); break;
+                case Manual::None:
+                    if (running_ && !optimizer_->step()) running_ = false;
+            }
+        } catch (const std::exception& e) {
+            error = e.what();
+            running_ = false;
+        }
+        if (!running_) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            pending_.running = false;
+        }
+        publish(error);
+    }
+}
+
+void LiveOptimization::publish(const std::string& error) {
+    auto snapshot = std::make_shared<Snapshot>();
+    snapshot->version = ++version_;
+    snapshot->settings = settings_;
+    snapshot->points = optimizer_->points();
+    snapshot->weights = optimizer_->weights();
+    snapshot->targets = optimizer_->targets();
+    snapshot->diagram = optimizer_->diagram();
+    snapshot->state = optimizer_->state();
+    snapshot->running = running_;
+    snapshot->valence6_share = valence6_share(snapshot->diagram);
+    snapshot->error = error;
+    scene::SceneData data;
+    data.mesh = mesh_.get();
+    data.sites = &snapshot->points;
+    data.rpd = &snapshot->diagram;
+    data.target_capacity = &snapshot->targets;
+    auto scene = std::make_shared<render::Scene>(scene::build_scene(data, style_));
+    scene->version = snapshot->version;
+    snapshot->scene = std::move(scene);
+    {
+        std::lock_guard<std::mutex> lock(mutex_);  // pairs with wait_newer
+        std::atomic_store(&latest_, std::shared_ptr<const Snapshot>(std::move(snapshot)));
+    }
+    changed_.notify_all();
+}
+
+}  // namespace ccbn::live

@@ -1,0 +1,94 @@
+#pragma once
+// The optimizer on a background thread, for the viewer. The UI sends
+// commands (start, pause, step, reset, new parameters or style) that the
+// thread picks up between two steps, and reads the newest immutable
+// snapshot without ever waiting for a step to finish.
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "optimize/capacity_optimizer.h"
+#include "render/scene.h"
+#include "scene/scene_builder.h"
+
+namespace ccbn::live {
+
+struct RunSettings {
+    int n = 2000;
+    std::uint64_t seed = 1;
+    OptimizerParams params;
+};
+
+/// Everything a frame needs, frozen after one step.
+struct Snapshot {
+    std::uint64_t version = 0;
+    RunSettings settings;
+    std::vector<Vec3> points;
+    std::vector<double> weights;
+    std::vector<double> targets;
+    RestrictedPowerDiagram diagram;  ///< with cell polygons
+    OptimizerState state;
+    bool running = false;
+    double valence6_share = 0;
+    std::shared_ptr<const render::Scene> scene;  ///< built with the style of the time
+    std::string error;                           ///< a failed reset or step, for the panel
+};
+
+class LiveOptimization {
+public:
+    LiveOptimization(std::shared_ptr<const SurfaceMesh> mesh, RunSettings settings, scene::SceneStyle style);
+    ~LiveOptimization();  ///< stops the thread and joins it
+    LiveOptimization(const LiveOptimization&) = delete;
+    LiveOptimization& operator=(const LiveOptimization&) = delete;
+
+    void start();
+    void pause();
+    void step();         ///< one step of Algorithm 1, then pause
+    void step_weights(); ///< one Newton iteration, then pause
+    void step_vertices();///< one vertex iteration, then pause
+    void reset(int n, std::uint64_t seed);
+    void set_params(const OptimizerParams& params);
+    void set_style(const scene::SceneStyle& style);
+
+    /// The newest snapshot (never null after construction); lock-free for the caller.
+    std::shared_ptr<const Snapshot> latest() const { return std::atomic_load(&latest_); }
+    /// Blocks until a snapshot newer than `version` exists or `seconds` pass (tests, scripts).
+    std::shared_ptr<const Snapshot> wait_newer(std::uint64_t version, double seconds) const;
+
+private:
+    enum class Manual { None, Step, Weights, Vertices };
+    struct Pending {
+        bool quit = false;
+        bool running = false;
+        Manual manual = Manual::None;
+        std::optional<RunSettings> reset;
+        std::optional<OptimizerParams> params;
+        std::optional<scene::SceneStyle> style;
+        bool has_work() const { return quit || running || manual != Manual::None || reset || params || style; }
+    };
+
+    void thread_main();
+    void publish(const std::string& error = "");
+
+    std::shared_ptr<const SurfaceMesh> mesh_;
+    mutable std::mutex mutex_;
+    mutable std::condition_variable changed_;
+    Pending pending_;  ///< guarded by mutex_
+
+    // Owned by the worker thread only.
+    std::unique_ptr<CapacityOptimizer> optimizer_;
+    RunSettings settings_;
+    scene::SceneStyle style_;
+    bool running_ = false;
+    std::uint64_t version_ = 0;
+
+    std::shared_ptr<const Snapshot> latest_;  ///< atomic_load / atomic_store only
+    std::thread thread_;
+};
+
+}  // namespace ccbn::live

@@ -1,0 +1,99 @@
+// The optimizer thread: commands between steps, immutable snapshots, clean
+// shutdown (also run under ThreadSanitizer).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "live/live_optimization.h"
+#include "test_meshes.h"
+
+namespace ccbn {
+namespace {
+
+std::shared_ptr<const SurfaceMesh> sphere() { return std::make_shared<const SurfaceMesh>(test::icosphere(3)); }
+
+live::RunSettings settings(int n) {
+    live::RunSettings s;
+    s.n = n;
+    return s;
+}
+
+TEST(LiveOptimization, RunsToTheEndWhileTheReaderPolls) {
+    live::LiveOptimization live(sphere(), settings(200), scene::SceneStyle{});
+    auto first = live.latest();
+    ASSERT_TRUE(first && first->scene);
+    EXPECT_EQ(first->state.step, 0);
+    live.start();
+    std::uint64_t last_version = first->version;
+    int last_step = 0;
+    auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    std::shared_ptr<const live::Snapshot> snap = first;
+    while (!(snap->state.phase == Phase::Done || snap->state.phase == Phase::Failed) &&
+           std::chrono::steady_clock::now() < deadline) {
+        snap = live.latest();  // what a frame does: never waits
+        EXPECT_GE(snap->version, last_version);
+        EXPECT_GE(snap->state.step, last_step);
+        EXPECT_EQ(snap->points.size(), 200u);
+        EXPECT_EQ(snap->scene->version, snap->version);
+        last_version = snap->version;
+        last_step = snap->state.step;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    EXPECT_EQ(snap->state.phase, Phase::Done) << snap->state.message;
+    EXPECT_TRUE(snap->state.converged);
+    EXPECT_FALSE(live.wait_newer(snap->version, 0.5)->running);
+}
+
+TEST(LiveOptimization, StepPauseResetAndParameters) {
+    live::LiveOptimization live(sphere(), settings(150), scene::SceneStyle{});
+    auto v0 = live.latest()->version;
+    live.step();
+    auto s1 = live.wait_newer(v0, 10);
+    EXPECT_EQ(s1->state.step, 1);
+    EXPECT_FALSE(s1->running);
+    // Paused: nothing new arrives.
+    EXPECT_EQ(live.wait_newer(s1->version, 0.3)->version, s1->version);
+
+    live.step_vertices();
+    auto s2 = live.wait_newer(s1->version, 10);
+    EXPECT_EQ(s2->state.step, 2);
+
+    OptimizerParams p = s2->settings.params;
+    p.alpha1 = 0.05;
+    live.set_params(p);
+    auto s3 = live.wait_newer(s2->version, 10);
+    EXPECT_EQ(s3->settings.params.alpha1, 0.05);
+    EXPECT_EQ(s3->state.step, 2);  // a parameter change alone does not step
+
+    live.reset(90, 4);
+    auto s4 = live.wait_newer(s3->version, 10);
+    EXPECT_EQ(s4->points.size(), 90u);
+    EXPECT_EQ(s4->state.step, 0);
+    EXPECT_EQ(s4->settings.params.alpha1, 0.05);  // parameters survive a reset
+}
+
+TEST(LiveOptimization, BadParametersShowAsAnErrorAndTheRunGoesOn) {
+    live::LiveOptimization live(sphere(), settings(100), scene::SceneStyle{});
+    auto v0 = live.latest()->version;
+    OptimizerParams bad;
+    bad.alpha1 = -1;
+    live.set_params(bad);
+    auto s = live.wait_newer(v0, 10);
+    EXPECT_NE(s->error.find("--alpha1"), std::string::npos);
+    live.step();
+    EXPECT_EQ(live.wait_newer(s->version, 10)->state.step, 1);
+}
+
+TEST(LiveOptimization, DestroyedWhileRunning) {
+    auto live = std::make_unique<live::LiveOptimization>(sphere(), settings(400), scene::SceneStyle{});
+    live->start();
+    auto running = live->wait_newer(live->latest()->version, 30);
+    EXPECT_GE(running->state.step, 1);
+    auto start = std::chrono::steady_clock::now();
+    live.reset();  // joins between two steps: must neither hang nor crash
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+}
+
+}  // namespace
+}  // namespace ccbn

@@ -4,8 +4,9 @@ add_executable(ccbn_tests
   test_mesh_loading.cpp
   test_point_set_io.cpp
   test_optimizer.cpp
-  test_restricted_power_diagram.cpp)
-target_link_libraries(ccbn_tests PRIVATE ccbn_core GTest::gtest_main)
+  test_restricted_power_diagram.cpp
+  test_rpd_threads.cpp)
+target_link_libraries(ccbn_tests PRIVATE ccbn_core TBB::tbb GTest::gtest_main)
 target_compile_definitions(ccbn_tests PRIVATE
   CCBN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   CCBN_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
@@ -14,8 +15,7 @@ gtest_discover_tests(ccbn_tests DISCOVERY_TIMEOUT 60)
 
 # Tests of concurrent code, also run under ThreadSanitizer by .ci/run.
 add_executable(ccbn_threaded_tests
-  test_live_optimization.cpp
-  test_rpd_threads.cpp)
+  test_live_optimization.cpp)
 target_link_libraries(ccbn_threaded_tests PRIVATE ccbn_core ccbn_live GTest::gtest_main)
 ccbn_warnings(ccbn_threaded_tests)
 gtest_discover_tests(ccbn_threaded_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threaded)

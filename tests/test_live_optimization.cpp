@@ -1,8 +1,9 @@
 // The optimizer thread: commands between steps, immutable snapshots, clean
-// shutdown (also run under ThreadSanitizer).
+// shutdown (also run under ThreadSanitizer by .ci/run).
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <tbb/global_control.h>
 #include <thread>
 
 #include "live/live_optimization.h"
@@ -10,6 +11,22 @@
 
 namespace ccbn {
 namespace {
+
+#if defined(__SANITIZE_THREAD__)
+// TBB is not built with ThreadSanitizer, which cannot see its internal
+// synchronization and reports every parallel_for. Under TSan the library's
+// loops run on the calling thread, so what is checked is ccbn's own
+// threads: the UI-side calls against the optimizer thread.
+class SerialTbb : public ::testing::Environment {
+public:
+    void SetUp() override { limit_ = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, 1); }
+    void TearDown() override { limit_.reset(); }
+
+private:
+    std::unique_ptr<tbb::global_control> limit_;
+};
+const auto* const kSerialTbb = ::testing::AddGlobalTestEnvironment(new SerialTbb);
+#endif
 
 std::shared_ptr<const SurfaceMesh> sphere() { return std::make_shared<const SurfaceMesh>(test::icosphere(3)); }
 

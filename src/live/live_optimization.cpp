@@ -17,16 +17,20 @@ double valence6_share(const RestrictedPowerDiagram& rpd) {
 
 }  // namespace
 
+std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSettings& settings) const {
+    OptimizerSetup setup;
+    setup.n = settings.n;
+    setup.seed = settings.seed;
+    setup.params = settings.params;
+    setup.keep_geometry = true;  // the snapshots draw the cells
+    return std::make_unique<CapacityOptimizer>(mesh_, setup);
+}
+
 LiveOptimization::LiveOptimization(std::shared_ptr<const SurfaceMesh> mesh, RunSettings settings,
                                    scene::SceneStyle style)
     : mesh_(std::move(mesh)), settings_(settings), style_(style) {
     // The first snapshot is published here, so latest() is never empty.
-    OptimizerSetup setup;
-    setup.n = settings_.n;
-    setup.seed = settings_.seed;
-    setup.params = settings_.params;
-    setup.keep_geometry = true;
-    optimizer_ = std::make_unique<CapacityOptimizer>(mesh_, setup);
+    optimizer_ = make_optimizer(settings_);
     publish();
     thread_ = std::thread([this] { thread_main(); });
 }
@@ -53,24 +57,14 @@ void LiveOptimization::pause() {
     changed_.notify_all();
 }
 
-void LiveOptimization::step() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    pending_.running = false;
-    pending_.manual = Manual::Step;
-    changed_.notify_all();
-}
+void LiveOptimization::step() { request_manual(Manual::Step); }
+void LiveOptimization::step_weights() { request_manual(Manual::Weights); }
+void LiveOptimization::step_vertices() { request_manual(Manual::Vertices); }
 
-void LiveOptimization::step_weights() {
+void LiveOptimization::request_manual(Manual manual) {
     std::lock_guard<std::mutex> lock(mutex_);
-    pending_.running = false;
-    pending_.manual = Manual::Weights;
-    changed_.notify_all();
-}
-
-void LiveOptimization::step_vertices() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    pending_.running = false;
-    pending_.manual = Manual::Vertices;
+    pending_.running = false;  // a manual step pauses the run
+    pending_.manual = manual;
     changed_.notify_all();
 }
 
@@ -121,13 +115,8 @@ void LiveOptimization::thread_main() {
         std::string error;
         try {
             if (work.reset) {
+                optimizer_ = make_optimizer(*work.reset);
                 settings_ = *work.reset;
-                OptimizerSetup setup;
-                setup.n = settings_.n;
-                setup.seed = settings_.seed;
-                setup.params = settings_.params;
-                setup.keep_geometry = true;
-                optimizer_ = std::make_unique<CapacityOptimizer>(mesh_, setup);
             }
             if (work.params) {
                 optimizer_->set_params(*work.params);

@@ -72,6 +72,8 @@ private:
         bool has_work() const { return quit || running || manual != Manual::None || reset || params || style; }
     };
 
+    void request_manual(Manual manual);
+    std::unique_ptr<CapacityOptimizer> make_optimizer(const RunSettings& settings) const;
     void thread_main();
     void publish(const std::string& error = "");
 

@@ -61,6 +61,7 @@ TEST(HeadlessRendering, KnownColourReadsBack) {
         scene.surface.normals.push_back({0, 0, 1});
         scene.surface.colors.push_back({0.5f, 0.2f, 0.1f});
     }
+    scene.surface.indices = {0, 1, 2};
     scene.bounds_min = {-1, -1, 0};
     scene.bounds_max = {1, 1, 0};
     headless::SnapshotRequest request = small_request(64, 64);

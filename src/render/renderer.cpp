@@ -10,19 +10,29 @@
 namespace ccbn::render {
 namespace {
 
-/// One vertex array with up to three float attributes (location 0, 1, 2).
+/// One vertex array with up to three float attributes (location 0, 1, 2)
+/// and an optional index buffer.
 struct GpuArray {
     GLuint vao = 0;
-    GLuint buffers[3] = {0, 0, 0};
+    GLuint buffers[4] = {0, 0, 0, 0};
     GLsizei count = 0;
+    bool indexed = false;
 
     GpuArray() {
         glGenVertexArrays(1, &vao);
-        glGenBuffers(3, buffers);
+        glGenBuffers(4, buffers);
     }
     ~GpuArray() {
-        glDeleteBuffers(3, buffers);
+        glDeleteBuffers(4, buffers);
         glDeleteVertexArrays(1, &vao);
+    }
+    void set_indices(const std::vector<std::uint32_t>& indices) {
+        glBindVertexArray(vao);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[3]);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t),
+                     indices.empty() ? nullptr : indices.data(), GL_STATIC_DRAW);
+        indexed = true;
+        count = static_cast<GLsizei>(indices.size());
     }
     template <class T>
     void attribute(int location, const std::vector<T>& data, int components) {
@@ -39,7 +49,8 @@ struct GpuArray {
     void draw(GLenum mode) const {
         if (count == 0) return;
         glBindVertexArray(vao);
-        glDrawArrays(mode, 0, count);
+        if (indexed) glDrawElements(mode, count, GL_UNSIGNED_INT, nullptr);
+        else glDrawArrays(mode, 0, count);
     }
 };
 
@@ -64,7 +75,7 @@ void Renderer::set_scene(SceneHandle scene) {
     g.surface_array.attribute(0, s.surface.positions, 3);
     g.surface_array.attribute(1, s.surface.normals, 3);
     g.surface_array.attribute(2, s.surface.colors, 3);
-    g.surface_array.count = static_cast<GLsizei>(s.surface.positions.size());
+    g.surface_array.set_indices(s.surface.indices);
     g.boundary_array.attribute(0, s.cell_boundaries.endpoints, 3);
     g.boundary_array.count = static_cast<GLsizei>(s.cell_boundaries.endpoints.size());
     g.wireframe_array.attribute(0, s.wireframe.endpoints, 3);

@@ -12,12 +12,13 @@ namespace ccbn::render {
 using Float3 = std::array<float, 3>;
 using Rgb = std::array<float, 3>;
 
-/// Triangles with per-vertex normals and colours (the shaded surface, or the
-/// cell pieces fanned into triangles).
-struct TriangleSoup {
-    std::vector<Float3> positions;  ///< three per triangle
+/// Indexed triangles with per-vertex normals and colours (the shaded
+/// surface, or the cell pieces). Shared vertices keep software renderers fast.
+struct TriangleMesh {
+    std::vector<Float3> positions;
     std::vector<Float3> normals;
     std::vector<Rgb> colors;
+    std::vector<std::uint32_t> indices;  ///< three per triangle
 };
 
 struct LineSet {
@@ -37,7 +38,7 @@ struct ColorBar {
 };
 
 struct Scene {
-    TriangleSoup surface;
+    TriangleMesh surface;
     LineSet cell_boundaries;
     LineSet wireframe;
     PointCloud points;

@@ -25,23 +25,29 @@ std::vector<Vec3> vertex_normals(const SurfaceMesh& mesh) {
     return normals;
 }
 
-void add_mesh_surface(const SurfaceMesh& mesh, bool by_density, const Rgb& plain, render::Scene& scene) {
+/// The mesh's own vertices (smooth normals) at the start of the surface.
+void add_mesh_vertices(const SurfaceMesh& mesh, const Rgb& color, render::Scene& scene) {
     std::vector<Vec3> normals = vertex_normals(mesh);
+    for (int v = 0; v < mesh.vertex_count(); ++v) {
+        scene.surface.positions.push_back(to_float(mesh.positions[v]));
+        scene.surface.normals.push_back(to_float(normals[v]));
+        scene.surface.colors.push_back(color);
+    }
+}
+
+void add_mesh_surface(const SurfaceMesh& mesh, bool by_density, const Rgb& plain, render::Scene& scene) {
+    add_mesh_vertices(mesh, plain, scene);
+    for (const Triangle& t : mesh.triangles)
+        for (int v : t) scene.surface.indices.push_back(static_cast<std::uint32_t>(v));
+    if (!by_density) return;
     auto [lo, hi] = std::minmax_element(mesh.density.begin(), mesh.density.end());
     double span = *hi - *lo;
-    for (int t = 0; t < mesh.triangle_count(); ++t)
-        for (int v : mesh.triangles[t]) {
-            scene.surface.positions.push_back(to_float(mesh.positions[v]));
-            scene.surface.normals.push_back(to_float(normals[v]));
-            double rel = span > 0 ? (mesh.density[v] - *lo) / span : 0.5;
-            scene.surface.colors.push_back(by_density ? sequential(rel) : plain);
-        }
-    if (by_density) {
-        scene.color_bar.visible = true;
-        for (int k = 0; k <= 16; ++k) scene.color_bar.ramp.push_back(sequential(k / 16.0));
-        scene.color_bar.low = *lo;
-        scene.color_bar.high = *hi;
-    }
+    for (int v = 0; v < mesh.vertex_count(); ++v)
+        scene.surface.colors[v] = sequential(span > 0 ? (mesh.density[v] - *lo) / span : 0.5);
+    scene.color_bar.visible = true;
+    for (int k = 0; k <= 16; ++k) scene.color_bar.ramp.push_back(sequential(k / 16.0));
+    scene.color_bar.low = *lo;
+    scene.color_bar.high = *hi;
 }
 
 std::vector<double> relative_errors(const SceneData& data) {
@@ -83,17 +89,36 @@ std::vector<Rgb> cell_colors(const SceneData& data, const SceneStyle& style, ren
     return colors;
 }
 
+bool is_whole_triangle(const RestrictedPowerDiagram& rpd, const CellPiece& piece) {
+    if (piece.vertex_count != 3) return false;
+    for (int k = 0; k < 3; ++k)
+        if (rpd.piece_edge_labels[piece.first_vertex + k] >= 0) return false;
+    return true;
+}
+
+/// Whole triangles in one cell reuse the mesh's vertices (a vertex lies in
+/// one cell, so its colour is that cell's); split triangles get their pieces.
 void add_cell_pieces(const SceneData& data, const std::vector<Rgb>& colors, render::Scene& scene) {
     const RestrictedPowerDiagram& rpd = *data.rpd;
+    const SurfaceMesh& mesh = *data.mesh;
+    add_mesh_vertices(mesh, {0.7f, 0.7f, 0.7f}, scene);
     for (const CellPiece& piece : rpd.pieces) {
-        Float3 normal = to_float(triangle_normal(*data.mesh, piece.triangle));
-        const Vec3* p = &rpd.piece_points[piece.first_vertex];
-        for (int k = 1; k + 1 < piece.vertex_count; ++k)
-            for (const Vec3* q : {&p[0], &p[k], &p[k + 1]}) {
-                scene.surface.positions.push_back(to_float(*q));
-                scene.surface.normals.push_back(normal);
-                scene.surface.colors.push_back(colors[piece.site]);
+        if (is_whole_triangle(rpd, piece)) {
+            for (int v : mesh.triangles[piece.triangle]) {
+                scene.surface.colors[v] = colors[piece.site];
+                scene.surface.indices.push_back(static_cast<std::uint32_t>(v));
             }
+            continue;
+        }
+        Float3 normal = to_float(triangle_normal(mesh, piece.triangle));
+        const std::uint32_t first = static_cast<std::uint32_t>(scene.surface.positions.size());
+        for (int k = 0; k < piece.vertex_count; ++k) {
+            scene.surface.positions.push_back(to_float(rpd.piece_points[piece.first_vertex + k]));
+            scene.surface.normals.push_back(normal);
+            scene.surface.colors.push_back(colors[piece.site]);
+        }
+        for (int k = 1; k + 1 < piece.vertex_count; ++k)
+            for (std::uint32_t q : {first, first + k, first + k + 1}) scene.surface.indices.push_back(q);
     }
 }
 

@@ -21,6 +21,8 @@ struct Arguments {
     int width = 1280, height = 720;
     int n = 2000;
     int seed = 1;
+    bool paused = false;
+    int samples = 0;  ///< multisampling; costly on software renderers
 };
 
 std::string glfw_error_text;
@@ -37,7 +39,7 @@ GLFWwindow* open_window(const Arguments& args) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
+    glfwWindowHint(GLFW_SAMPLES, args.samples);
     GLFWwindow* window = glfwCreateWindow(args.width, args.height, "ccbn-viewer", nullptr, nullptr);
     if (!window) {
         glfwTerminate();
@@ -60,7 +62,7 @@ int run_window(GLFWwindow* window, const Arguments& args) {
         app_for_drop = &app;
         glfwSetDropCallback(window, on_drop);
         if (!args.mesh.empty() && !app.load_mesh(args.mesh)) std::cerr << "ccbn-viewer: " << app.last_error() << '\n';
-        if (args.frames > 0) app.start_optimizer();  // scripted runs watch the optimizer work
+        if (args.frames > 0 && !args.paused) app.start_optimizer();  // scripted runs watch the optimizer work
         for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
             glfwPollEvents();
             ImGui_ImplOpenGL3_NewFrame();
@@ -103,6 +105,8 @@ int main(int argc, char** argv) {
     cli.add_option("--screenshot", args.screenshot, "With --frames: save the window to this PNG at the end");
     cli.add_option("-n", args.n, "Number of points");
     cli.add_option("--seed", args.seed, "Random seed");
+    cli.add_option("--msaa", args.samples, "Multisample antialiasing samples (0: off)");
+    cli.add_flag("--paused", args.paused, "With --frames: do not start the optimizer");
     cli.add_option("--width", args.width, "Window width");
     cli.add_option("--height", args.height, "Window height");
     CLI11_PARSE(cli, argc, argv);

@@ -32,6 +32,9 @@ if(TARGET ccbn-viewer)
   add_test(NAME viewer_window_under_xvfb
     COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:ccbn-viewer> -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_window.png -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_window.cmake)
+  add_test(NAME viewer_headless_fallback
+    COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:ccbn-viewer> -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fallback_work -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_headless_fallback.cmake)
 endif()
 
 # The command line, run as a user would (exit codes, one-line errors, JSON).

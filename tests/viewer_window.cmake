@@ -2,7 +2,7 @@
 # screenshot shows the mesh and the panel. Arguments: VIEWER, MESH, OUT.
 find_program(XVFB_RUN xvfb-run REQUIRED)
 file(REMOVE "${OUT}")
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} --frames 8 --screenshot ${OUT}
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --frames 120 --screenshot ${OUT}
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "ccbn-viewer failed (${rc}):\n${err}")
@@ -14,4 +14,9 @@ file(SIZE "${OUT}" size)
 if(size LESS 20000)
   message(FATAL_ERROR "screenshot too small to show a mesh and a panel (${size} bytes)")
 endif()
-message(STATUS "viewer screenshot ${size} bytes")
+# The optimizer ran on its thread while the frames were drawn.
+string(REGEX MATCH "step ([0-9]+)" step "${out}")
+if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 LESS 1)
+  message(FATAL_ERROR "the optimizer did not advance during the frames:\n${out}")
+endif()
+message(STATUS "viewer screenshot ${size} bytes; ${out}")

@@ -62,23 +62,44 @@ void sum_cells(const std::vector<TriangleBatch>& batches, RestrictedPowerDiagram
 }
 
 void sum_neighbours(const std::vector<TriangleBatch>& batches, RestrictedPowerDiagram& rpd) {
+    // Records grouped by i in batch order (CSR), then per site in parallel:
+    // a stable sort by j keeps each pair's summation order, and so the bits,
+    // independent of the thread count.
     const int n = rpd.site_count();
-    std::vector<std::vector<std::pair<int, double>>> upper(n);  // per i: (j > i, H_ij)
+    std::vector<int> offset(n + 1, 0);
     for (const TriangleBatch& batch : batches)
-        for (const HessianRecord& h : batch.hessian) {
-            auto& row = upper[h.i];
-            auto it = std::find_if(row.begin(), row.end(), [&](const auto& e) { return e.first == h.j; });
-            if (it == row.end()) row.emplace_back(h.j, h.hessian);
-            else it->second += h.hessian;
-        }
-    for (int i = 0; i < n; ++i) {
-        std::sort(upper[i].begin(), upper[i].end());
-        for (const auto& [j, h] : upper[i]) {
-            rpd.neighbours.push_back({i, j, h});
-            ++rpd.valence[i];
-            ++rpd.valence[j];
-        }
+        for (const HessianRecord& h : batch.hessian) ++offset[h.i + 1];
+    for (int i = 0; i < n; ++i) offset[i + 1] += offset[i];
+    std::vector<std::pair<int, double>> grouped(offset[n]);
+    {
+        std::vector<int> fill(offset.begin(), offset.end() - 1);
+        for (const TriangleBatch& batch : batches)
+            for (const HessianRecord& h : batch.hessian) grouped[fill[h.i]++] = {h.j, h.hessian};
     }
+    std::vector<int> distinct(n, 0);
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
+        for (int i = r.begin(); i != r.end(); ++i) {
+            auto first = grouped.begin() + offset[i], last = grouped.begin() + offset[i + 1];
+            std::stable_sort(first, last, [](const auto& a, const auto& b) { return a.first < b.first; });
+            auto out = first;
+            for (auto it = first; it != last; ++it) {
+                if (out != first && (out - 1)->first == it->first) (out - 1)->second += it->second;
+                else *out++ = *it;
+            }
+            distinct[i] = static_cast<int>(out - first);
+        }
+    });
+    std::vector<int> start(n + 1, 0);
+    for (int i = 0; i < n; ++i) start[i + 1] = start[i] + distinct[i];
+    rpd.neighbours.resize(start[n]);
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
+        for (int i = r.begin(); i != r.end(); ++i)
+            for (int k = 0; k < distinct[i]; ++k) {
+                const auto& [j, h] = grouped[offset[i] + k];
+                rpd.neighbours[start[i] + k] = {i, j, h};
+            }
+    });
+    for (const NeighbourPair& p : rpd.neighbours) ++rpd.valence[p.i], ++rpd.valence[p.j];
 }
 
 void gather_geometry(const std::vector<TriangleBatch>& batches, RestrictedPowerDiagram& rpd) {

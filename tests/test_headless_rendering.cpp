@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "headless/headless_snapshot.h"
+#include "optimize/capacity_optimizer.h"
 #include "rpd/restricted_power_diagram.h"
 #include "sampling/random_surface_points.h"
 #include "scene/scene_builder.h"
@@ -98,6 +99,47 @@ TEST(HeadlessRendering, CellBoundariesAppearOnlyWhenDrawn) {
     int without = dark_pixels(headless::render_snapshot(scene, request));
     EXPECT_GT(with, 1500);  // about 150 cells of boundary, a pixel wide
     EXPECT_LT(without, 50);
+}
+
+TEST(HeadlessRendering, ErrorHeatmapIsUniformAfterConvergenceAndNotBefore) {
+    // Cells coloured by relative capacity error on a fixed +-1% scale: white
+    // is on target. Random points give strongly coloured cells; the
+    // optimizer's result gives white ones.
+    SurfaceMesh sphere = test::icosphere(3);
+    OptimizerSetup setup;
+    setup.n = 200;
+    CapacityOptimizer optimizer(sphere, setup);
+    auto coloured_share = [&](const std::vector<Vec3>& points, const std::vector<double>& weights) {
+        RpdOptions options;
+        options.keep_geometry = true;
+        RestrictedPowerDiagram rpd = compute_restricted_power_diagram(sphere, points, weights, options);
+        scene::SceneData data;
+        data.mesh = &sphere;
+        data.rpd = &rpd;
+        scene::SceneStyle style;
+        style.coloring = scene::CellColoring::CapacityError;
+        style.error_range = 0.01;
+        headless::SnapshotRequest request = small_request(240, 240);
+        request.draw.show_points = false;
+        request.draw.show_cell_boundaries = false;
+        render::Image image = headless::render_snapshot(scene::build_scene(data, style), request);
+        // Shading darkens evenly; colour shows as a gap between channels.
+        int surface = 0, coloured = 0;
+        for (size_t k = 0; k < image.rgba.size(); k += 4) {
+            const std::uint8_t* p = &image.rgba[k];
+            if (is_background(p)) continue;
+            ++surface;
+            coloured += std::abs(int(p[0]) - int(p[2])) > 40;
+        }
+        return double(coloured) / surface;
+    };
+    double before = coloured_share(optimizer.points(), optimizer.weights());
+    while (optimizer.step()) {
+    }
+    ASSERT_TRUE(optimizer.state().converged);
+    double after = coloured_share(optimizer.points(), optimizer.weights());
+    EXPECT_GT(before, 0.5);
+    EXPECT_LT(after, 0.01);
 }
 
 }  // namespace

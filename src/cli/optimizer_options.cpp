@@ -29,6 +29,7 @@ void add_optimizer_options(CLI::App* cmd, const std::shared_ptr<OptimizerOptions
     cmd->add_option("--alpha2", p.alpha2, "Vertex threshold scale (delta_x = alpha2/n m^theta2)");
     cmd->add_option("--theta2", p.theta2, "Vertex threshold exponent");
     cmd->add_option("--capacity-tol", p.capacity_tolerance, "Relative capacity std the final weight phase reaches");
+    cmd->add_option("--capacity-max-tol", p.capacity_max_tolerance, "... and the largest relative error of one cell");
     cmd->add_option("--max-weight-iterations", p.max_weight_iterations, "Newton iterations per weight phase");
     cmd->add_option("--max-vertex-iterations", p.max_vertex_iterations, "Iterations per vertex phase");
     cmd->add_option("--max-final-weight-iterations", p.max_final_weight_iterations, "Newton iterations of the final phase");

@@ -35,6 +35,9 @@ public:
     void draw(const Camera& camera, int width, int height, const DrawOptions& options);
     /// The current framebuffer, top row first.
     Image read_pixels(int width, int height) const;
+    /// Draws into an offscreen framebuffer of any size and reads it back
+    /// (screenshots at a chosen resolution). \throw GLError.
+    Image draw_offscreen(const Camera& camera, int width, int height, const DrawOptions& options);
 
 private:
     struct Gpu;

@@ -23,6 +23,7 @@ struct Arguments {
     int seed = 1;
     bool paused = false;
     int samples = 0;  ///< multisampling; costly on software renderers
+    std::string view_size;  ///< "WxH": screenshot of the 3D view alone at this size
 };
 
 std::string glfw_error_text;
@@ -73,7 +74,8 @@ int run_window(GLFWwindow* window, const Arguments& args) {
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             if (args.frames > 0 && frame + 1 >= args.frames) {
                 if (!args.screenshot.empty()) {
-                    app.save_screenshot(args.screenshot, true);
+                    if (!args.view_size.empty()) app.set_screenshot_size(args.view_size);
+                    app.save_screenshot(args.screenshot, args.view_size.empty());
                     std::cerr << "ccbn-viewer: wrote " << args.screenshot << '\n';
                 }
                 std::vector<double> times(app.frame_times().begin() + std::min<size_t>(2, app.frame_times().size()),
@@ -105,6 +107,7 @@ int main(int argc, char** argv) {
     cli.add_option("--screenshot", args.screenshot, "With --frames: save the window to this PNG at the end");
     cli.add_option("-n", args.n, "Number of points");
     cli.add_option("--seed", args.seed, "Random seed");
+    cli.add_option("--view-size", args.view_size, "With --screenshot: the 3D view alone at WIDTHxHEIGHT");
     cli.add_option("--msaa", args.samples, "Multisample antialiasing samples (0: off)");
     cli.add_flag("--paused", args.paused, "With --frames: do not start the optimizer");
     cli.add_option("--width", args.width, "Window width");

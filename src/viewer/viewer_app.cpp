@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 #include <iomanip>
@@ -95,10 +96,6 @@ void ViewerApp::frame() {
     int width = 0, height = 0;
     glfwGetFramebufferSize(window_, &width, &height);
     renderer_.draw(camera_, width, height, draw_);
-    if (!screenshot_with_panels_) {
-        view_pixels_.resize(size_t(width) * height * 4);
-        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, view_pixels_.data());
-    }
     draw_panels();
 }
 
@@ -201,6 +198,7 @@ void ViewerApp::parameters_panel() {
     changed |= ImGui::InputDouble("alpha2", &p.alpha2, 0.01, 0.1, "%.4g");
     changed |= ImGui::InputDouble("theta2", &p.theta2, 0.05, 0.2, "%.4g");
     changed |= ImGui::InputDouble("capacity tol", &p.capacity_tolerance, 0, 0, "%.3g");
+    changed |= ImGui::InputDouble("max error tol", &p.capacity_max_tolerance, 0, 0, "%.3g");
     changed |= ImGui::InputDouble("vertex drift", &p.max_vertex_drift, 0.01, 0.1, "%.3g");
     changed |= ImGui::InputDouble("noise sigma", &p.noise_sigma, 0.05, 0.1, "%.3g");
     changed |= ImGui::InputInt("weight its", &p.max_weight_iterations);
@@ -272,7 +270,7 @@ void ViewerApp::export_panel() {
     if (!shown_ || !ImGui::CollapsingHeader("Export")) return;
     ImGui::InputText("screenshot", screenshot_field_, sizeof screenshot_field_);
     ImGui::Checkbox("with panels", &screenshot_with_panels_);
-    ImGui::SameLine();
+    if (!screenshot_with_panels_) ImGui::InputInt2("size", screenshot_size_);
     if (ImGui::Button("Save PNG")) report_errors(message_, [&] { save_screenshot(screenshot_field_, screenshot_with_panels_); });
     ImGui::InputText("points", points_field_, sizeof points_field_);
     if (ImGui::Button("Save points"))
@@ -302,18 +300,21 @@ void ViewerApp::picked_panel() {
     ImGui::Text("relative error %.3e   weight %.4g", (m - t) / t, shown_->weights[i]);
 }
 
+void ViewerApp::set_screenshot_size(const std::string& size) {
+    int w = 0, h = 0;
+    if (std::sscanf(size.c_str(), "%dx%d", &w, &h) == 2) screenshot_size_[0] = w, screenshot_size_[1] = h;
+}
+
 void ViewerApp::save_screenshot(const std::string& path, bool with_panels) {
-    int width = 0, height = 0;
-    glfwGetFramebufferSize(window_, &width, &height);
-    if (with_panels || view_pixels_.size() != size_t(width) * height * 4) {
+    if (with_panels) {
+        int width = 0, height = 0;
+        glfwGetFramebufferSize(window_, &width, &height);
         render::write_png(renderer_.read_pixels(width, height), path);
         return;
     }
-    render::Image image;
-    image.width = width;
-    image.height = height;
-    image.rgba = view_pixels_;
-    render::write_png(render::flipped_vertically(image), path);
+    // The 3D view alone, at the chosen size, in an offscreen framebuffer.
+    int w = std::clamp(screenshot_size_[0], 16, 8192), h = std::clamp(screenshot_size_[1], 16, 8192);
+    render::write_png(renderer_.draw_offscreen(camera_, w, h, draw_), path);
 }
 
 }  // namespace ccbn::viewer

@@ -28,6 +28,8 @@ public:
     /// The window as last drawn (with panels), or the 3D view alone.
     void save_screenshot(const std::string& path, bool with_panels);
     const std::string& last_error() const { return error_; }
+    /// "1920x1080" for screenshots without panels (ignored if malformed).
+    void set_screenshot_size(const std::string& size);
     /// One line: phase, step, capacity error (printed by scripted runs).
     std::string status_line() const;
     const std::vector<double>& frame_times() const { return frame_times_; }
@@ -65,6 +67,7 @@ private:
     char points_field_[1024] = "ccbn-points.ply";
     char report_field_[1024] = "ccbn-report.json";
     bool screenshot_with_panels_ = true;
+    int screenshot_size_[2] = {1920, 1080};  ///< for screenshots without panels
     int n_field_ = 2000;
     int seed_field_ = 1;
     int picked_ = -1;
@@ -72,7 +75,6 @@ private:
     double press_x_ = 0, press_y_ = 0;
     std::vector<double> frame_times_;
     double last_frame_ = 0;
-    std::vector<unsigned char> view_pixels_;  ///< 3D view before the panels, for screenshots without them
 };
 
 }  // namespace ccbn::viewer

@@ -27,6 +27,7 @@ nlohmann::json optimizer_report(const OptimizerState& s, const OptimizerParams& 
           {"max_final_weight_iterations", p.max_final_weight_iterations},
           {"init_lloyd_iterations", p.init_lloyd_iterations},
           {"capacity_tolerance", p.capacity_tolerance},
+          {"capacity_max_tolerance", p.capacity_max_tolerance},
           {"vertex_step", to_string(p.vertex_step)},
           {"step_rule", to_string(p.step_rule)},
           {"solver", to_string(p.solver)},

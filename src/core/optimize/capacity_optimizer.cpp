@@ -153,15 +153,17 @@ void CapacityOptimizer::start_weight_phase(Phase phase) {
 
 void CapacityOptimizer::step_weights() {
     const bool final_phase = state_.phase == Phase::FinalWeights;
-    bool reached = state_.weight_gradient_norm <= state_.delta_w &&
-                   (!final_phase || state_.capacity_rel_std <= setup_.params.capacity_tolerance);
+    auto at_tolerance = [&] {
+        return state_.capacity_rel_std <= setup_.params.capacity_tolerance &&
+               state_.capacity_max_rel_err <= setup_.params.capacity_max_tolerance;
+    };
+    bool reached = state_.weight_gradient_norm <= state_.delta_w && (!final_phase || at_tolerance());
     if (!reached) {
         if (!newton_iteration()) return;
         ++state_.phase_iteration;
         if (final_phase) ++state_.final_weight_iterations;
         else ++state_.weight_iterations, ++state_.newton_per_weight_phase.back();
-        reached = state_.weight_gradient_norm <= state_.delta_w &&
-                  (!final_phase || state_.capacity_rel_std <= setup_.params.capacity_tolerance);
+        reached = state_.weight_gradient_norm <= state_.delta_w && (!final_phase || at_tolerance());
     }
     if (final_phase) {
         if (reached) {
@@ -169,7 +171,8 @@ void CapacityOptimizer::step_weights() {
             state_.phase = Phase::Done;
         } else if (state_.phase_iteration >= setup_.params.max_final_weight_iterations) {
             state_.message = "the final weight phase stopped at relative capacity std " +
-                             std::to_string(state_.capacity_rel_std) + " after " +
+                             std::to_string(state_.capacity_rel_std) + " (max " +
+                             std::to_string(state_.capacity_max_rel_err) + ") after " +
                              std::to_string(state_.phase_iteration) + " Newton iterations";
             state_.phase = Phase::Done;
         }

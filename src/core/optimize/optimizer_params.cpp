@@ -24,6 +24,7 @@ void validate(const OptimizerParams& p) {
     require_positive(p.theta2, "--theta2");
     require_positive(p.capacity_tolerance, "--capacity-tol");
     require_positive(p.max_vertex_drift, "--max-vertex-drift");
+    require_positive(p.capacity_max_tolerance, "--capacity-max-tol");
     if (!std::isfinite(p.noise_sigma) || p.noise_sigma < 0) throw InputError("--noise", "must be 0 or a positive number");
     require_count(p.max_weight_iterations, 1, "--max-weight-iterations");
     require_count(p.max_vertex_iterations, 0, "--max-vertex-iterations");

@@ -11,6 +11,7 @@
 #include "optimizer_options.h"
 #include "rpd/restricted_power_diagram.h"
 #include "util/errors.h"
+#include "util/stopwatch.h"
 
 namespace ccbn::cli {
 namespace {
@@ -87,11 +88,11 @@ struct SampleRun {
 };
 
 SampleRun run_optimizer(const std::shared_ptr<const SurfaceMesh>& mesh, const OptimizerSetup& setup) {
-    auto start = std::chrono::steady_clock::now();
+    auto start = Clock::now();
     CapacityOptimizer optimizer(mesh, setup);
     while (optimizer.step()) {
     }
-    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), optimizer.state()};
+    return {seconds_since(start), optimizer.state()};
 }
 
 void run_bench_sample(const BenchSampleArguments& args, const OptimizerOptions& options) {

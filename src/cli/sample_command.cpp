@@ -13,6 +13,7 @@
 #include "optimize/capacity_optimizer.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/stopwatch.h"
 
 namespace ccbn::cli {
 namespace {
@@ -56,8 +57,8 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     if (!args.report.empty()) check_writable(args.report, "--report");
     LoadedMesh loaded = load_mesh(args.mesh, args.density);
 
-    auto start = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    auto start = Clock::now();
+    auto elapsed = [&] { return seconds_since(start); };
     CapacityOptimizer optimizer(loaded.mesh, setup);
     while (optimizer.step())
         if (!args.quiet) print_progress(optimizer.state(), elapsed());

@@ -1,18 +1,14 @@
 #include "optimize/capacity_optimizer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "sampling/random_surface_points.h"
 #include "util/errors.h"
+#include "util/stopwatch.h"
 
 namespace ccbn {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // More points than this per triangle vertex is no longer sampling a surface.
 constexpr int kMaxPointsPerVertex = 64;
@@ -93,7 +89,7 @@ void CapacityOptimizer::start() {
 
 bool CapacityOptimizer::step() {
     if (finished()) return false;
-    auto start_time = std::chrono::steady_clock::now();
+    auto start_time = Clock::now();
     double accounted = state_.timings.rpd + state_.timings.linear_solve + state_.timings.projection;
     try {
         switch (state_.phase) {
@@ -212,7 +208,7 @@ void CapacityOptimizer::fail(const std::string& why) {
 }
 
 RestrictedPowerDiagram CapacityOptimizer::diagram_of(const std::vector<Vec3>& x, const std::vector<double>& w) {
-    auto start_time = std::chrono::steady_clock::now();
+    auto start_time = Clock::now();
     RpdOptions options;
     options.keep_geometry = setup_.keep_geometry;
     RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh_, x, w, options);

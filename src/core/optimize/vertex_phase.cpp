@@ -1,9 +1,9 @@
 // The vertex phase of CapacityOptimizer: with the weights fixed, move the
 // points to lower F: a Lloyd step to the weighted barycenters, or one L-BFGS
 // iteration on F with tangent gradients; points go back onto the surface.
-#include <chrono>
 
 #include "optimize/capacity_optimizer.h"
+#include "util/stopwatch.h"
 
 namespace ccbn {
 namespace {
@@ -37,13 +37,13 @@ double CapacityOptimizer::functional(const RestrictedPowerDiagram& rpd, const st
 }
 
 void CapacityOptimizer::move_points(const std::vector<Vec3>& proposed) {
-    auto start = std::chrono::steady_clock::now();
+    auto start = Clock::now();
     std::vector<SurfacePoint> projected = projector_.closest_all(proposed);
     for (size_t i = 0; i < projected.size(); ++i) {
         points_[i] = projected[i].position;
         point_triangle_[i] = projected[i].triangle;
     }
-    state_.timings.projection += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state_.timings.projection += seconds_since(start);
 }
 
 void CapacityOptimizer::lloyd_iteration() {

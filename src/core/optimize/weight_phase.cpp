@@ -2,12 +2,12 @@
 // concave F(W) for fixed points, and the bridging of cells the Newton system
 // cannot reach.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "optimize/capacity_optimizer.h"
 #include "optimize/newton_direction.h"
 #include "rpd/lifted_sites.h"
+#include "util/stopwatch.h"
 
 namespace ccbn {
 namespace {
@@ -25,9 +25,9 @@ Eigen::VectorXd capacity_residual(const std::vector<double>& targets, const std:
 
 bool CapacityOptimizer::newton_iteration() {
     const Eigen::VectorXd residual = capacity_residual(targets_, rpd_.capacity);
-    auto solve_start = std::chrono::steady_clock::now();
+    auto solve_start = Clock::now();
     NewtonDirection direction = newton_direction(rpd_, residual, setup_.params.solver);
-    state_.timings.linear_solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
+    state_.timings.linear_solve += seconds_since(solve_start);
 
     const double floor = std::max(1e-3 * residual.norm(), 0.1 * setup_.params.capacity_tolerance * total_mass_ / setup_.n);
     if (direction.unsolvable_norm > floor && bridge_separated_cells(direction.piece_of_site, direction.pieces)) return true;

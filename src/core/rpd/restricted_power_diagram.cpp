@@ -1,12 +1,12 @@
 #include "rpd/restricted_power_diagram.h"
 
 #include <algorithm>
-#include <chrono>
 #include <tbb/parallel_for.h>
 
 #include "rpd/lifted_sites.h"
 #include "rpd/site_neighbourhoods.h"
 #include "rpd/triangle_clipper.h"
+#include "util/stopwatch.h"
 
 namespace ccbn {
 namespace {
@@ -14,10 +14,6 @@ namespace {
 // Fixed batch boundaries make the summation order, and so the result bits,
 // independent of the number of threads.
 constexpr int kTrianglesPerBatch = 256;
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::vector<int> vertex_owners(const SurfaceMesh& mesh, const LiftedSites& lifted) {
     std::vector<int> owner(mesh.positions.size());
@@ -141,7 +137,7 @@ RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh,
     rpd.valence.assign(n, 0);
     if (n == 0) return rpd;
 
-    auto start = std::chrono::steady_clock::now();
+    auto start = Clock::now();
     LiftedSites lifted(sites, weights);
     SiteNeighbourhoods neighbourhoods;
     std::vector<int> owner;
@@ -151,13 +147,13 @@ RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh,
     owner = vertex_owners(mesh, lifted);  // the 4D nearest is exact for any weights
     rpd.timings.neighbourhoods = seconds_since(start);
 
-    start = std::chrono::steady_clock::now();
+    start = Clock::now();
     ClipContext context{mesh,  sites, weights, lifted, neighbourhoods, owner, options.keep_geometry,
                         1e-12 * bounding_diagonal(mesh)};
     std::vector<TriangleBatch> batches = clip_all_triangles(context);
     rpd.timings.clipping = seconds_since(start);
 
-    start = std::chrono::steady_clock::now();
+    start = Clock::now();
     sum_cells(batches, rpd);
     sum_neighbours(batches, rpd);
     if (options.keep_geometry) gather_geometry(batches, rpd);

@@ -107,3 +107,18 @@ if(rc EQUAL 0)
   message(FATAL_ERROR "sample into a missing folder succeeded")
 endif()
 message(STATUS "sample end-to-end checks passed")
+
+# Multi-capacity: the output carries each point's class and target.
+execute_process(COMMAND ${CCBN} sample ${ASSETS}/sphere966.off -n 200 --classes 1:2 --class-shares 3:1 -o ${WORK}/mc.ply --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(READ ${WORK}/mc.ply header LIMIT 400)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "sample --classes failed (${rc}): ${err}")
+endif()
+expect_contains("${header}" "property int class" "multi-capacity PLY")
+expect_contains("${header}" "property double target" "multi-capacity PLY")
+execute_process(COMMAND ${CCBN} sample ${ASSETS}/sphere966.off -n 20 --classes 1:0 -o ${WORK}/never.ply --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR EXISTS ${WORK}/never.ply)
+  message(FATAL_ERROR "--classes 1:0 was accepted")
+endif()

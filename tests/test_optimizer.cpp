@@ -3,12 +3,14 @@
 // vertex phases, determinism, and cells kept non-empty by the damped Newton.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "analysis/capacity_statistics.h"
 #include "mesh/mesh_loader.h"
 #include "optimize/capacity_optimizer.h"
+#include "sampling/point_classes.h"
 #include "test_meshes.h"
 #include "util/errors.h"
 
@@ -61,6 +63,34 @@ TEST(CapacityOptimizer, ConvergesOnTwoComponents) {
     // cell must span the gap, which the Newton system alone cannot create.
     OptimizerState s = expect_converges(test::two_components(), setup_for(60, 3));
     EXPECT_GT(s.bridges, 0);
+}
+
+TEST(CapacityOptimizer, EveryPointReachesItsClassTarget) {
+    // Two classes, capacities 1:2, a quarter of the points in the large class.
+    OptimizerSetup setup = setup_for(240, 6);
+    setup.point_class = assign_classes(240, {3, 1});
+    ASSERT_EQ(std::count(setup.point_class.begin(), setup.point_class.end(), 1), 60);
+    for (int c : setup.point_class) setup.target_ratio.push_back(c == 0 ? 1.0 : 2.0);
+    SurfaceMesh sphere = test::icosphere(3);
+    expect_converges(sphere, setup);
+    // 180 small + 60 large cells of twice the size share the area.
+    const double small = density_integral(sphere) / (180 + 2 * 60);
+    CapacityOptimizer optimizer(sphere, setup);
+    while (optimizer.step()) {
+    }
+    for (int i = 0; i < 240; ++i)
+        EXPECT_NEAR(optimizer.diagram().capacity[i], (setup.point_class[i] + 1) * small, 1e-5 * small);
+}
+
+TEST(PointClasses, ExactCountsAndClearErrors) {
+    std::vector<int> classes = assign_classes(10, {1, 1, 1});
+    ASSERT_EQ(classes.size(), 10u);
+    EXPECT_EQ(std::count(classes.begin(), classes.end(), 0), 4);  // the largest remainder goes first
+    EXPECT_EQ(std::count(classes.begin(), classes.end(), 2), 3);
+    EXPECT_EQ(parse_ratio_list("1:2.5", "--classes"), (std::vector<double>{1, 2.5}));
+    EXPECT_THROW(parse_ratio_list("1:-2", "--classes"), InputError);
+    EXPECT_THROW(parse_ratio_list("1::2", "--classes"), InputError);
+    EXPECT_THROW(parse_ratio_list("a", "--classes"), InputError);
 }
 
 TEST(CapacityOptimizer, ArmijoRuleAndLbfgsAndCgAlsoConverge) {

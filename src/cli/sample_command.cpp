@@ -11,6 +11,7 @@
 #include "optimizer_options.h"
 #include "io/optimizer_report.h"
 #include "optimize/capacity_optimizer.h"
+#include "sampling/point_classes.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/stopwatch.h"
@@ -19,7 +20,7 @@ namespace ccbn::cli {
 namespace {
 
 struct SampleArguments {
-    std::string mesh, density, output, report;
+    std::string mesh, density, output, report, classes, class_shares;
     int n = 0;
     unsigned long seed = 1;
     int threads = 0;
@@ -52,6 +53,19 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     setup.params = options.resolved();
     setup.n = args.n;
     setup.seed = args.seed;
+    PointClasses classes;
+    if (!args.classes.empty()) {
+        if (args.n < 1) throw InputError("-n", "the number of points must be at least 1");
+        classes.ratios = parse_ratio_list(args.classes, "--classes");
+        classes.shares = args.class_shares.empty() ? std::vector<double>(classes.ratios.size(), 1.0)
+                                                   : parse_ratio_list(args.class_shares, "--class-shares");
+        if (classes.shares.size() != classes.ratios.size())
+            throw InputError("--class-shares", "needs one share per class of --classes");
+        setup.point_class = assign_classes(args.n, classes.shares);
+        for (int c : setup.point_class) setup.target_ratio.push_back(classes.ratios[c]);
+    } else if (!args.class_shares.empty()) {
+        throw InputError("--class-shares", "goes with --classes");
+    }
     PointFileFormat format = point_format_for(args.output, args.ascii);
     check_writable(args.output, "-o");
     if (!args.report.empty()) check_writable(args.report, "--report");
@@ -70,9 +84,11 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     PointColumns columns;
     columns.doubles.push_back({"capacity", &optimizer.diagram().capacity});
     columns.doubles.push_back({"target", &optimizer.targets()});
+    if (!setup.point_class.empty()) columns.ints.push_back({"class", &optimizer.point_class()});
     write_point_set(args.output, format, optimizer.points(), optimizer.weights(), columns);
     if (!args.report.empty()) {
         nlohmann::json report = ccbn::optimizer_report(s, optimizer.params(), args.n, args.mesh, args.seed, seconds);
+        if (!setup.point_class.empty()) report["classes"] = {{"ratios", classes.ratios}, {"shares", classes.shares}};
         write_file_atomically(args.report, [&](std::ostream& out) { out << std::setprecision(17) << report.dump(1) << '\n'; });
     }
     if (!args.quiet)
@@ -98,6 +114,8 @@ void add_sample_command(CLI::App& app) {
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     cmd->add_option("-o,--output", args->output, "Point file: .ply (binary; --ascii), .xyz or .csv")->required();
     cmd->add_option("--report", args->report, "Write a JSON report (parameters, history, timings)");
+    cmd->add_option("--classes", args->classes, "Multi-capacity: capacity ratios of the classes, e.g. 1:2");
+    cmd->add_option("--class-shares", args->class_shares, "Share of the points per class, e.g. 3:1 (default equal)");
     cmd->add_flag("--ascii", args->ascii, "ASCII PLY output");
     cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
     add_optimizer_options(cmd, options);

@@ -50,6 +50,7 @@ void run_snapshot(const SnapshotArguments& args) {
         rpd = compute_restricted_power_diagram(loaded.mesh, sites.points, sites.weights, options);
         data.sites = &sites.points;
         data.rpd = &rpd;
+        if (!sites.classes.empty()) data.site_class = &sites.classes;
     }
     if (!args.points_out.empty()) {
         if (!has_sites) throw InputError("--points-out", "needs --points or --random");

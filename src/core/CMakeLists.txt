@@ -23,6 +23,7 @@ add_library(ccbn_core STATIC
   rpd/restricted_power_diagram.cpp
   rpd/site_neighbourhoods.cpp
   rpd/triangle_clipper.cpp
+  sampling/point_classes.cpp
   sampling/random_surface_points.cpp
   util/atomic_file.cpp)
 target_include_directories(ccbn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

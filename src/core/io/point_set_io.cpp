@@ -26,6 +26,8 @@ PointSet read_ply_points(const std::string& path) {
     for (size_t i = 0; i < ply.count; ++i) set.points.emplace_back(x[i], y[i], z[i]);
     set.has_weights = ply.properties.count("weight") > 0;
     set.weights = set.has_weights ? ply.properties["weight"] : std::vector<double>(ply.count, 0.0);
+    if (ply.properties.count("class"))
+        for (double c : ply.properties["class"]) set.classes.push_back(static_cast<int>(c));
     return set;
 }
 

@@ -12,6 +12,7 @@ struct PointSet {
     std::vector<Vec3> points;
     std::vector<double> weights;  ///< zeros when the file has none
     bool has_weights = false;
+    std::vector<int> classes;  ///< PLY vertex property `class` (multi-capacity), empty if absent
 };
 
 /// \throw InputError naming the file and the reason (missing, malformed,

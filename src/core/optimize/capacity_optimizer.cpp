@@ -43,6 +43,8 @@ CapacityOptimizer::CapacityOptimizer(std::shared_ptr<const SurfaceMesh> mesh_ptr
         throw InputError("targets", "one target ratio per point is needed");
     for (double r : setup_.target_ratio)
         if (!(r > 0) || !std::isfinite(r)) throw InputError("targets", "target ratios must be positive");
+    if (!setup_.point_class.empty() && static_cast<int>(setup_.point_class.size()) != n)
+        throw InputError("classes", "one class per point is needed");
     total_mass_ = density_integral(mesh);
     mean_cell_area_ = surface_area(mesh) / n;
     start();
@@ -67,8 +69,7 @@ void CapacityOptimizer::start() {
     const int n = setup_.n;
     state_ = OptimizerState{};
     set_params(setup_.params);
-    std::vector<Vec3> initial =
-        setup_.initial_points.empty() ? random_surface_points(mesh_, n, setup_.seed) : setup_.initial_points;
+    std::vector<Vec3> initial = setup_.initial_points.empty() ? initial_points() : setup_.initial_points;
     points_.clear();
     point_triangle_.clear();
     for (const SurfacePoint& p : projector_.closest_all(initial)) {
@@ -85,6 +86,22 @@ void CapacityOptimizer::start() {
     update_diagram();
     if (setup_.params.init_lloyd_iterations == 0) start_weight_phase(Phase::Weights);
     record_history();
+}
+
+std::vector<Vec3> CapacityOptimizer::initial_points() const {
+    if (setup_.point_class.empty()) return random_surface_points(mesh_, setup_.n, setup_.seed);
+    // Paper Section 4.1: each class is sampled on its own, so no class
+    // starts clustered where another happened to fall.
+    int classes = *std::max_element(setup_.point_class.begin(), setup_.point_class.end()) + 1;
+    std::vector<Vec3> points(setup_.n);
+    for (int c = 0; c < classes; ++c) {
+        std::vector<int> members;
+        for (int i = 0; i < setup_.n; ++i)
+            if (setup_.point_class[i] == c) members.push_back(i);
+        std::vector<Vec3> drawn = random_surface_points(mesh_, static_cast<int>(members.size()), setup_.seed + 7919 * c);
+        for (size_t k = 0; k < members.size(); ++k) points[members[k]] = drawn[k];
+    }
+    return points;
 }
 
 bool CapacityOptimizer::step() {

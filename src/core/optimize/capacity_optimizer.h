@@ -24,6 +24,7 @@ struct OptimizerSetup {
     std::uint64_t seed = 1;
     OptimizerParams params;
     std::vector<double> target_ratio;  ///< theta_i per point (multi-capacity); empty: uniform
+    std::vector<int> point_class;      ///< optional class per point: each class is initialized separately
     std::vector<Vec3> initial_points;  ///< optional: start here instead of random points
     bool keep_geometry = false;        ///< keep cell polygons in diagram() (for drawing)
 };
@@ -56,11 +57,13 @@ public:
     const std::vector<Vec3>& points() const { return points_; }
     const std::vector<double>& weights() const { return weights_; }
     const std::vector<double>& targets() const { return targets_; }
+    const std::vector<int>& point_class() const { return setup_.point_class; }
     const RestrictedPowerDiagram& diagram() const { return rpd_; }
     const SurfaceMesh& mesh() const { return *mesh_ptr_; }
 
 private:
     void start();
+    std::vector<Vec3> initial_points() const;
     void start_weight_phase(Phase phase);
     void step_initializing();
     void step_weights();

@@ -17,6 +17,11 @@ double valence6_share(const RestrictedPowerDiagram& rpd) {
 
 }  // namespace
 
+static int optimizer_threads(int requested) {
+    if (requested > 0) return requested;
+    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+}
+
 std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSettings& settings) const {
     OptimizerSetup setup;
     setup.n = settings.n;
@@ -29,8 +34,9 @@ std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSet
 LiveOptimization::LiveOptimization(std::shared_ptr<const SurfaceMesh> mesh, RunSettings settings,
                                    scene::SceneStyle style)
     : mesh_(std::move(mesh)), settings_(settings), style_(style) {
+    arena_ = std::make_unique<tbb::task_arena>(optimizer_threads(settings_.threads));
     // The first snapshot is published here, so latest() is never empty.
-    optimizer_ = make_optimizer(settings_);
+    arena_->execute([&] { optimizer_ = make_optimizer(settings_); });
     publish();
     thread_ = std::thread([this] { thread_main(); });
 }
@@ -57,9 +63,15 @@ void LiveOptimization::pause() {
     changed_.notify_all();
 }
 
-void LiveOptimization::step() { request_manual(Manual::Step); }
-void LiveOptimization::step_weights() { request_manual(Manual::Weights); }
-void LiveOptimization::step_vertices() { request_manual(Manual::Vertices); }
+void LiveOptimization::step() {
+    request_manual(Manual::Step);
+}
+void LiveOptimization::step_weights() {
+    request_manual(Manual::Weights);
+}
+void LiveOptimization::step_vertices() {
+    request_manual(Manual::Vertices);
+}
 
 void LiveOptimization::request_manual(Manual manual) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -114,23 +126,31 @@ void LiveOptimization::thread_main() {
         if (work.quit) return;
         std::string error;
         try {
-            if (work.reset) {
-                optimizer_ = make_optimizer(*work.reset);
-                settings_ = *work.reset;
-            }
-            if (work.params) {
-                optimizer_->set_params(*work.params);
-                settings_.params = *work.params;
-            }
-            if (work.style) style_ = *work.style;
-            running_ = work.running;
-            switch (work.manual) {
-                case Manual::Step: optimizer_->step(); break;
-                case Manual::Weights: optimizer_->manual_weight_step(); break;
-                case Manual::Vertices: optimizer_->manual_vertex_step(); break;
-                case Manual::None:
-                    if (running_ && !optimizer_->step()) running_ = false;
-            }
+            arena_->execute([&] {
+                if (work.reset) {
+                    optimizer_ = make_optimizer(*work.reset);
+                    settings_ = *work.reset;
+                }
+                if (work.params) {
+                    optimizer_->set_params(*work.params);
+                    settings_.params = *work.params;
+                }
+                if (work.style) style_ = *work.style;
+                running_ = work.running;
+                switch (work.manual) {
+                    case Manual::Step:
+                        optimizer_->step();
+                        break;
+                    case Manual::Weights:
+                        optimizer_->manual_weight_step();
+                        break;
+                    case Manual::Vertices:
+                        optimizer_->manual_vertex_step();
+                        break;
+                    case Manual::None:
+                        if (running_ && !optimizer_->step()) running_ = false;
+                }
+            });
         } catch (const std::exception& e) {
             error = e.what();
             running_ = false;

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <tbb/task_arena.h>
 #include <thread>
 
 #include "optimize/capacity_optimizer.h"
@@ -22,6 +23,9 @@ struct RunSettings {
     int n = 2000;
     std::uint64_t seed = 1;
     OptimizerParams params;
+    /// Worker threads of the optimizer; 0: all cores but one, so that the
+    /// render loop keeps a core (software GL renders on the CPU too).
+    int threads = 0;
 };
 
 /// Everything a frame needs, frozen after one step.
@@ -84,6 +88,7 @@ private:
 
     // Owned by the worker thread only.
     std::unique_ptr<CapacityOptimizer> optimizer_;
+    std::unique_ptr<tbb::task_arena> arena_;  ///< where the optimizer's parallel loops run
     RunSettings settings_;
     scene::SceneStyle style_;
     bool running_ = false;

@@ -82,7 +82,7 @@ void LiveOptimization::request_manual(Manual manual) {
 
 void LiveOptimization::reset(int n, std::uint64_t seed) {
     std::lock_guard<std::mutex> lock(mutex_);
-    RunSettings next = pending_.reset.value_or(RunSettings{});
+    RunSettings next = pending_.reset.value_or(latest()->settings);
     next.n = n;
     next.seed = seed;
     next.params = pending_.params.value_or(latest()->settings.params);

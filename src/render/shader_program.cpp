@@ -41,6 +41,7 @@ ShaderProgram::ShaderProgram(const std::string& name) {
     if (!ok) {
         char log[2048];
         glGetProgramInfoLog(program_, sizeof log, nullptr, log);
+        glDeleteProgram(program_);  // the destructor does not run for a throwing constructor
         throw GLError("program " + name + " does not link: " + log);
     }
 }

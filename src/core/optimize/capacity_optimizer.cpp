@@ -241,18 +241,17 @@ void CapacityOptimizer::update_diagram() {
 void CapacityOptimizer::update_measures() {
     const int n = setup_.n;
     const double mean = total_mass_ / n;
-    double squares = 0, max_rel = 0, gradient = 0;
+    double squares = 0, max_rel = 0;
     for (int i = 0; i < n; ++i) {
         double diff = rpd_.capacity[i] - targets_[i];
         squares += diff * diff;
         max_rel = std::max(max_rel, std::abs(diff) / targets_[i]);
-        gradient += diff * diff;
     }
     state_.capacity_rel_std = std::sqrt(squares / n) / mean;
     state_.capacity_max_rel_err = max_rel;
-    state_.weight_gradient_norm = std::sqrt(gradient);
+    state_.weight_gradient_norm = std::sqrt(squares);  // |m^c - m|
     state_.position_gradient_norm = tangent_gradient().norm();
-    state_.functional = functional(rpd_, points_, weights_);
+    state_.functional = functional(rpd_, weights_);
     state_.empty_cells = rpd_.empty_cells();
 }
 

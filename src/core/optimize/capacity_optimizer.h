@@ -78,8 +78,8 @@ private:
     void lloyd_iteration();
     void lbfgs_iteration();
     Eigen::VectorXd tangent_gradient() const;
-    double functional(const RestrictedPowerDiagram& rpd, const std::vector<Vec3>& x,
-                      const std::vector<double>& w) const;
+    /// F(X, W) from a diagram of X with weights w.
+    double functional(const RestrictedPowerDiagram& rpd, const std::vector<double>& w) const;
     void move_points(const std::vector<Vec3>& proposed);
 
     void update_diagram();

@@ -29,8 +29,7 @@ Eigen::VectorXd CapacityOptimizer::tangent_gradient() const {
     return g;
 }
 
-double CapacityOptimizer::functional(const RestrictedPowerDiagram& rpd, const std::vector<Vec3>&,
-                                     const std::vector<double>& w) const {
+double CapacityOptimizer::functional(const RestrictedPowerDiagram& rpd, const std::vector<double>& w) const {
     double f = 0;
     for (size_t i = 0; i < w.size(); ++i) f += rpd.energy[i] - w[i] * (rpd.capacity[i] - targets_[i]);
     return f;
@@ -68,13 +67,13 @@ void CapacityOptimizer::lbfgs_iteration() {
     const std::vector<Vec3> saved_points = points_;
     const std::vector<int> saved_triangles = point_triangle_;
     const double f0 = state_.functional;
-    for (int attempt = 0, tau_halvings = 0; attempt < kMaxBacktracks; ++attempt, ++tau_halvings) {
-        const double tau = std::ldexp(1.0, -tau_halvings);
+    for (int attempt = 0; attempt < kMaxBacktracks; ++attempt) {
+        const double tau = std::ldexp(1.0, -attempt);
         std::vector<Vec3> proposed(points_.size());
         for (size_t i = 0; i < points_.size(); ++i) proposed[i] = saved_points[i] + tau * d.segment<3>(3 * i);
         move_points(proposed);
         RestrictedPowerDiagram rpd = diagram_of(points_, weights_);
-        if (functional(rpd, points_, weights_) <= f0 + kArmijo * tau * g.dot(d)) {
+        if (functional(rpd, weights_) <= f0 + kArmijo * tau * g.dot(d)) {
             rpd_ = std::move(rpd);
             update_measures();
             lbfgs_.push(flatten(points_) - x, tangent_gradient() - g);

@@ -12,7 +12,7 @@
 namespace ccbn {
 namespace {
 
-constexpr int kMaxHalvings = 30;
+constexpr int kMaxHalvings = 31;  // tau down to 2^-31
 constexpr double kArmijo = 1e-4;
 
 Eigen::VectorXd capacity_residual(const std::vector<double>& targets, const std::vector<double>& capacity) {
@@ -29,12 +29,14 @@ bool CapacityOptimizer::newton_iteration() {
     NewtonDirection direction = newton_direction(rpd_, residual, setup_.params.solver);
     state_.timings.linear_solve += seconds_since(solve_start);
 
-    const double floor = std::max(1e-3 * residual.norm(), 0.1 * setup_.params.capacity_tolerance * total_mass_ / setup_.n);
-    if (direction.unsolvable_norm > floor && bridge_separated_cells(direction.piece_of_site, direction.pieces)) return true;
+    const double negligible =
+        std::max(1e-3 * residual.norm(), 0.1 * setup_.params.capacity_tolerance * total_mass_ / setup_.n);
+    if (direction.unsolvable_norm > negligible && bridge_separated_cells(direction.piece_of_site, direction.pieces)) return true;
 
     const double norm = residual.norm();
     const double ascent = residual.dot(direction.dw);  // dF/dw = m^c - m
-    for (double tau = 1; state_.line_search_halvings >= 0; tau *= 0.5) {
+    for (int halving = 0; halving <= kMaxHalvings; ++halving) {
+        const double tau = std::ldexp(1.0, -halving);
         std::vector<double> trial = weights_;
         for (size_t i = 0; i < trial.size(); ++i) trial[i] += tau * direction.dw[i];
         RestrictedPowerDiagram rpd = diagram_of(points_, trial);
@@ -43,7 +45,7 @@ bool CapacityOptimizer::newton_iteration() {
             double smallest = *std::min_element(rpd.capacity.begin(), rpd.capacity.end());
             accept = smallest >= eps0_ && capacity_residual(targets_, rpd.capacity).norm() <= (1 - tau / 2) * norm;
         } else {
-            accept = functional(rpd, points_, trial) >= state_.functional + kArmijo * tau * ascent;
+            accept = functional(rpd, trial) >= state_.functional + kArmijo * tau * ascent;
         }
         if (accept) {
             weights_ = std::move(trial);
@@ -51,7 +53,7 @@ bool CapacityOptimizer::newton_iteration() {
             update_measures();
             return true;
         }
-        if (++state_.line_search_halvings, tau < std::ldexp(1.0, -kMaxHalvings)) break;
+        ++state_.line_search_halvings;
     }
     fail("the weight line search found no acceptable step (relative capacity std " +
          std::to_string(state_.capacity_rel_std) + ")");

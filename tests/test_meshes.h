@@ -67,6 +67,15 @@ inline SurfaceMesh bumpy_grid(int cells) {
     return m;
 }
 
+/// A flat rectangle [0,width] x [0,height] (z = 0) in 2 triangles.
+inline SurfaceMesh rectangle(double width, double height) {
+    SurfaceMesh m;
+    m.positions = {Vec3(0, 0, 0), Vec3(width, 0, 0), Vec3(width, height, 0), Vec3(0, height, 0)};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    m.density.assign(4, 1.0);
+    return m;
+}
+
 /// Two disjoint pieces: an icosphere and a grid beside it.
 inline SurfaceMesh two_components() {
     SurfaceMesh a = icosphere(1), b = bumpy_grid(4);

@@ -178,6 +178,39 @@ TEST(RestrictedPowerDiagram, PositionGradientMatchesFiniteDifferences) {
     }
 }
 
+TEST(RestrictedPowerDiagram, BisectorMomentsGiveTheCapacityPositionDerivatives) {
+    // dm_i/dx_j = 2 (H_ij x_j - M_ij) for neighbours, dm_i/dx_i = 2 sum_j (M_ij - H_ij x_i):
+    // the derivatives CapCVT needs, against central differences in 3D.
+    SurfaceMesh mesh = test::icosphere(3);
+    test::randomize_density(mesh, 11);
+    Sites s = random_sites(mesh, 25, 16, 0.2);
+    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, s.x, s.w);
+    const double h = 1e-6;
+    int checked = 0;
+    for (int j = 0; j < 25; j += 4) {
+        std::vector<Vec3> expected(25, Vec3::Zero());  // dm_i/dx_j
+        for (const NeighbourPair& p : rpd.neighbours) {
+            if (p.i != j && p.j != j) continue;
+            int other = p.i == j ? p.j : p.i;
+            expected[other] += 2 * (p.hessian * s.x[j] - p.bisector_moment);
+            expected[j] += 2 * (p.bisector_moment - p.hessian * s.x[j]);
+        }
+        for (int axis = 0; axis < 3; ++axis) {
+            Sites plus = s, minus = s;
+            plus.x[j][axis] += h;
+            minus.x[j][axis] -= h;
+            auto mp = compute_restricted_power_diagram(mesh, plus.x, plus.w).capacity;
+            auto mm = compute_restricted_power_diagram(mesh, minus.x, minus.w).capacity;
+            for (int i = 0; i < 25; ++i) {
+                double fd = (mp[i] - mm[i]) / (2 * h);
+                EXPECT_NEAR(fd, expected[i][axis], 1e-6 + 1e-5 * expected[i].norm()) << "dm_" << i << "/dx_" << j;
+                checked += expected[i][axis] != 0;
+            }
+        }
+    }
+    EXPECT_GT(checked, 60);
+}
+
 TEST(RestrictedPowerDiagram, GeometryPiecesCoverTheSurface) {
     SurfaceMesh mesh = test::icosphere(2);
     Sites s = random_sites(mesh, 50, 18, 0.3);

@@ -2,6 +2,10 @@
 # No GL, GLFW or ImGui here (checked by the test no_gl_in_core).
 add_library(ccbn_core STATIC
   analysis/capacity_statistics.cpp
+  analysis/dda_spectrum.cpp
+  analysis/point_set_analysis.cpp
+  analysis/spacing_statistics.cpp
+  analysis/valence_histogram.cpp
   io/optimizer_report.cpp
   io/ply_reader.cpp
   io/point_set_io.cpp
@@ -13,7 +17,8 @@ add_library(ccbn_core STATIC
   optimize/lbfgs_memory.cpp
   optimize/newton_direction.cpp
   optimize/optimizer_params.cpp
-  optimize/surface_projector.cpp
+  optimize/variational_sampler.cpp
+  spatial/surface_projector.cpp
   optimize/vertex_phase.cpp
   optimize/weight_phase.cpp
   rpd/clip_polygon.cpp
@@ -25,6 +30,10 @@ add_library(ccbn_core STATIC
   rpd/triangle_clipper.cpp
   sampling/point_classes.cpp
   sampling/random_surface_points.cpp
+  sampling/sample_elimination.cpp
+  sampling/sampling_method.cpp
+  spatial/point_tree.cpp
+  spatial/surface_projector.cpp
   util/atomic_file.cpp)
 target_include_directories(ccbn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json PRIVATE ccbn::openmesh nanoflann::nanoflann CGAL::CGAL CGAL::TBB_support ccbn::cholmod)

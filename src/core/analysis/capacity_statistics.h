@@ -13,5 +13,8 @@ struct CapacityStatistics {
 
 /// Uniform targets m = total_mass / n (total_mass: the mesh's density integral).
 CapacityStatistics capacity_statistics(const std::vector<double>& capacity, double total_mass);
+/// Per-cell targets (multi-capacity): the std of m_i - t_i over the mean
+/// target, and the largest |m_i - t_i| / t_i.
+CapacityStatistics capacity_statistics(const std::vector<double>& capacity, const std::vector<double>& targets);
 
 }  // namespace ccbn

@@ -28,6 +28,11 @@ PointSet read_ply_points(const std::string& path) {
     set.weights = set.has_weights ? ply.properties["weight"] : std::vector<double>(ply.count, 0.0);
     if (ply.properties.count("class"))
         for (double c : ply.properties["class"]) set.classes.push_back(static_cast<int>(c));
+    if (ply.properties.count("target")) {
+        set.targets = ply.properties["target"];
+        for (double t : set.targets)
+            if (!(t > 0) || !std::isfinite(t)) throw InputError(path, "a target capacity is not positive and finite");
+    }
     return set;
 }
 

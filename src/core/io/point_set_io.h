@@ -13,6 +13,7 @@ struct PointSet {
     std::vector<double> weights;  ///< zeros when the file has none
     bool has_weights = false;
     std::vector<int> classes;  ///< PLY vertex property `class` (multi-capacity), empty if absent
+    std::vector<double> targets;  ///< PLY vertex property `target` (target capacities), empty if absent
 };
 
 /// \throw InputError naming the file and the reason (missing, malformed,

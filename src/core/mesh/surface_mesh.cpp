@@ -43,4 +43,16 @@ double bounding_diagonal(const SurfaceMesh& mesh) {
     return (hi - lo).norm();
 }
 
+double density_at(const SurfaceMesh& mesh, int t, const Vec3& p) {
+    const Triangle& tri = mesh.triangles[t];
+    const Vec3 &a = mesh.positions[tri[0]], &b = mesh.positions[tri[1]], &c = mesh.positions[tri[2]];
+    const Vec3 n = (b - a).cross(c - a);
+    const double squared = n.squaredNorm();
+    if (squared <= 0) return (mesh.density[tri[0]] + mesh.density[tri[1]] + mesh.density[tri[2]]) / 3;
+    // Barycentric coordinates: the sub-triangles' areas over the triangle's.
+    const double la = (c - b).cross(p - b).dot(n) / squared;
+    const double lb = (a - c).cross(p - c).dot(n) / squared;
+    return la * mesh.density[tri[0]] + lb * mesh.density[tri[1]] + (1 - la - lb) * mesh.density[tri[2]];
+}
+
 }  // namespace ccbn

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/capacity_statistics.h"
 #include "sampling/random_surface_points.h"
 #include "util/errors.h"
 #include "util/stopwatch.h"
@@ -239,17 +240,11 @@ void CapacityOptimizer::update_diagram() {
 }
 
 void CapacityOptimizer::update_measures() {
-    const int n = setup_.n;
-    const double mean = total_mass_ / n;
-    double squares = 0, max_rel = 0;
-    for (int i = 0; i < n; ++i) {
-        double diff = rpd_.capacity[i] - targets_[i];
-        squares += diff * diff;
-        max_rel = std::max(max_rel, std::abs(diff) / targets_[i]);
-    }
-    state_.capacity_rel_std = std::sqrt(squares / n) / mean;
-    state_.capacity_max_rel_err = max_rel;
-    state_.weight_gradient_norm = std::sqrt(squares);  // |m^c - m|
+    const CapacityStatistics stats = capacity_statistics(rpd_.capacity, targets_);
+    state_.capacity_rel_std = stats.relative_std;
+    state_.capacity_max_rel_err = stats.max_relative_error;
+    // |m^c - m| = rel std * mean target * sqrt(n)
+    state_.weight_gradient_norm = stats.relative_std * stats.total / std::sqrt(static_cast<double>(setup_.n));
     state_.position_gradient_norm = tangent_gradient().norm();
     state_.functional = functional(rpd_, weights_);
     state_.empty_cells = rpd_.empty_cells();

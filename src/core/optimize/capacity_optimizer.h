@@ -14,7 +14,7 @@
 #include "optimize/lbfgs_memory.h"
 #include "optimize/optimizer_params.h"
 #include "optimize/optimizer_state.h"
-#include "optimize/surface_projector.h"
+#include "spatial/surface_projector.h"
 #include "rpd/restricted_power_diagram.h"
 
 namespace ccbn {

@@ -44,4 +44,11 @@ double edge_density_integral(const ClipPolygon& polygon, int k) {
     return length * 0.5 * (polygon.density[k] + polygon.density[next]);
 }
 
+Vec3 edge_density_moment(const ClipPolygon& polygon, int k) {
+    int next = k + 1 == polygon.size() ? 0 : k + 1;
+    const Vec3 &a = polygon.points[k], &b = polygon.points[next];
+    const double ra = polygon.density[k], rb = polygon.density[next];
+    return (b - a).norm() * ((2 * ra + rb) * a + (ra + 2 * rb) * b) / 6.0;
+}
+
 }  // namespace ccbn

@@ -16,5 +16,7 @@ PolygonIntegrals integrate_polygon(const ClipPolygon& polygon, const Vec3& cente
 
 /// Integral of rho along the polygon's edge k (linear rho): length * mean.
 double edge_density_integral(const ClipPolygon& polygon, int k);
+/// Integral of rho x along the polygon's edge k (exact: rho and x are linear).
+Vec3 edge_density_moment(const ClipPolygon& polygon, int k);
 
 }  // namespace ccbn

@@ -66,21 +66,30 @@ void sum_neighbours(const std::vector<TriangleBatch>& batches, RestrictedPowerDi
     for (const TriangleBatch& batch : batches)
         for (const HessianRecord& h : batch.hessian) ++offset[h.i + 1];
     for (int i = 0; i < n; ++i) offset[i + 1] += offset[i];
-    std::vector<std::pair<int, double>> grouped(offset[n]);
+    struct Grouped {
+        int j;
+        double hessian;
+        Vec3 moment;
+    };
+    std::vector<Grouped> grouped(offset[n]);
     {
         std::vector<int> fill(offset.begin(), offset.end() - 1);
         for (const TriangleBatch& batch : batches)
-            for (const HessianRecord& h : batch.hessian) grouped[fill[h.i]++] = {h.j, h.hessian};
+            for (const HessianRecord& h : batch.hessian) grouped[fill[h.i]++] = {h.j, h.hessian, h.bisector_moment};
     }
     std::vector<int> distinct(n, 0);
     tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
         for (int i = r.begin(); i != r.end(); ++i) {
             auto first = grouped.begin() + offset[i], last = grouped.begin() + offset[i + 1];
-            std::stable_sort(first, last, [](const auto& a, const auto& b) { return a.first < b.first; });
+            std::stable_sort(first, last, [](const Grouped& a, const Grouped& b) { return a.j < b.j; });
             auto out = first;
             for (auto it = first; it != last; ++it) {
-                if (out != first && (out - 1)->first == it->first) (out - 1)->second += it->second;
-                else *out++ = *it;
+                if (out != first && (out - 1)->j == it->j) {
+                    (out - 1)->hessian += it->hessian;
+                    (out - 1)->moment += it->moment;
+                } else {
+                    *out++ = *it;
+                }
             }
             distinct[i] = static_cast<int>(out - first);
         }
@@ -91,8 +100,8 @@ void sum_neighbours(const std::vector<TriangleBatch>& batches, RestrictedPowerDi
     tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
         for (int i = r.begin(); i != r.end(); ++i)
             for (int k = 0; k < distinct[i]; ++k) {
-                const auto& [j, h] = grouped[offset[i] + k];
-                rpd.neighbours[start[i] + k] = {i, j, h};
+                const Grouped& g = grouped[offset[i] + k];
+                rpd.neighbours[start[i] + k] = {i, g.j, g.hessian, g.moment};
             }
     });
     for (const NeighbourPair& p : rpd.neighbours) ++rpd.valence[p.i], ++rpd.valence[p.j];

@@ -27,10 +27,13 @@ struct RpdTimings {
 
 /// Neighbouring cells i < j and H_ij = 1/2 sum_t (integral of rho along the
 /// i/j bisector in t) / |proj_t(x_j - x_i)|, so that dm_i/dw_j = -H_ij.
+/// M_ij is the same sum with rho x in place of rho; with it the capacities'
+/// derivatives by the positions are dm_i/dx_j = 2 (H_ij x_j - M_ij) (CapCVT).
 struct NeighbourPair {
     int i;
     int j;
     double hessian;
+    Vec3 bisector_moment;
 };
 
 /// One convex piece of a cell inside one mesh triangle.

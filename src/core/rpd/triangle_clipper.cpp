@@ -105,7 +105,8 @@ void TriangleClipper::record_piece(int t, int s, const Vec3& normal, const ClipP
         Vec3 e = ctx_.sites[j] - xs;
         double in_plane = (e - e.dot(normal) * normal).norm();
         if (in_plane <= 0) continue;
-        out.hessian.push_back({s, j, 0.5 * edge_density_integral(cell, k) / in_plane});
+        out.hessian.push_back({s, j, 0.5 * edge_density_integral(cell, k) / in_plane,
+                               0.5 * edge_density_moment(cell, k) / in_plane});
     }
 }
 

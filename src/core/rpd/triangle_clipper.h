@@ -31,6 +31,7 @@ struct HessianRecord {
     int i;  ///< i < j
     int j;
     double hessian;
+    Vec3 bisector_moment;
 };
 
 /// The output of a run of triangles, in triangle order.

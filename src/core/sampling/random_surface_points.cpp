@@ -24,10 +24,10 @@ std::vector<double> cumulative_triangle_mass(const SurfaceMesh& mesh) {
 
 }  // namespace
 
-std::vector<Vec3> random_surface_points(const SurfaceMesh& mesh, int n, std::uint64_t seed) {
+std::vector<SurfaceSample> random_surface_samples(const SurfaceMesh& mesh, int n, std::uint64_t seed) {
     std::mt19937_64 engine(seed);
     std::vector<double> cumulative = cumulative_triangle_mass(mesh);
-    std::vector<Vec3> points;
+    std::vector<SurfaceSample> points;
     points.reserve(n);
     while (static_cast<int>(points.size()) < n) {
         double pick = unit_random(engine) * cumulative.back();
@@ -41,8 +41,15 @@ std::vector<Vec3> random_surface_points(const SurfaceMesh& mesh, int n, std::uin
         double rho = b0 * mesh.density[tri[0]] + b1 * mesh.density[tri[1]] + b2 * mesh.density[tri[2]];
         double rho_max = std::max({mesh.density[tri[0]], mesh.density[tri[1]], mesh.density[tri[2]]});
         if (unit_random(engine) * rho_max > rho) continue;
-        points.push_back(b0 * mesh.corner(t, 0) + b1 * mesh.corner(t, 1) + b2 * mesh.corner(t, 2));
+        points.push_back({b0 * mesh.corner(t, 0) + b1 * mesh.corner(t, 1) + b2 * mesh.corner(t, 2), t, rho});
     }
+    return points;
+}
+
+std::vector<Vec3> random_surface_points(const SurfaceMesh& mesh, int n, std::uint64_t seed) {
+    std::vector<Vec3> points;
+    points.reserve(n);
+    for (const SurfaceSample& s : random_surface_samples(mesh, n, seed)) points.push_back(s.position);
     return points;
 }
 

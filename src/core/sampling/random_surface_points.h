@@ -8,6 +8,14 @@
 
 namespace ccbn {
 
+struct SurfaceSample {
+    Vec3 position;
+    int triangle;
+    double density;  ///< rho interpolated at the position
+};
+
+std::vector<SurfaceSample> random_surface_samples(const SurfaceMesh& mesh, int n, std::uint64_t seed);
+/// The positions of random_surface_samples.
 std::vector<Vec3> random_surface_points(const SurfaceMesh& mesh, int n, std::uint64_t seed);
 
 }  // namespace ccbn

@@ -1,4 +1,4 @@
-#include "optimize/surface_projector.h"
+#include "spatial/surface_projector.h"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>

@@ -44,6 +44,10 @@ add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -DCCBN=$<TARGET_FILE:ccbn> -DASSETS=${PROJECT_SOURCE_DIR}/assets
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_end_to_end.cmake)
 
+add_test(NAME cli_evaluation
+  COMMAND ${CMAKE_COMMAND} -DCCBN=$<TARGET_FILE:ccbn> -DASSETS=${PROJECT_SOURCE_DIR}/assets
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_evaluation_work -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evaluation.cmake)
+
 # The architecture rule: the core library never includes GL, GLFW or ImGui.
 add_test(NAME no_gl_in_core
   COMMAND ${CMAKE_COMMAND} -DCORE=${PROJECT_SOURCE_DIR}/src/core -P ${CMAKE_CURRENT_SOURCE_DIR}/no_gl_in_core.cmake)

@@ -124,6 +124,32 @@ void expect_f_decreases_in_vertex_phases(VertexStep step) {
 TEST(CapacityOptimizer, FunctionalDecreasesInLloydVertexPhases) { expect_f_decreases_in_vertex_phases(VertexStep::Lloyd); }
 TEST(CapacityOptimizer, FunctionalDecreasesInLbfgsVertexPhases) { expect_f_decreases_in_vertex_phases(VertexStep::Lbfgs); }
 
+TEST(CapacityOptimizer, RandomnessImprovementBreaksHexagonsAndKeepsTheCapacities) {
+    // Section 4.4: the converged points are mostly valence 6; the noise and
+    // the short re-optimization lower that share while every capacity still
+    // reaches its target (checked by expect_converges with a fresh diagram).
+    SurfaceMesh sphere = test::icosphere(4);
+    OptimizerSetup setup = setup_for(1500, 2);
+    setup.params.max_vertex_iterations = 40;  // let the first loop settle into hexagons
+    setup.params.max_vertex_drift = 1;
+    OptimizerState s = expect_converges(sphere, setup);
+    ASSERT_EQ(s.randomize_rounds, 1);
+    EXPECT_GT(s.noise_perturbed_points, 300);
+    CapacityOptimizer optimizer(sphere, setup);
+    while (optimizer.step()) {
+    }
+    auto share6 = [](const std::vector<int>& valence) {
+        return std::count(valence.begin(), valence.end(), 6) / double(valence.size());
+    };
+    const double before = share6(optimizer.state().valence_before_noise), after = share6(optimizer.diagram().valence);
+    EXPECT_GT(before, 0.55);
+    EXPECT_LT(after, before - 0.1) << "valence-6 share " << before << " -> " << after;
+
+    setup.params.noise_sigma = 0;  // off: no perturbation round at all
+    OptimizerState quiet = expect_converges(sphere, setup);
+    EXPECT_EQ(quiet.randomize_rounds, 0);
+}
+
 TEST(CapacityOptimizer, SameSeedSamePoints) {
     SurfaceMesh mesh = test::icosphere(3);
     auto run = [&](std::uint64_t seed) {
@@ -150,13 +176,14 @@ TEST(CapacityOptimizer, DampedNewtonKeepsEveryCellNonEmptyFromVeryUnequalCells) 
         setup.initial_points.push_back(p.normalized());
     }
     setup.params.init_lloyd_iterations = 0;
-    setup.params.max_vertex_iterations = 0;
+    setup.params.max_vertex_iterations = 0;  // vertex steps may hide cells; only the weight steps are tested
+    setup.params.noise_vertex_iterations = 0;
     setup.params.max_outer_iterations = 1;
     CapacityOptimizer optimizer(sphere, setup);
     ASSERT_EQ(optimizer.state().empty_cells, 0);
     double first = optimizer.state().capacity_max_rel_err;
     EXPECT_GT(first, 5.0);
-    while (optimizer.step()) ASSERT_EQ(optimizer.state().empty_cells, 0) << "step " << optimizer.state().step;
+    while (optimizer.step()) ASSERT_EQ(optimizer.state().empty_cells, 0) << "step " << optimizer.state().step << " " << to_string(optimizer.state().phase);
     EXPECT_TRUE(optimizer.state().converged) << optimizer.state().message;
 }
 

@@ -1,11 +1,14 @@
 # The command line tool: core + render (headless OSMesa snapshots), never ImGui.
 add_executable(ccbn
+  analyze_command.cpp
   bench_command.cpp
   cli_common.cpp
+  compare_command.cpp
   main.cpp
+  method_run.cpp
   optimizer_options.cpp
   rpd_command.cpp
   sample_command.cpp
   snapshot_command.cpp)
-target_link_libraries(ccbn PRIVATE ccbn_core ccbn_scene ccbn_headless CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ccbn PRIVATE ccbn_core ccbn_scene ccbn_report ccbn_headless CLI11::CLI11 nlohmann_json::nlohmann_json)
 ccbn_warnings(ccbn)

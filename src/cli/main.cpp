@@ -2,7 +2,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "analyze_command.h"
 #include "bench_command.h"
+#include "compare_command.h"
 #include "rpd_command.h"
 #include "sample_command.h"
 #include "snapshot_command.h"
@@ -15,6 +17,8 @@ int main(int argc, char** argv) {
     ccbn::cli::add_bench_command(app);
     ccbn::cli::add_snapshot_command(app);
     ccbn::cli::add_sample_command(app);
+    ccbn::cli::add_analyze_command(app);
+    ccbn::cli::add_compare_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {

@@ -36,6 +36,9 @@ void add_optimizer_options(CLI::App* cmd, const std::shared_ptr<OptimizerOptions
     cmd->add_option("--max-outer-iterations", p.max_outer_iterations, "Weight + vertex rounds at most");
     cmd->add_option("--init-lloyd", p.init_lloyd_iterations, "Lloyd iterations of the initialization");
     cmd->add_option("--max-vertex-drift", p.max_vertex_drift, "End a vertex phase once the capacity rel std exceeds this");
+    cmd->add_option("--noise", p.noise_sigma, "Randomness improvement: noise in mean neighbour distances (0: off)");
+    cmd->add_option("--noise-vertex-iterations", p.noise_vertex_iterations, "Vertex iterations of the round after the noise");
+    cmd->add_option("--regularity-spread", p.regularity_spread, "Neighbour distance spread (std/mean) below which a valence-6 point is regular");
 }
 
 }  // namespace ccbn::cli

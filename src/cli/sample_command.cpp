@@ -1,6 +1,5 @@
 #include "sample_command.h"
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -9,18 +8,19 @@
 
 #include "cli_common.h"
 #include "optimizer_options.h"
+#include "analysis/point_set_analysis.h"
+#include "io/analysis_report.h"
 #include "io/optimizer_report.h"
-#include "optimize/capacity_optimizer.h"
+#include "method_run.h"
 #include "sampling/point_classes.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
-#include "util/stopwatch.h"
 
 namespace ccbn::cli {
 namespace {
 
 struct SampleArguments {
-    std::string mesh, density, output, report, classes, class_shares;
+    std::string mesh, density, output, report, classes, class_shares, method = "ccbn";
     int n = 0;
     unsigned long seed = 1;
     int threads = 0;
@@ -39,20 +39,8 @@ void check_writable(const std::string& path, const char* option) {
     std::remove(probe.c_str());
 }
 
-void print_progress(const OptimizerState& s, double elapsed) {
-    std::cerr << std::fixed << std::setprecision(2) << "[" << std::setw(7) << elapsed << "s] " << std::left
-              << std::setw(13) << to_string(s.phase) << std::right << " step " << std::setw(4) << s.step
-              << std::scientific << std::setprecision(2) << "  capacity rel std " << s.capacity_rel_std
-              << "  max rel err " << s.capacity_max_rel_err << "  |grad_x F| " << s.position_gradient_norm << '\n'
-              << std::defaultfloat;
-}
-
-int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
-    auto threads = limit_threads(args.threads);
-    OptimizerSetup setup;
-    setup.params = options.resolved();
-    setup.n = args.n;
-    setup.seed = args.seed;
+/// The targets of --classes / --class-shares, or none.
+PointClasses classes_from(const SampleArguments& args, OptimizerSetup& setup) {
     PointClasses classes;
     if (!args.classes.empty()) {
         if (args.n < 1) throw InputError("-n", "the number of points must be at least 1");
@@ -66,36 +54,54 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     } else if (!args.class_shares.empty()) {
         throw InputError("--class-shares", "goes with --classes");
     }
+    return classes;
+}
+
+nlohmann::json run_report(const MethodRun& run, const SampleArguments& args, const PointSetAnalysis& analysis) {
+    nlohmann::json report = run.state ? optimizer_report(*run.state, run.params, args.n, args.mesh, args.seed, run.seconds)
+                                      : nlohmann::json{{"mesh", args.mesh}, {"n", args.n}, {"seed", args.seed},
+                                                       {"timings", {{"total", run.seconds}}}};
+    report["method"] = to_string(run.method);
+    report["analysis"] = analysis_json(analysis);
+    return report;
+}
+
+int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
+    auto threads = limit_threads(args.threads);
+    const SamplingMethod method = parse_sampling_method(args.method);
+    OptimizerSetup setup;
+    setup.params = options.resolved();
+    setup.n = args.n;
+    setup.seed = args.seed;
+    PointClasses classes = classes_from(args, setup);
     PointFileFormat format = point_format_for(args.output, args.ascii);
     check_writable(args.output, "-o");
     if (!args.report.empty()) check_writable(args.report, "--report");
     LoadedMesh loaded = load_mesh(args.mesh, args.density);
 
-    auto start = Clock::now();
-    auto elapsed = [&] { return seconds_since(start); };
-    CapacityOptimizer optimizer(loaded.mesh, setup);
-    while (optimizer.step())
-        if (!args.quiet) print_progress(optimizer.state(), elapsed());
-    const double seconds = elapsed();
-    const OptimizerState& s = optimizer.state();
-    if (!args.quiet) print_progress(s, seconds);
-    if (s.phase == Phase::Failed) throw SolverError(args.mesh + ": optimization failed: " + s.message);
-
+    auto print = [&](const std::string& line) {
+        if (!args.quiet) std::cerr << line << '\n';
+    };
+    MethodRun run = run_method(loaded.mesh, method, setup, BaselineParams{}, args.mesh, print);
+    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(loaded.mesh, run.points, run.weights);
     PointColumns columns;
-    columns.doubles.push_back({"capacity", &optimizer.diagram().capacity});
-    columns.doubles.push_back({"target", &optimizer.targets()});
-    if (!setup.point_class.empty()) columns.ints.push_back({"class", &optimizer.point_class()});
-    write_point_set(args.output, format, optimizer.points(), optimizer.weights(), columns);
+    columns.doubles.push_back({"capacity", &rpd.capacity});
+    columns.doubles.push_back({"target", &run.targets});
+    if (!run.point_class.empty()) columns.ints.push_back({"class", &run.point_class});
+    write_point_set(args.output, format, run.points, run.weights, columns);
+
+    const PointSetAnalysis analysis = analyze_point_set(loaded.mesh, run.points, run.weights, run.targets);
     if (!args.report.empty()) {
-        nlohmann::json report = ccbn::optimizer_report(s, optimizer.params(), args.n, args.mesh, args.seed, seconds);
-        if (!setup.point_class.empty()) report["classes"] = {{"ratios", classes.ratios}, {"shares", classes.shares}};
+        nlohmann::json report = run_report(run, args, analysis);
+        if (!run.point_class.empty()) report["classes"] = {{"ratios", classes.ratios}, {"shares", classes.shares}};
         write_file_atomically(args.report, [&](std::ostream& out) { out << std::setprecision(17) << report.dump(1) << '\n'; });
     }
-    if (!args.quiet)
-        std::cerr << "ccbn: " << optimizer.points().size() << " points in " << seconds << " s, capacity rel std "
-                  << s.capacity_rel_std << ", max rel err " << s.capacity_max_rel_err << " -> " << args.output << '\n';
-    if (!s.converged) {
-        std::cerr << "ccbn: warning: " << s.message << '\n';
+    print("ccbn: " + std::to_string(run.points.size()) + " " + to_string(method) + " points in " +
+          std::to_string(run.seconds) + " s, capacity rel std " + std::to_string(analysis.capacity.relative_std) +
+          ", max rel err " + std::to_string(analysis.capacity.max_relative_error) + ", valence-6 share " +
+          std::to_string(analysis.valence.share(6)) + " -> " + args.output);
+    if (run.state && !run.state->converged) {
+        std::cerr << "ccbn: warning: " << run.state->message << '\n';
         return 2;
     }
     return 0;
@@ -110,6 +116,7 @@ void add_sample_command(CLI::App& app) {
     cmd->add_option("mesh", args->mesh, "Mesh file")->required();
     cmd->add_option("-n", args->n, "Number of points")->required();
     cmd->add_option("--seed", args->seed, "Random seed (same seed, same points)");
+    cmd->add_option("--method", args->method, "ccbn (the paper's), cvt, capcvt, poisson or random");
     cmd->add_option("--density", args->density, "Text file with one density value per mesh vertex");
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     cmd->add_option("-o,--output", args->output, "Point file: .ply (binary; --ascii), .xyz or .csv")->required();

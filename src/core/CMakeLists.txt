@@ -6,6 +6,7 @@ add_library(ccbn_core STATIC
   analysis/point_set_analysis.cpp
   analysis/spacing_statistics.cpp
   analysis/valence_histogram.cpp
+  io/analysis_report.cpp
   io/optimizer_report.cpp
   io/ply_reader.cpp
   io/point_set_io.cpp
@@ -17,6 +18,7 @@ add_library(ccbn_core STATIC
   optimize/lbfgs_memory.cpp
   optimize/newton_direction.cpp
   optimize/optimizer_params.cpp
+  optimize/randomness_phase.cpp
   optimize/variational_sampler.cpp
   spatial/surface_projector.cpp
   optimize/vertex_phase.cpp

@@ -1,6 +1,19 @@
 #include "io/optimizer_report.h"
 
+#include "io/analysis_report.h"
+
 namespace ccbn {
+namespace {
+
+/// The valence shares before the randomness improvement (the final ones are
+/// in the analysis), or null when it did not run.
+nlohmann::json randomness_report(const OptimizerState& s) {
+    if (s.randomize_rounds == 0) return nullptr;
+    return {{"perturbed_points", s.noise_perturbed_points},
+            {"valence_shares_before", valence_shares_json(valence_histogram(s.valence_before_noise))}};
+}
+
+}  // namespace
 
 nlohmann::json optimizer_report(const OptimizerState& s, const OptimizerParams& p, int n, const std::string& mesh_path,
                                 std::uint64_t seed, double wall_seconds) {
@@ -31,7 +44,9 @@ nlohmann::json optimizer_report(const OptimizerState& s, const OptimizerParams& 
           {"vertex_step", to_string(p.vertex_step)},
           {"step_rule", to_string(p.step_rule)},
           {"solver", to_string(p.solver)},
-          {"noise", p.noise_sigma}}},
+          {"noise", p.noise_sigma},
+          {"regularity_spread", p.regularity_spread},
+          {"noise_vertex_iterations", p.noise_vertex_iterations}}},
         {"thresholds", {{"delta_w", s.delta_w}, {"delta_x", s.delta_x}}},
         {"converged", s.converged},
         {"message", s.message},
@@ -55,6 +70,7 @@ nlohmann::json optimizer_report(const OptimizerState& s, const OptimizerParams& 
           {"projection", s.timings.projection},
           {"other", s.timings.other},
           {"total", wall_seconds}}},
+        {"randomness", randomness_report(s)},
         {"history", history},
     };
 }

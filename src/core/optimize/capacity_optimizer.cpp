@@ -30,16 +30,20 @@ const char* to_string(Phase phase) {
     return "?";
 }
 
+void validate_point_count(const SurfaceMesh& mesh, int n) {
+    if (n < 1) throw InputError("-n", "the number of points must be at least 1");
+    if (n > kMaxPoints || n > static_cast<long>(kMaxPointsPerVertex) * std::max(mesh.vertex_count(), 16))
+        throw InputError("-n", std::to_string(n) + " points are more than this mesh (" +
+                                   std::to_string(mesh.vertex_count()) + " vertices) can hold sensibly");
+}
+
 CapacityOptimizer::CapacityOptimizer(std::shared_ptr<const SurfaceMesh> mesh_ptr, OptimizerSetup setup)
     : mesh_ptr_(std::move(mesh_ptr)), mesh_(*mesh_ptr_), setup_(std::move(setup)), projector_(mesh_) {
     const SurfaceMesh& mesh = mesh_;
     validate(setup_.params);
     const int n = setup_.initial_points.empty() ? setup_.n : static_cast<int>(setup_.initial_points.size());
     setup_.n = n;
-    if (n < 1) throw InputError("-n", "the number of points must be at least 1");
-    if (n > kMaxPoints || n > static_cast<long>(kMaxPointsPerVertex) * std::max(mesh.vertex_count(), 16))
-        throw InputError("-n", std::to_string(n) + " points are more than this mesh (" +
-                                   std::to_string(mesh.vertex_count()) + " vertices) can hold sensibly");
+    validate_point_count(mesh, n);
     if (!setup_.target_ratio.empty() && static_cast<int>(setup_.target_ratio.size()) != n)
         throw InputError("targets", "one target ratio per point is needed");
     for (double r : setup_.target_ratio)
@@ -115,6 +119,14 @@ bool CapacityOptimizer::step() {
             case Phase::Weights:
             case Phase::FinalWeights: step_weights(); break;
             case Phase::Vertices: step_vertices(); break;
+            case Phase::Randomizing:
+                // Then "run the optimization again": the loop of Algorithm 1
+                // from the perturbed points, whose capacity constraint keeps
+                // them from settling back into the hexagons.
+                randomize_regular_points();
+                state_.outer_iteration = 0;
+                start_weight_phase(Phase::Weights);
+                break;
             default: state_.phase = Phase::Done;
         }
     } catch (const SolverError& e) {
@@ -151,11 +163,14 @@ void CapacityOptimizer::step_initializing() {
 }
 
 void CapacityOptimizer::start_weight_phase(Phase phase) {
-    if (phase == Phase::Weights) {
-        std::fill(weights_.begin(), weights_.end(), 0.0);  // Algorithm 1, line 6
+    // Algorithm 1, line 6. The final phase keeps the weights unless a
+    // vertex step has hidden a cell: the damped Newton step cannot start
+    // from an empty cell, while the Voronoi cells of distinct points are not empty.
+    if (phase == Phase::Weights || rpd_.empty_cells() > 0) {
+        std::fill(weights_.begin(), weights_.end(), 0.0);
         update_diagram();
-        state_.newton_per_weight_phase.push_back(0);
     }
+    if (phase == Phase::Weights) state_.newton_per_weight_phase.push_back(0);
     state_.phase = phase;
     state_.phase_iteration = 0;
     // KMT: the damped step keeps every cell at least half the smallest cell
@@ -180,7 +195,9 @@ void CapacityOptimizer::step_weights() {
         reached = state_.weight_gradient_norm <= state_.delta_w && (!final_phase || at_tolerance());
     }
     if (final_phase) {
-        if (reached) {
+        if (reached && setup_.params.noise_sigma > 0 && state_.randomize_rounds == 0) {
+            state_.phase = Phase::Randomizing;  // Algorithm 1, line 12; then the final weights again
+        } else if (reached) {
             state_.converged = true;
             state_.phase = Phase::Done;
         } else if (state_.phase_iteration >= setup_.params.max_final_weight_iterations) {
@@ -204,12 +221,16 @@ void CapacityOptimizer::step_vertices() {
     // each vertex iteration shows that iteration (the next weight phase
     // resets the weights).
     const OptimizerParams& p = setup_.params;
+    // After the randomness improvement one short round, so that the points
+    // relax without settling back into hexagons.
+    const bool after_noise = state_.randomize_rounds > 0;
+    const int max_iterations = after_noise ? p.noise_vertex_iterations : p.max_vertex_iterations;
     const bool reached = state_.position_gradient_norm <= state_.delta_x;
     const bool drifted = state_.phase_iteration > 0 && state_.capacity_rel_std > p.max_vertex_drift;
-    if (reached || drifted || state_.phase_iteration >= p.max_vertex_iterations) {
+    if (reached || drifted || state_.phase_iteration >= max_iterations) {
         ++state_.outer_iteration;
         // Algorithm 1, line 10: the loop ends once the vertex threshold holds.
-        const bool loop_done = reached || state_.outer_iteration >= p.max_outer_iterations;
+        const bool loop_done = reached || state_.outer_iteration >= (after_noise ? 1 : p.max_outer_iterations);
         start_weight_phase(loop_done ? Phase::FinalWeights : Phase::Weights);
         step_weights();
         return;

@@ -29,6 +29,9 @@ struct OptimizerSetup {
     bool keep_geometry = false;        ///< keep cell polygons in diagram() (for drawing)
 };
 
+/// \throw InputError("-n", ...) for n < 1 or more points than the mesh can hold sensibly.
+void validate_point_count(const SurfaceMesh& mesh, int n);
+
 class CapacityOptimizer {
 public:
     /// \throw InputError for n < 1, n too large for the mesh, or bad parameters.
@@ -74,6 +77,8 @@ private:
     // weight_phase.cpp
     bool newton_iteration();
     bool bridge_separated_cells(const std::vector<int>& piece_of_site, int pieces);
+    // randomness_phase.cpp
+    void randomize_regular_points();
     // vertex_phase.cpp
     void lloyd_iteration();
     void lbfgs_iteration();

@@ -26,6 +26,9 @@ void validate(const OptimizerParams& p) {
     require_positive(p.max_vertex_drift, "--max-vertex-drift");
     require_positive(p.capacity_max_tolerance, "--capacity-max-tol");
     if (!std::isfinite(p.noise_sigma) || p.noise_sigma < 0) throw InputError("--noise", "must be 0 or a positive number");
+    if (p.noise_vertex_iterations < 0) throw InputError("--noise-vertex-iterations", "must be 0 or more");
+    if (!std::isfinite(p.regularity_spread) || p.regularity_spread < 0)
+        throw InputError("--regularity-spread", "must be 0 or a positive number");
     require_count(p.max_weight_iterations, 1, "--max-weight-iterations");
     require_count(p.max_vertex_iterations, 0, "--max-vertex-iterations");
     require_count(p.max_final_weight_iterations, 1, "--max-final-weight-iterations");

@@ -25,7 +25,14 @@ struct OptimizerParams {
     VertexStep vertex_step = VertexStep::Lloyd;
     StepRule step_rule = StepRule::DampedNewton;
     LinearSolver solver = LinearSolver::Cholesky;
-    double noise_sigma = 0;             ///< randomness improvement (Section 4.4); 0 turns it off
+    /// Randomness improvement (Section 4.4): Gaussian noise of this many mean
+    /// neighbour distances on regular points and their one-ring; 0 turns it off.
+    double noise_sigma = 0.3;
+    /// A point is regular when it has 6 neighbours whose distances vary by at
+    /// most this (std / mean).
+    double regularity_spread = 0.1;
+    /// Vertex iterations of the one weight + vertex round after the noise.
+    int noise_vertex_iterations = 1;
 };
 
 /// \throw InputError("--name", reason) for a negative, non-finite or out of range value.

@@ -1,0 +1,79 @@
+#include "analyze_command.h"
+
+#include <iomanip>
+#include <iostream>
+
+#include "analysis/point_set_analysis.h"
+#include "cli_common.h"
+#include "io/analysis_report.h"
+#include "report/spectrum_picture.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace ccbn::cli {
+namespace {
+
+struct AnalyzeArguments {
+    std::string mesh, density, points, json, spectrum_png, radial_csv, anisotropy_csv;
+    int threads = 0;
+    bool no_spectrum = false;
+};
+
+void print_summary(const PointSetAnalysis& a) {
+    std::cout << std::setprecision(6) << "points              " << a.points << '\n'
+              << "capacity rel std    " << a.capacity.relative_std << '\n'
+              << "capacity max rel err " << a.capacity.max_relative_error << '\n'
+              << "empty cells         " << a.capacity.empty_cells << '\n'
+              << "valence <=4 5 6 7 >=8 " << a.valence.share_at_most(4) << ' ' << a.valence.share(5) << ' '
+              << a.valence.share(6) << ' ' << a.valence.share(7) << ' ' << a.valence.share_at_least(8) << '\n'
+              << "spacing min / mean  " << a.spacing.min_relative << " / " << a.spacing.mean_relative
+              << " (of d_hex = " << a.spacing.hexagonal_spacing << ")\n";
+    if (a.spectrum.radial_power.empty()) return;
+    size_t peak = 0;
+    for (size_t k = 0; k < a.spectrum.radial_power.size(); ++k)
+        if (a.spectrum.radial_power[k] > a.spectrum.radial_power[peak]) peak = k;
+    std::cout << "radial power peak   " << a.spectrum.radial_power[peak] << " at f = " << a.spectrum.radial_frequency[peak]
+              << " / d_hex\n";
+}
+
+void run_analyze(const AnalyzeArguments& args) {
+    auto threads = limit_threads(args.threads);
+    if (args.no_spectrum && !(args.spectrum_png.empty() && args.radial_csv.empty() && args.anisotropy_csv.empty()))
+        throw InputError("--no-spectrum", "conflicts with the spectrum outputs");
+    LoadedMesh loaded = load_mesh(args.mesh, args.density);
+    PointSet set = read_point_set(args.points);
+    if (!set.targets.empty() && set.targets.size() != set.points.size())
+        throw InputError(args.points, "the target property needs one value per point");
+    AnalysisOptions options;
+    options.spectrum = !args.no_spectrum;
+    PointSetAnalysis a = analyze_point_set(loaded.mesh, set.points, set.weights, set.targets, options);
+    print_summary(a);
+    if (!args.json.empty()) {
+        nlohmann::json j = analysis_json(a);
+        j["mesh"] = args.mesh;
+        j["points_file"] = args.points;
+        write_file_atomically(args.json, [&](std::ostream& out) { out << std::setprecision(17) << j.dump(1) << '\n'; });
+    }
+    if (!args.spectrum_png.empty()) render::write_png(report::spectrum_picture(a.spectrum), args.spectrum_png);
+    if (!args.radial_csv.empty()) write_radial_power_csv(a.spectrum, args.radial_csv);
+    if (!args.anisotropy_csv.empty()) write_anisotropy_csv(a.spectrum, args.anisotropy_csv);
+}
+
+}  // namespace
+
+void add_analyze_command(CLI::App& app) {
+    auto args = std::make_shared<AnalyzeArguments>();
+    CLI::App* cmd = app.add_subcommand("analyze", "Measures of a point set: capacity error, valences, spacing, spectrum");
+    cmd->add_option("mesh", args->mesh, "Mesh file")->required();
+    cmd->add_option("--points", args->points, "Points (PLY with optional weight/target, or text 'x y z [w]')")->required();
+    cmd->add_option("--density", args->density, "Text file with one density value per mesh vertex");
+    cmd->add_option("--json", args->json, "Write the measures as JSON");
+    cmd->add_option("--spectrum", args->spectrum_png, "Write the 2D DDA spectrum as PNG");
+    cmd->add_option("--radial-csv", args->radial_csv, "Write the radial power curve as CSV");
+    cmd->add_option("--anisotropy-csv", args->anisotropy_csv, "Write the anisotropy curve as CSV");
+    cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
+    cmd->add_flag("--no-spectrum", args->no_spectrum, "Skip the spectral analysis");
+    cmd->callback([args] { run_analyze(*args); });
+}
+
+}  // namespace ccbn::cli

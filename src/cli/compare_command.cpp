@@ -1,0 +1,247 @@
+#include "compare_command.h"
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <tbb/global_control.h>
+
+#include "analysis/point_set_analysis.h"
+#include "cli_common.h"
+#include "headless/headless_snapshot.h"
+#include "io/analysis_report.h"
+#include "method_run.h"
+#include "report/compare_report.h"
+#include "report/line_plot.h"
+#include "report/spectrum_picture.h"
+#include "scene/scene_builder.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace ccbn::cli {
+namespace {
+
+struct CompareArguments {
+    std::string mesh, density, out, methods = "ccbn,cvt,capcvt,poisson,random", sweep = "1000,2000,5000,10000,20000";
+    std::string size = "800x600";
+    int n = 0, threads = 0;
+    unsigned long seed = 1;
+    bool quiet = false;
+};
+
+struct MethodResult {
+    MethodRun run;
+    PointSetAnalysis analysis;
+};
+
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> parts;
+    std::stringstream in(text);
+    for (std::string part; std::getline(in, part, separator);)
+        if (!part.empty()) parts.push_back(part);
+    return parts;
+}
+
+std::vector<int> parse_sweep(const std::string& text) {
+    std::vector<int> sizes;
+    if (text == "none") return sizes;
+    for (const std::string& part : split(text, ',')) {
+        size_t used = 0;
+        int n = 0;
+        try {
+            n = std::stoi(part, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != part.size() || n < 1) throw InputError("--sweep", "expected point counts like 1000,2000 (or none), got '" + part + "'");
+        sizes.push_back(n);
+    }
+    return sizes;
+}
+
+std::filesystem::path prepare_folder(const std::string& out) {
+    std::filesystem::path folder(out);
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (!std::filesystem::is_directory(folder)) throw OutputError(out, "cannot create the output folder");
+    return folder;
+}
+
+report::MethodSummary summarize(const MethodResult& r) {
+    const PointSetAnalysis& a = r.analysis;
+    report::MethodSummary m;
+    m.name = to_string(r.run.method);
+    m.seconds = r.run.seconds;
+    m.capacity_rel_std = a.capacity.relative_std;
+    m.capacity_max_rel_err = a.capacity.max_relative_error;
+    m.valence6_share = a.valence.share(6);
+    m.min_spacing = a.spacing.min_relative;
+    m.mean_spacing = a.spacing.mean_relative;
+    const Spectrum& s = a.spectrum;
+    int low = 0;
+    for (size_t k = 0; k < s.radial_power.size(); ++k) {
+        if (s.radial_power[k] > m.peak_power) m.peak_power = s.radial_power[k], m.peak_frequency = s.radial_frequency[k];
+        if (s.radial_frequency[k] < 0.5) m.low_frequency_power += s.radial_power[k], ++low;
+    }
+    if (low > 0) m.low_frequency_power /= low;
+    return m;
+}
+
+/// The cells coloured by capacity error, one colour range for all methods.
+void write_cells_picture(const SurfaceMesh& mesh, const MethodRun& run, double error_range, const std::string& size,
+                         const std::string& path) {
+    RpdOptions options;
+    options.keep_geometry = true;
+    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, run.points, run.weights, options);
+    scene::SceneData data;
+    data.mesh = &mesh;
+    data.sites = &run.points;
+    data.rpd = &rpd;
+    data.target_capacity = &run.targets;
+    scene::SceneStyle style;
+    style.coloring = scene::CellColoring::CapacityError;
+    style.error_range = error_range;
+    headless::SnapshotRequest request;
+    std::tie(request.width, request.height) = headless::parse_image_size(size);
+    request.draw.show_points = false;
+    render::write_png(headless::render_snapshot(scene::build_scene(data, style), request), path);
+}
+
+/// One CSV of curves sharing an x column: x, then one column per series.
+void write_curves_csv(const std::string& path, const std::string& x_name, const std::vector<report::PlotSeries>& series) {
+    write_file_atomically(path, [&](std::ostream& out) {
+        out << x_name;
+        for (const auto& s : series) out << ',' << s.name;
+        out << '\n' << std::setprecision(10);
+        const size_t rows = series.empty() ? 0 : series.front().x.size();
+        for (size_t k = 0; k < rows; ++k) {
+            out << series.front().x[k];
+            for (const auto& s : series) out << ',' << (k < s.y.size() ? s.y[k] : NAN);
+            out << '\n';
+        }
+    });
+}
+
+void write_summary_csv(const std::string& path, const report::CompareSummary& summary) {
+    write_file_atomically(path, [&](std::ostream& out) {
+        out << "method,seconds,capacity_rel_std,capacity_max_rel_err,valence6_share,min_spacing_rel,mean_spacing_rel,"
+               "peak_frequency,peak_power,low_frequency_power\n"
+            << std::setprecision(10);
+        for (const auto& m : summary.methods)
+            out << m.name << ',' << m.seconds << ',' << m.capacity_rel_std << ',' << m.capacity_max_rel_err << ','
+                << m.valence6_share << ',' << m.min_spacing << ',' << m.mean_spacing << ',' << m.peak_frequency << ','
+                << m.peak_power << ',' << m.low_frequency_power << '\n';
+    });
+}
+
+void write_spectrum_figures(const std::vector<MethodResult>& results, const std::filesystem::path& folder) {
+    report::LinePlot radial{"Radial power (DDA)", "frequency (1 / d_hex)", "power", false, false, {}, 1.0};
+    report::LinePlot anisotropy{"Anisotropy", "frequency (1 / d_hex)", "anisotropy (dB)", false, false, {}, NAN};
+    for (size_t m = 0; m < results.size(); ++m) {
+        const Spectrum& s = results[m].analysis.spectrum;
+        const std::string name = to_string(results[m].run.method);
+        radial.series.push_back({name, s.radial_frequency, s.radial_power, report::series_color(int(m))});
+        anisotropy.series.push_back({name, s.anisotropy_frequency, s.anisotropy_db, report::series_color(int(m))});
+        render::write_png(report::spectrum_picture(s), (folder / (name + "_spectrum.png")).string());
+    }
+    render::write_png(report::draw_line_plot(radial), (folder / "radial_power.png").string());
+    render::write_png(report::draw_line_plot(anisotropy), (folder / "anisotropy.png").string());
+    write_curves_csv((folder / "radial_power.csv").string(), "frequency", radial.series);
+    write_curves_csv((folder / "anisotropy.csv").string(), "frequency", anisotropy.series);
+}
+
+void run_compare(const CompareArguments& args) {
+    auto threads = limit_threads(args.threads);
+    std::vector<SamplingMethod> methods;
+    for (const std::string& name : split(args.methods, ',')) methods.push_back(parse_sampling_method(name));
+    if (methods.empty()) throw InputError("--methods", "name at least one method");
+    const std::vector<int> sweep = parse_sweep(args.sweep);
+    headless::parse_image_size(args.size);  // fail early on a bad size
+    const std::filesystem::path folder = prepare_folder(args.out);
+    LoadedMesh loaded = load_mesh(args.mesh, args.density);
+    const SurfaceMesh& mesh = loaded.mesh;
+    validate_point_count(mesh, args.n);
+    for (int n : sweep) validate_point_count(mesh, n);
+
+    const int stages = static_cast<int>(methods.size() * (1 + sweep.size()));
+    int stage = 0;
+    auto progress = [&](const std::string& what) {
+        ++stage;
+        if (!args.quiet) std::cerr << "ccbn compare: [" << stage << "/" << stages << "] " << what << std::endl;
+    };
+    auto run_at = [&](SamplingMethod method, int n) {
+        OptimizerSetup setup;
+        setup.n = n;
+        setup.seed = args.seed;
+        progress(std::string(to_string(method)) + ", n = " + std::to_string(n));
+        return run_method(mesh, method, setup, BaselineParams{}, args.mesh, {});
+    };
+
+    std::vector<MethodResult> results;
+    for (SamplingMethod method : methods) {
+        MethodResult r{run_at(method, args.n), {}};
+        r.analysis = analyze_point_set(mesh, r.run.points, r.run.weights, r.run.targets);
+        write_point_set((folder / (std::string(to_string(method)) + ".ply")).string(), PointFileFormat::BinaryPly,
+                        r.run.points, r.run.weights, {});
+        results.push_back(std::move(r));
+    }
+    report::CompareSummary summary;
+    summary.mesh = args.mesh;
+    summary.n = args.n;
+    summary.seed = args.seed;
+    summary.threads = static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+    std::vector<double> stds;
+    for (const MethodResult& r : results) {
+        summary.methods.push_back(summarize(r));
+        stds.push_back(r.analysis.capacity.relative_std);
+    }
+    // One colour range for all pictures, from the middle method: the best
+    // looks white, the worst saturates, the others can be told apart.
+    const double error_range = std::clamp(3 * median(stds), 1e-6, 1.0);
+    for (const MethodResult& r : results)
+        write_cells_picture(mesh, r.run, error_range, args.size,
+                            (folder / (std::string(to_string(r.run.method)) + "_cells.png")).string());
+    write_spectrum_figures(results, folder);
+
+    summary.sweep_n = sweep;
+    report::LinePlot sweep_plot{"Capacity std against n", "n", "relative capacity std", true, true, {}, NAN};
+    for (size_t m = 0; m < methods.size(); ++m) {
+        std::vector<double> x, y;
+        for (int n : sweep) {
+            MethodRun run = n == args.n ? results[m].run : run_at(methods[m], n);
+            if (n == args.n) progress(std::string(to_string(methods[m])) + ", n = " + std::to_string(n) + " (done above)");
+            RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, run.points, run.weights);
+            x.push_back(n);
+            y.push_back(capacity_statistics(rpd.capacity, run.targets).relative_std);
+        }
+        summary.sweep_std.push_back(y);
+        sweep_plot.series.push_back({to_string(methods[m]), x, y, report::series_color(int(m)), true});
+    }
+    if (!sweep.empty()) {
+        render::write_png(report::draw_line_plot(sweep_plot), (folder / "capacity_vs_n.png").string());
+        write_curves_csv((folder / "capacity_vs_n.csv").string(), "n", sweep_plot.series);
+    }
+    write_summary_csv((folder / "summary.csv").string(), summary);
+    report::write_compare_markdown(summary, (folder / "report.md").string());
+    if (!args.quiet) std::cerr << "ccbn compare: wrote " << (folder / "report.md").string() << '\n';
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app) {
+    auto args = std::make_shared<CompareArguments>();
+    CLI::App* cmd = app.add_subcommand("compare", "Compare ccbn with the baselines: table, spectra, figures (report.md)");
+    cmd->add_option("mesh", args->mesh, "Mesh file")->required();
+    cmd->add_option("-n", args->n, "Number of points")->required();
+    cmd->add_option("--methods", args->methods, "Comma-separated: ccbn, cvt, capcvt, poisson, random");
+    cmd->add_option("--out", args->out, "Output folder (created if missing)")->required();
+    cmd->add_option("--sweep", args->sweep, "Point counts of the capacity-std sweep, or none");
+    cmd->add_option("--seed", args->seed, "Random seed");
+    cmd->add_option("--density", args->density, "Text file with one density value per mesh vertex");
+    cmd->add_option("--size", args->size, "Size of the cell pictures, WIDTHxHEIGHT");
+    cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
+    cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
+    cmd->callback([args] { run_compare(*args); });
+}
+
+}  // namespace ccbn::cli

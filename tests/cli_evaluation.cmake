@@ -88,11 +88,28 @@ if(NOT ccbn_std LESS 1e-6 OR NOT cvt_std GREATER 1e-3)
   message(FATAL_ERROR "capacity std: ccbn ${ccbn_std}, cvt ${cvt_std} (expected < 1e-6 and > 1e-3)")
 endif()
 
+# ccbn density writes a mesh whose density the other commands read back.
+execute_process(COMMAND ${CCBN} density ${ASSETS}/bunny00.off --mode lfs:50 -o ${WORK}/bunny_lfs.ply
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "density failed (${rc}): ${err}")
+endif()
+expect_contains("${err}" "(ratio 50)" "density summary")
+execute_process(COMMAND ${CCBN} rpd ${WORK}/bunny_lfs.ply --random 300 --json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(JSON mass GET "${out}" mass)
+execute_process(COMMAND ${CCBN} rpd ${ASSETS}/bunny00.off --density lfs:50 --random 300 --json OUTPUT_VARIABLE direct)
+string(JSON direct_mass GET "${direct}" mass)
+if(NOT rc EQUAL 0 OR NOT mass EQUAL direct_mass)
+  message(FATAL_ERROR "the exported density integrates to ${mass}, the direct one to ${direct_mass}")
+endif()
+
 # Bad requests fail with one line and write nothing.
 expect_one_line_failure("unknown method" sample ${SPHERE} -n 10 --method lloyd -o ${WORK}/never.ply)
 expect_one_line_failure("classes with a baseline" sample ${SPHERE} -n 10 --method cvt --classes 1:2 -o ${WORK}/never.ply)
 expect_one_line_failure("bad sweep" compare ${SPHERE} -n 10 --sweep 10,x --out ${WORK}/never)
 expect_one_line_failure("missing points" analyze ${SPHERE} --points ${WORK}/missing.ply)
+expect_one_line_failure("bad density ratio" sample ${SPHERE} -n 10 --density lfs:0 -o ${WORK}/never.ply)
+expect_one_line_failure("density not to PLY" density ${SPHERE} --mode lfs -o ${WORK}/never.txt)
 expect_one_line_failure("output folder is a file" compare ${SPHERE} -n 10 --sweep none --out ${WORK}/cvt.ply)
 if(EXISTS ${WORK}/never.ply OR EXISTS ${WORK}/never)
   message(FATAL_ERROR "a failed command left an output behind")

@@ -67,6 +67,29 @@ inline SurfaceMesh bumpy_grid(int cells) {
     return m;
 }
 
+/// A torus around the z axis: tube radius r, centre-line radius R, u x v quads.
+/// The grid angles are jittered by up to `jitter` steps (the points stay on
+/// the torus): an exact grid has cyclic quads, a degenerate Delaunay case.
+inline SurfaceMesh torus(double R, double r, int u, int v, double jitter = 0.2) {
+    SurfaceMesh m;
+    const double pi = 3.14159265358979323846;
+    std::mt19937 engine(17);
+    std::uniform_real_distribution<double> shake(-jitter, jitter);
+    for (int i = 0; i < u; ++i)
+        for (int j = 0; j < v; ++j) {
+            double a = 2 * pi * (i + shake(engine)) / u, b = 2 * pi * (j + shake(engine)) / v;
+            m.positions.emplace_back((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b));
+        }
+    auto id = [&](int i, int j) { return (i % u) * v + (j % v); };
+    for (int i = 0; i < u; ++i)
+        for (int j = 0; j < v; ++j) {
+            m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+            m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        }
+    m.density.assign(m.positions.size(), 1.0);
+    return m;
+}
+
 /// A flat rectangle [0,width] x [0,height] (z = 0) in 2 triangles.
 inline SurfaceMesh rectangle(double width, double height) {
     SurfaceMesh m;

@@ -4,6 +4,7 @@ add_executable(ccbn
   bench_command.cpp
   cli_common.cpp
   compare_command.cpp
+  density_command.cpp
   main.cpp
   method_run.cpp
   optimizer_options.cpp

@@ -40,7 +40,7 @@ void run_analyze(const AnalyzeArguments& args) {
     auto threads = limit_threads(args.threads);
     if (args.no_spectrum && !(args.spectrum_png.empty() && args.radial_csv.empty() && args.anisotropy_csv.empty()))
         throw InputError("--no-spectrum", "conflicts with the spectrum outputs");
-    LoadedMesh loaded = load_mesh(args.mesh, args.density);
+    LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     PointSet set = read_point_set(args.points);
     if (!set.targets.empty() && set.targets.size() != set.points.size())
         throw InputError(args.points, "the target property needs one value per point");
@@ -66,7 +66,7 @@ void add_analyze_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("analyze", "Measures of a point set: capacity error, valences, spacing, spectrum");
     cmd->add_option("mesh", args->mesh, "Mesh file")->required();
     cmd->add_option("--points", args->points, "Points (PLY with optional weight/target, or text 'x y z [w]')")->required();
-    cmd->add_option("--density", args->density, "Text file with one density value per mesh vertex");
+    cmd->add_option("--density", args->density, kDensityHelp);
     cmd->add_option("--json", args->json, "Write the measures as JSON");
     cmd->add_option("--spectrum", args->spectrum_png, "Write the 2D DDA spectrum as PNG");
     cmd->add_option("--radial-csv", args->radial_csv, "Write the radial power curve as CSV");

@@ -4,10 +4,18 @@
 #include <random>
 #include <sys/resource.h>
 
+#include "density/density_field.h"
 #include "sampling/random_surface_points.h"
 #include "util/errors.h"
 
 namespace ccbn::cli {
+
+LoadedMesh load_mesh_with_density(const std::string& path, const std::string& density) {
+    const DensitySpec spec = parse_density_spec(density);
+    LoadedMesh loaded = load_mesh(path, spec.mode == DensityMode::File ? spec.file : "");
+    if (spec.mode != DensityMode::File) apply_density(loaded.mesh, spec);
+    return loaded;
+}
 
 std::unique_ptr<tbb::global_control> limit_threads(int threads) {
     if (threads < 0) throw InputError("--threads", "must be 0 (all cores) or positive");

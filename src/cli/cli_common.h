@@ -18,6 +18,14 @@ std::unique_ptr<tbb::global_control> limit_threads(int threads);
 PointSet sites_for_run(const SurfaceMesh& mesh, const std::string& points_path, int random, unsigned long seed,
                        bool random_weights);
 
+inline constexpr const char* kDensityHelp =
+    "Sampling density: uniform, lfs[:RATIO], curvature[:RATIO] (rho_max/rho_min, default 100) or a file of one "
+    "value per vertex (default: the PLY property density, or 1)";
+
+/// The mesh with the density a --density option names: empty (the PLY
+/// property or 1), uniform, lfs[:RATIO], curvature[:RATIO] or a file.
+LoadedMesh load_mesh_with_density(const std::string& path, const std::string& density);
+
 /// Peak resident memory of this process, in MiB.
 double peak_memory_mib();
 

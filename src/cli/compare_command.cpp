@@ -158,7 +158,7 @@ void run_compare(const CompareArguments& args) {
     const std::vector<int> sweep = parse_sweep(args.sweep);
     headless::parse_image_size(args.size);  // fail early on a bad size
     const std::filesystem::path folder = prepare_folder(args.out);
-    LoadedMesh loaded = load_mesh(args.mesh, args.density);
+    LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     const SurfaceMesh& mesh = loaded.mesh;
     validate_point_count(mesh, args.n);
     for (int n : sweep) validate_point_count(mesh, n);
@@ -237,7 +237,7 @@ void add_compare_command(CLI::App& app) {
     cmd->add_option("--out", args->out, "Output folder (created if missing)")->required();
     cmd->add_option("--sweep", args->sweep, "Point counts of the capacity-std sweep, or none");
     cmd->add_option("--seed", args->seed, "Random seed");
-    cmd->add_option("--density", args->density, "Text file with one density value per mesh vertex");
+    cmd->add_option("--density", args->density, kDensityHelp);
     cmd->add_option("--size", args->size, "Size of the cell pictures, WIDTHxHEIGHT");
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     cmd->add_flag("--quiet", args->quiet, "No progress on stderr");

@@ -5,6 +5,7 @@
 #include "analyze_command.h"
 #include "bench_command.h"
 #include "compare_command.h"
+#include "density_command.h"
 #include "rpd_command.h"
 #include "sample_command.h"
 #include "snapshot_command.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
     ccbn::cli::add_sample_command(app);
     ccbn::cli::add_analyze_command(app);
     ccbn::cli::add_compare_command(app);
+    ccbn::cli::add_density_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {

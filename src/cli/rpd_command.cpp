@@ -30,7 +30,7 @@ void write_capacities(const std::string& path, const std::vector<double>& capaci
 
 void run_rpd(const RpdArguments& args) {
     auto threads = limit_threads(args.threads);
-    LoadedMesh loaded = load_mesh(args.mesh, args.density);
+    LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     PointSet sites = sites_for_run(loaded.mesh, args.points, args.random, args.seed, false);
 
     RestrictedPowerDiagram rpd = compute_restricted_power_diagram(loaded.mesh, sites.points, sites.weights);
@@ -65,7 +65,7 @@ void add_rpd_command(CLI::App& app) {
     cmd->add_option("--points", args->points, "Sites: PLY (x y z [weight]) or text lines 'x y z [w]'");
     cmd->add_option("--random", args->random, "Use N random sites on the surface instead");
     cmd->add_option("--seed", args->seed, "Seed for --random");
-    cmd->add_option("--density", args->density, "Text file with one density value per mesh vertex");
+    cmd->add_option("--density", args->density, kDensityHelp);
     cmd->add_option("--cells-out", args->cells_out, "Write one capacity per line, in input order");
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     cmd->add_flag("--json", args->json, "Print one JSON object");

@@ -77,7 +77,7 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     PointFileFormat format = point_format_for(args.output, args.ascii);
     check_writable(args.output, "-o");
     if (!args.report.empty()) check_writable(args.report, "--report");
-    LoadedMesh loaded = load_mesh(args.mesh, args.density);
+    LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
 
     auto print = [&](const std::string& line) {
         if (!args.quiet) std::cerr << line << '\n';
@@ -117,7 +117,7 @@ void add_sample_command(CLI::App& app) {
     cmd->add_option("-n", args->n, "Number of points")->required();
     cmd->add_option("--seed", args->seed, "Random seed (same seed, same points)");
     cmd->add_option("--method", args->method, "ccbn (the paper's), cvt, capcvt, poisson or random");
-    cmd->add_option("--density", args->density, "Text file with one density value per mesh vertex");
+    cmd->add_option("--density", args->density, kDensityHelp);
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     cmd->add_option("-o,--output", args->output, "Point file: .ply (binary; --ascii), .xyz or .csv")->required();
     cmd->add_option("--report", args->report, "Write a JSON report (parameters, history, timings)");

@@ -13,7 +13,7 @@ namespace ccbn::cli {
 namespace {
 
 struct SnapshotArguments {
-    std::string mesh, points, color, view, size = "1280x960", output, save_view, points_out;
+    std::string mesh, density, points, color, view, size = "1280x960", output, save_view, points_out;
     int random = 0;
     unsigned long seed = 1;
     float point_size = 4;
@@ -22,7 +22,7 @@ struct SnapshotArguments {
 };
 
 void run_snapshot(const SnapshotArguments& args) {
-    LoadedMesh loaded = load_mesh(args.mesh);
+    LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     headless::SnapshotRequest request;
     std::tie(request.width, request.height) = headless::parse_image_size(args.size);
     if (args.supersample < 1 || args.supersample > 4) throw InputError("--supersample", "must be 1 to 4");
@@ -76,6 +76,7 @@ void add_snapshot_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("snapshot", "Render a picture headless (OSMesa), no display needed");
     cmd->add_option("mesh", args->mesh, "Mesh file")->required();
     cmd->add_option("--points", args->points, "Sites (PLY or text, with optional weights)");
+    cmd->add_option("--density", args->density, kDensityHelp);
     cmd->add_option("--random", args->random, "Use N random sites instead");
     cmd->add_option("--seed", args->seed, "Seed for --random");
     cmd->add_option("--color", args->color, "plain, cells, error, valence, density or class");

@@ -6,7 +6,10 @@ add_library(ccbn_core STATIC
   analysis/point_set_analysis.cpp
   analysis/spacing_statistics.cpp
   analysis/valence_histogram.cpp
+  density/density_field.cpp
+  density/local_feature_size.cpp
   io/analysis_report.cpp
+  io/mesh_ply_writer.cpp
   io/optimizer_report.cpp
   io/ply_reader.cpp
   io/point_set_io.cpp

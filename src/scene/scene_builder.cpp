@@ -41,9 +41,10 @@ void add_mesh_surface(const SurfaceMesh& mesh, bool by_density, const Rgb& plain
         for (int v : t) scene.surface.indices.push_back(static_cast<std::uint32_t>(v));
     if (!by_density) return;
     auto [lo, hi] = std::minmax_element(mesh.density.begin(), mesh.density.end());
-    double span = *hi - *lo;
+    // Adaptive densities span up to 1:100: a log scale shows the whole range.
+    const double span = std::log(*hi / *lo);
     for (int v = 0; v < mesh.vertex_count(); ++v)
-        scene.surface.colors[v] = sequential(span > 0 ? (mesh.density[v] - *lo) / span : 0.5);
+        scene.surface.colors[v] = sequential(span > 0 ? std::log(mesh.density[v] / *lo) / span : 0.5);
     scene.color_bar.visible = true;
     for (int k = 0; k <= 16; ++k) scene.color_bar.ramp.push_back(sequential(k / 16.0));
     scene.color_bar.low = *lo;

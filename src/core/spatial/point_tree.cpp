@@ -39,6 +39,16 @@ std::vector<std::pair<int, double>> PointTree::within(const Vec3& p, double radi
     return found;
 }
 
+double PointTree::nearest_distance(const Vec3& p) const {
+    if (points_.empty()) return INFINITY;
+    int index = 0;
+    double squared = 0;
+    nanoflann::KNNResultSet<double, int> result(1);
+    result.init(&index, &squared);
+    index_->tree.findNeighbors(result, p.data(), nanoflann::SearchParams());
+    return std::sqrt(squared);
+}
+
 double PointTree::nearest_other_distance(int i) const {
     if (points_.size() < 2) return INFINITY;
     int index[2];

@@ -20,6 +20,8 @@ public:
     /// (index, squared distance) of every point within `radius` of p, sorted
     /// by distance then index (thread-safe).
     std::vector<std::pair<int, double>> within(const Vec3& p, double radius) const;
+    /// Distance from p to the nearest point of the tree (infinity if empty).
+    double nearest_distance(const Vec3& p) const;
     /// Distance from point i to its nearest other point (infinity if alone).
     double nearest_other_distance(int i) const;
 

@@ -28,6 +28,10 @@ std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSet
     setup.seed = settings.seed;
     setup.params = settings.params;
     setup.keep_geometry = true;  // the snapshots draw the cells
+    if (!settings.classes.ratios.empty()) {
+        setup.point_class = assign_classes(settings.n, settings.classes.shares);
+        for (int c : setup.point_class) setup.target_ratio.push_back(settings.classes.ratios[c]);
+    }
     return std::make_unique<CapacityOptimizer>(mesh_, setup);
 }
 
@@ -80,11 +84,12 @@ void LiveOptimization::request_manual(Manual manual) {
     changed_.notify_all();
 }
 
-void LiveOptimization::reset(int n, std::uint64_t seed) {
+void LiveOptimization::reset(int n, std::uint64_t seed, const PointClasses& classes) {
     std::lock_guard<std::mutex> lock(mutex_);
     RunSettings next = pending_.reset.value_or(latest()->settings);
     next.n = n;
     next.seed = seed;
+    next.classes = classes;
     next.params = pending_.params.value_or(latest()->settings.params);
     pending_.reset = next;
     pending_.running = false;
@@ -170,6 +175,7 @@ void LiveOptimization::publish(const std::string& error) {
     snapshot->points = optimizer_->points();
     snapshot->weights = optimizer_->weights();
     snapshot->targets = optimizer_->targets();
+    snapshot->point_class = optimizer_->point_class();
     snapshot->diagram = optimizer_->diagram();
     snapshot->state = optimizer_->state();
     snapshot->running = running_;
@@ -180,6 +186,7 @@ void LiveOptimization::publish(const std::string& error) {
     data.sites = &snapshot->points;
     data.rpd = &snapshot->diagram;
     data.target_capacity = &snapshot->targets;
+    if (!snapshot->point_class.empty()) data.site_class = &snapshot->point_class;
     auto scene = std::make_shared<render::Scene>(scene::build_scene(data, style_));
     scene->version = snapshot->version;
     snapshot->scene = std::move(scene);

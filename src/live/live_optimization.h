@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "optimize/capacity_optimizer.h"
+#include "sampling/point_classes.h"
 #include "render/scene.h"
 #include "scene/scene_builder.h"
 
@@ -23,6 +24,7 @@ struct RunSettings {
     int n = 2000;
     std::uint64_t seed = 1;
     OptimizerParams params;
+    PointClasses classes;  ///< multi-capacity; no ratios: one class
     /// Worker threads of the optimizer; 0: all cores but one, so that the
     /// render loop keeps a core (software GL renders on the CPU too).
     int threads = 0;
@@ -35,6 +37,7 @@ struct Snapshot {
     std::vector<Vec3> points;
     std::vector<double> weights;
     std::vector<double> targets;
+    std::vector<int> point_class;    ///< empty with one class
     RestrictedPowerDiagram diagram;  ///< with cell polygons
     OptimizerState state;
     bool running = false;
@@ -55,7 +58,7 @@ public:
     void step();         ///< one step of Algorithm 1, then pause
     void step_weights(); ///< one Newton iteration, then pause
     void step_vertices();///< one vertex iteration, then pause
-    void reset(int n, std::uint64_t seed);
+    void reset(int n, std::uint64_t seed, const PointClasses& classes = {});
     void set_params(const OptimizerParams& params);
     void set_style(const scene::SceneStyle& style);
 

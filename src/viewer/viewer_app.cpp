@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "util/errors.h"
 #include "io/optimizer_report.h"
 #include "io/point_set_io.h"
 #include "render/gl.h"
@@ -40,7 +42,10 @@ ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_f
 
 bool ViewerApp::load_mesh(const std::string& path) {
     try {
-        LoadedMesh loaded = ccbn::load_mesh(path);
+        const DensitySpec density = density_spec();
+        LoadedMesh loaded = ccbn::load_mesh(path, density.mode == DensityMode::File ? density.file : "");
+        if (density.mode != DensityMode::File) apply_density(loaded.mesh, density);
+        settings_.classes = point_classes();
         auto mesh = std::make_shared<const SurfaceMesh>(std::move(loaded.mesh));
         settings_.n = n_field_;
         settings_.seed = static_cast<std::uint64_t>(seed_field_);
@@ -60,6 +65,29 @@ bool ViewerApp::load_mesh(const std::string& path) {
         error_ = e.what();
         return false;
     }
+}
+
+DensitySpec ViewerApp::density_spec() const {
+    DensitySpec spec;
+    spec.mode = static_cast<DensityMode>(density_mode_);
+    spec.ratio = density_ratio_;
+    spec.file = density_file_;
+    if (spec.mode == DensityMode::File && spec.file.empty()) throw InputError("density", "name a density file");
+    if (!(spec.ratio >= 1)) throw InputError("density ratio", "must be at least 1");
+    return spec;
+}
+
+PointClasses ViewerApp::point_classes() const {
+    PointClasses classes;
+    if (classes_field_[0] == 0) {
+        if (shares_field_[0] != 0) throw InputError("shares", "go with classes");
+        return classes;
+    }
+    classes.ratios = parse_ratio_list(classes_field_, "classes");
+    classes.shares = shares_field_[0] == 0 ? std::vector<double>(classes.ratios.size(), 1.0)
+                                           : parse_ratio_list(shares_field_, "shares");
+    if (classes.shares.size() != classes.ratios.size()) throw InputError("shares", "one share per class");
+    return classes;
 }
 
 void ViewerApp::start_optimizer() {
@@ -165,6 +193,12 @@ void ViewerApp::mesh_panel() {
     if (ImGui::Button("Load")) load_mesh(path_field_);
     ImGui::SameLine();
     ImGui::TextDisabled("(or drop a file on the window)");
+    // The order of DensityMode: as loaded, uniform, lfs, curvature, file.
+    static const char* kDensityModes[] = {"as loaded", "uniform", "lfs (1/lfs^2)", "curvature", "file"};
+    ImGui::Combo("density", &density_mode_, kDensityModes, IM_ARRAYSIZE(kDensityModes));
+    if (density_mode_ == 2 || density_mode_ == 3) ImGui::InputFloat("max/min ratio", &density_ratio_, 10, 100, "%.0f");
+    if (density_mode_ == 4) ImGui::InputText("density file", density_file_, sizeof density_file_);
+    if (ImGui::Button("Apply density") && !mesh_path_.empty()) load_mesh(mesh_path_);
     if (!error_.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", error_.c_str());
     if (topology_) ImGui::TextWrapped("%s", describe(*topology_).c_str());
 }
@@ -185,7 +219,19 @@ void ViewerApp::optimizer_panel() {
     ImGui::SameLine();
     if (ImGui::Button("Step vertex")) live_->step_vertices();
     ImGui::SameLine();
-    if (ImGui::Button("Reset")) live_->reset(n_field_, static_cast<std::uint64_t>(seed_field_));
+    if (ImGui::Button("Reset")) {
+        try {
+            live_->reset(n_field_, static_cast<std::uint64_t>(seed_field_), point_classes());
+            error_.clear();
+        } catch (const std::exception& e) {
+            error_ = e.what();
+        }
+    }
+    ImGui::InputText("classes", classes_field_, sizeof classes_field_);
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Multi-capacity: capacity ratios like 1:2, applied at Reset");
+    ImGui::InputText("shares", shares_field_, sizeof shares_field_);
     if (shown_ && !shown_->error.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", shown_->error.c_str());
 }
 
@@ -201,6 +247,8 @@ void ViewerApp::parameters_panel() {
     changed |= ImGui::InputDouble("max error tol", &p.capacity_max_tolerance, 0, 0, "%.3g");
     changed |= ImGui::InputDouble("vertex drift", &p.max_vertex_drift, 0.01, 0.1, "%.3g");
     changed |= ImGui::InputDouble("noise sigma", &p.noise_sigma, 0.05, 0.1, "%.3g");
+    changed |= ImGui::InputDouble("regular spread", &p.regularity_spread, 0.01, 0.05, "%.3g");
+    changed |= ImGui::InputInt("noise vertex its", &p.noise_vertex_iterations);
     changed |= ImGui::InputInt("weight its", &p.max_weight_iterations);
     changed |= ImGui::InputInt("vertex its", &p.max_vertex_iterations);
     changed |= ImGui::InputInt("final its", &p.max_final_weight_iterations);
@@ -222,6 +270,11 @@ void ViewerApp::statistics_panel() {
     ImGui::Text("|grad_x F| %.3e (delta_x %.3e)", s.position_gradient_norm, s.delta_x);
     ImGui::Text("capacity rel std %.3e   max %.3e", s.capacity_rel_std, s.capacity_max_rel_err);
     ImGui::Text("valence 6: %.1f%%   empty cells %d", 100 * shown_->valence6_share, s.empty_cells);
+    if (s.randomize_rounds > 0) {
+        const auto& before = s.valence_before_noise;
+        const double share = std::count(before.begin(), before.end(), 6) / std::max<double>(1, before.size());
+        ImGui::Text("noise moved %d points; valence 6 before: %.1f%%", s.noise_perturbed_points, 100 * share);
+    }
     ImGui::Text("last step %.1f ms", 1e3 * s.last_step_seconds);
     if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
     std::vector<float> log_std, functional;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "density/density_field.h"
 #include "live/live_optimization.h"
 #include "mesh/mesh_loader.h"
 #include "render/camera.h"
@@ -45,6 +46,9 @@ private:
     void statistics_panel();
     void export_panel();
     void picked_panel();
+    /// The density and classes chosen in the panels. \throw InputError.
+    DensitySpec density_spec() const;
+    PointClasses point_classes() const;
 
     GLFWwindow* window_;
     render::Renderer renderer_;
@@ -68,6 +72,11 @@ private:
     char report_field_[1024] = "ccbn-report.json";
     bool screenshot_with_panels_ = true;
     int screenshot_size_[2] = {1920, 1080};  ///< for screenshots without panels
+    int density_mode_ = 0;  ///< index into kDensityModes
+    float density_ratio_ = 100;
+    char density_file_[1024] = {0};
+    char classes_field_[64] = {0};
+    char shares_field_[64] = {0};
     int n_field_ = 2000;
     int seed_field_ = 1;
     int picked_ = -1;

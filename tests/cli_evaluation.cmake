@@ -103,11 +103,27 @@ if(NOT rc EQUAL 0 OR NOT mass EQUAL direct_mass)
   message(FATAL_ERROR "the exported density integrates to ${mass}, the direct one to ${direct_mass}")
 endif()
 
+# Sharp features: the report counts the curves, corners and feature points.
+execute_process(COMMAND ${CCBN} sample ${ASSETS}/joint.off -n 600 --features auto -o ${WORK}/joint.ply
+                        --report ${WORK}/joint.json --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "sample --features auto failed (${rc}): ${err}")
+endif()
+file(READ ${WORK}/joint.json report)
+string(JSON corners GET "${report}" features corners)
+string(JSON corner_points GET "${report}" features corner_points)
+string(JSON gap GET "${report}" features largest_gap_over_spacing)
+if(NOT corners EQUAL corner_points OR corners EQUAL 0 OR NOT gap LESS 2)
+  message(FATAL_ERROR "joint features: ${corner_points} of ${corners} corners held, largest gap ${gap} spacings")
+endif()
+
 # Bad requests fail with one line and write nothing.
 expect_one_line_failure("unknown method" sample ${SPHERE} -n 10 --method lloyd -o ${WORK}/never.ply)
 expect_one_line_failure("classes with a baseline" sample ${SPHERE} -n 10 --method cvt --classes 1:2 -o ${WORK}/never.ply)
 expect_one_line_failure("bad sweep" compare ${SPHERE} -n 10 --sweep 10,x --out ${WORK}/never)
 expect_one_line_failure("missing points" analyze ${SPHERE} --points ${WORK}/missing.ply)
+expect_one_line_failure("bad feature angle" sample ${SPHERE} -n 10 --features auto:200 -o ${WORK}/never.ply)
+expect_one_line_failure("features with a baseline" sample ${ASSETS}/joint.off -n 10 --method cvt --features auto -o ${WORK}/never.ply)
 expect_one_line_failure("bad density ratio" sample ${SPHERE} -n 10 --density lfs:0 -o ${WORK}/never.ply)
 expect_one_line_failure("density not to PLY" density ${SPHERE} --mode lfs -o ${WORK}/never.txt)
 expect_one_line_failure("output folder is a file" compare ${SPHERE} -n 10 --sweep none --out ${WORK}/cvt.ply)

@@ -11,6 +11,7 @@
 #include "analysis/point_set_analysis.h"
 #include "io/analysis_report.h"
 #include "io/optimizer_report.h"
+#include "features/feature_snapping.h"
 #include "method_run.h"
 #include "sampling/point_classes.h"
 #include "util/atomic_file.h"
@@ -20,7 +21,7 @@ namespace ccbn::cli {
 namespace {
 
 struct SampleArguments {
-    std::string mesh, density, output, report, classes, class_shares, method = "ccbn";
+    std::string mesh, density, output, report, classes, class_shares, method = "ccbn", features = "none";
     int n = 0;
     unsigned long seed = 1;
     int threads = 0;
@@ -57,11 +58,20 @@ PointClasses classes_from(const SampleArguments& args, OptimizerSetup& setup) {
     return classes;
 }
 
-nlohmann::json run_report(const MethodRun& run, const SampleArguments& args, const PointSetAnalysis& analysis) {
+nlohmann::json run_report(const MethodRun& run, const SampleArguments& args, const PointSetAnalysis& analysis,
+                          const SurfaceMesh& mesh, const FeatureCurves& features) {
     nlohmann::json report = run.state ? optimizer_report(*run.state, run.params, args.n, args.mesh, args.seed, run.seconds)
                                       : nlohmann::json{{"mesh", args.mesh}, {"n", args.n}, {"seed", args.seed},
                                                        {"timings", {{"total", run.seconds}}}};
     report["method"] = to_string(run.method);
+    if (run.state && run.state->feature_points > 0) {
+        const double spacing = hexagonal_spacing(surface_area(mesh), static_cast<int>(run.points.size()));
+        report["features"] = {{"curves", features.curves.size()},
+                              {"corners", features.corners.size()},
+                              {"feature_points", run.state->feature_points},
+                              {"corner_points", run.state->corner_points},
+                              {"largest_gap_over_spacing", largest_feature_gap(mesh, features, run.points, spacing)}};
+    }
     report["analysis"] = analysis_json(analysis);
     return report;
 }
@@ -78,6 +88,11 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     check_writable(args.output, "-o");
     if (!args.report.empty()) check_writable(args.report, "--report");
     LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
+    auto features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, args.features));
+    if (!features->empty()) {
+        if (method != SamplingMethod::Ccbn) throw InputError("--features", "needs --method ccbn");
+        setup.features = features;
+    }
 
     auto print = [&](const std::string& line) {
         if (!args.quiet) std::cerr << line << '\n';
@@ -92,7 +107,7 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
 
     const PointSetAnalysis analysis = analyze_point_set(loaded.mesh, run.points, run.weights, run.targets);
     if (!args.report.empty()) {
-        nlohmann::json report = run_report(run, args, analysis);
+        nlohmann::json report = run_report(run, args, analysis, loaded.mesh, *features);
         if (!run.point_class.empty()) report["classes"] = {{"ratios", classes.ratios}, {"shares", classes.shares}};
         write_file_atomically(args.report, [&](std::ostream& out) { out << std::setprecision(17) << report.dump(1) << '\n'; });
     }
@@ -117,6 +132,8 @@ void add_sample_command(CLI::App& app) {
     cmd->add_option("-n", args->n, "Number of points")->required();
     cmd->add_option("--seed", args->seed, "Random seed (same seed, same points)");
     cmd->add_option("--method", args->method, "ccbn (the paper's), cvt, capcvt, poisson or random");
+    cmd->add_option("--features", args->features,
+                    "Sharp features: auto[:ANGLE] (dihedral angle, default 60 degrees), a file of vertex index pairs, or none");
     cmd->add_option("--density", args->density, kDensityHelp);
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     cmd->add_option("-o,--output", args->output, "Point file: .ply (binary; --ascii), .xyz or .csv")->required();

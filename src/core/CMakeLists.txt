@@ -6,6 +6,8 @@ add_library(ccbn_core STATIC
   analysis/point_set_analysis.cpp
   analysis/spacing_statistics.cpp
   analysis/valence_histogram.cpp
+  features/feature_curves.cpp
+  features/feature_snapping.cpp
   density/density_field.cpp
   density/local_feature_size.cpp
   io/analysis_report.cpp

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "features/feature_curves.h"
 #include "optimize/lbfgs_memory.h"
 #include "optimize/optimizer_params.h"
 #include "optimize/optimizer_state.h"
@@ -27,6 +28,8 @@ struct OptimizerSetup {
     std::vector<int> point_class;      ///< optional class per point: each class is initialized separately
     std::vector<Vec3> initial_points;  ///< optional: start here instead of random points
     bool keep_geometry = false;        ///< keep cell polygons in diagram() (for drawing)
+    /// Sharp feature curves the points whose cells they cut move onto; none if null.
+    std::shared_ptr<const FeatureCurves> features;
 };
 
 /// \throw InputError("-n", ...) for n < 1 or more points than the mesh can hold sensibly.
@@ -61,6 +64,8 @@ public:
     const std::vector<double>& weights() const { return weights_; }
     const std::vector<double>& targets() const { return targets_; }
     const std::vector<int>& point_class() const { return setup_.point_class; }
+    /// Per point: 1 if it sits on a feature curve (features only).
+    const std::vector<char>& on_feature() const { return on_feature_; }
     const RestrictedPowerDiagram& diagram() const { return rpd_; }
     const SurfaceMesh& mesh() const { return *mesh_ptr_; }
 
@@ -86,6 +91,8 @@ private:
     /// F(X, W) from a diagram of X with weights w.
     double functional(const RestrictedPowerDiagram& rpd, const std::vector<double>& w) const;
     void move_points(const std::vector<Vec3>& proposed);
+    /// Replaces the feature points' positions in `proposed` by their places on the curves.
+    void snap_to_features(std::vector<Vec3>& proposed);
 
     void update_diagram();
     RestrictedPowerDiagram diagram_of(const std::vector<Vec3>& x, const std::vector<double>& w);
@@ -106,6 +113,7 @@ private:
     RestrictedPowerDiagram rpd_;
     double eps0_ = 0;  ///< KMT: the smallest cell the damped Newton step may leave
     LbfgsMemory lbfgs_;
+    std::vector<char> on_feature_;
     OptimizerState state_;
 };
 

@@ -38,7 +38,9 @@ struct OptimizerState {
     int vertex_iterations = 0;
     int final_weight_iterations = 0;
     int randomize_rounds = 0;
-    int noise_perturbed_points = 0;         ///< points the randomness improvement moved
+    int noise_perturbed_points = 0;
+    int feature_points = 0;                 ///< points on feature curves (with --features)
+    int corner_points = 0;                  ///< of which hold a corner         ///< points the randomness improvement moved
     std::vector<int> valence_before_noise;  ///< per point, just before the randomness improvement
     std::vector<int> newton_per_weight_phase;  ///< Newton iterations of each weight phase
     int line_search_halvings = 0;

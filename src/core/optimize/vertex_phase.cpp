@@ -3,6 +3,10 @@
 // iteration on F with tangent gradients; points go back onto the surface.
 
 #include "optimize/capacity_optimizer.h"
+
+#include <algorithm>
+
+#include "features/feature_snapping.h"
 #include "util/stopwatch.h"
 
 namespace ccbn {
@@ -48,8 +52,19 @@ void CapacityOptimizer::move_points(const std::vector<Vec3>& proposed) {
 void CapacityOptimizer::lloyd_iteration() {
     std::vector<Vec3> barycenters(points_.size());
     for (size_t i = 0; i < points_.size(); ++i) barycenters[i] = rpd_.barycenter(i, points_[i]);
+    snap_to_features(barycenters);
     move_points(barycenters);
     update_diagram();
+}
+
+void CapacityOptimizer::snap_to_features(std::vector<Vec3>& proposed) {
+    if (!setup_.features || setup_.features->empty()) return;
+    FeatureTargets targets = feature_targets(mesh_, *setup_.features, rpd_, points_, weights_);
+    for (size_t i = 0; i < proposed.size(); ++i)
+        if (targets.on_feature[i]) proposed[i] = targets.target[i];
+    on_feature_ = std::move(targets.on_feature);
+    state_.feature_points = static_cast<int>(std::count(on_feature_.begin(), on_feature_.end(), 1));
+    state_.corner_points = targets.corner_points;
 }
 
 void CapacityOptimizer::lbfgs_iteration() {
@@ -77,6 +92,14 @@ void CapacityOptimizer::lbfgs_iteration() {
             rpd_ = std::move(rpd);
             update_measures();
             lbfgs_.push(flatten(points_) - x, tangent_gradient() - g);
+            if (setup_.features) {
+                // The quasi-Newton step ignores the curves: put the feature points back on them.
+                std::vector<Vec3> snapped = points_;
+                snap_to_features(snapped);
+                move_points(snapped);
+                update_diagram();
+                lbfgs_.clear();
+            }
             return;
         }
         points_ = saved_points;

@@ -1,0 +1,131 @@
+// Sharp features: detection and chaining on a cube, file errors, and the
+// optimizer keeping points on the curves of a CAD part while the capacity
+// tolerance holds.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+
+#include "features/feature_curves.h"
+#include "features/feature_snapping.h"
+#include "analysis/spacing_statistics.h"
+#include "mesh/mesh_loader.h"
+#include "optimize/capacity_optimizer.h"
+#include "temp_dir.h"
+#include "util/errors.h"
+
+namespace ccbn {
+namespace {
+
+/// The unit cube, each face a k x k grid of quads split into triangles.
+SurfaceMesh cube(int k) {
+    SurfaceMesh m;
+    std::map<std::array<long, 3>, int> index;
+    auto vertex = [&](Vec3 p) {
+        std::array<long, 3> key{std::lround(p.x() * 1e6), std::lround(p.y() * 1e6), std::lround(p.z() * 1e6)};
+        auto [it, fresh] = index.emplace(key, m.vertex_count());
+        if (fresh) m.positions.push_back(p);
+        return it->second;
+    };
+    for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side) {
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            auto point = [&](int i, int j) {
+                Vec3 p;
+                p[axis] = side;
+                p[u] = double(i) / k;
+                p[v] = double(j) / k;
+                return vertex(p);
+            };
+            for (int i = 0; i < k; ++i)
+                for (int j = 0; j < k; ++j) {
+                    int a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
+                    if (side == 0) std::swap(b, d);  // outward orientation is irrelevant here, but keep it tidy
+                    m.triangles.push_back({a, b, c});
+                    m.triangles.push_back({a, c, d});
+                }
+        }
+    m.density.assign(m.positions.size(), 1.0);
+    return m;
+}
+
+TEST(FeatureCurves, CubeHasTwelveEdgeCurvesBetweenEightCorners) {
+    SurfaceMesh m = cube(4);
+    FeatureCurves f = detect_feature_curves(m, 60);
+    EXPECT_EQ(f.corners.size(), 8u);
+    ASSERT_EQ(f.curves.size(), 12u);
+    for (const FeatureCurve& c : f.curves) {
+        EXPECT_EQ(c.vertices.size(), 5u);  // 4 segments per cube edge
+        EXPECT_FALSE(c.closed);
+        const Vec3 d = m.positions[c.vertices.back()] - m.positions[c.vertices.front()];
+        EXPECT_NEAR(d.norm(), 1.0, 1e-12);
+    }
+    EXPECT_EQ(f.edges.size(), 48u);
+    EXPECT_TRUE(detect_feature_curves(m, 95).empty());  // the cube's dihedral angles are 90 degrees
+}
+
+TEST(FeatureCurves, FilesAreCheckedAndChained) {
+    SurfaceMesh m = cube(2);
+    test::TempDir dir;
+    FeatureCurves auto_curves = detect_feature_curves(m, 60);
+    {
+        std::ofstream out(dir.path("edges.txt"));
+        out << "# two cube edges\n";
+        for (const auto& e : auto_curves.edges) out << e[0] << ' ' << e[1] << '\n';
+    }
+    FeatureCurves read = read_feature_curves(m, dir.path("edges.txt"));
+    EXPECT_EQ(read.curves.size(), auto_curves.curves.size());
+    EXPECT_EQ(read.corners, auto_curves.corners);
+    { std::ofstream(dir.path("bad.txt")) << "0 999\n"; }
+    EXPECT_THROW(read_feature_curves(m, dir.path("bad.txt")), InputError);
+    { std::ofstream(dir.path("not_edge.txt")) << auto_curves.corners[0] << ' ' << auto_curves.corners[0] << "\n"; }
+    EXPECT_THROW(read_feature_curves(m, dir.path("not_edge.txt")), InputError);
+    { std::ofstream(dir.path("junk.txt")) << "1 2 3\n"; }
+    EXPECT_THROW(read_feature_curves(m, dir.path("junk.txt")), InputError);
+    EXPECT_THROW(feature_curves_for(m, "auto:200"), InputError);
+    EXPECT_THROW(feature_curves_for(m, dir.path("missing.txt")), InputError);
+    EXPECT_TRUE(feature_curves_for(m, "none").empty());
+}
+
+double distance_to_curves(const SurfaceMesh& mesh, const FeatureCurves& f, const Vec3& p) {
+    double best = INFINITY;
+    for (const FeatureCurve& c : f.curves) best = std::min(best, (closest_on_curve(mesh, c, p) - p).norm());
+    return best;
+}
+
+TEST(FeatureCurves, FandiskPointsLieOnTheCurvesWithoutGaps) {
+    LoadedMesh loaded = load_mesh(CCBN_ASSETS_DIR "/fandisk.off");
+    auto features = std::make_shared<const FeatureCurves>(detect_feature_curves(loaded.mesh));
+    OptimizerSetup setup;
+    setup.n = 1500;
+    setup.features = features;
+    CapacityOptimizer optimizer(loaded.mesh, setup);
+    while (optimizer.step()) {
+    }
+    const OptimizerState& s = optimizer.state();
+    ASSERT_TRUE(s.converged) << s.message;
+    EXPECT_EQ(s.corner_points, static_cast<int>(features->corners.size()));
+    int on_curves = 0;
+    for (int i = 0; i < setup.n; ++i)
+        if (optimizer.on_feature()[i]) {
+            EXPECT_LT(distance_to_curves(loaded.mesh, *features, optimizer.points()[i]), 1e-9) << "point " << i;
+            ++on_curves;
+        }
+    EXPECT_EQ(on_curves, s.feature_points);
+    EXPECT_GT(on_curves, 200);
+    for (int c : features->corners) {
+        const Vec3& corner = loaded.mesh.positions[c];
+        double nearest = INFINITY;
+        for (const Vec3& p : optimizer.points()) nearest = std::min(nearest, (p - corner).norm());
+        EXPECT_LT(nearest, 1e-12) << "corner " << c << " has no point";
+    }
+    const double spacing = hexagonal_spacing(surface_area(loaded.mesh), setup.n);
+    EXPECT_LT(largest_feature_gap(loaded.mesh, *features, optimizer.points(), spacing), 2.0);
+    RestrictedPowerDiagram check = compute_restricted_power_diagram(loaded.mesh, optimizer.points(), optimizer.weights());
+    const double target = density_integral(loaded.mesh) / setup.n;
+    for (double m : check.capacity) EXPECT_NEAR(m, target, setup.params.capacity_max_tolerance * target);
+}
+
+}  // namespace
+}  // namespace ccbn

@@ -28,6 +28,7 @@ std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSet
     setup.seed = settings.seed;
     setup.params = settings.params;
     setup.keep_geometry = true;  // the snapshots draw the cells
+    setup.features = settings.features;
     if (!settings.classes.ratios.empty()) {
         setup.point_class = assign_classes(settings.n, settings.classes.shares);
         for (int c : setup.point_class) setup.target_ratio.push_back(settings.classes.ratios[c]);

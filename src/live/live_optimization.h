@@ -25,6 +25,7 @@ struct RunSettings {
     std::uint64_t seed = 1;
     OptimizerParams params;
     PointClasses classes;  ///< multi-capacity; no ratios: one class
+    std::shared_ptr<const FeatureCurves> features;  ///< sharp features of the mesh, or null
     /// Worker threads of the optimizer; 0: all cores but one, so that the
     /// render loop keeps a core (software GL renders on the CPU too).
     int threads = 0;

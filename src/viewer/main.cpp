@@ -15,6 +15,7 @@
 namespace {
 
 struct Arguments {
+    std::string features = "none";
     std::string mesh;
     int frames = -1;
     std::string screenshot;
@@ -62,6 +63,7 @@ int run_window(GLFWwindow* window, const Arguments& args) {
         ccbn::viewer::ViewerApp app(window, args.n, args.seed);
         app_for_drop = &app;
         glfwSetDropCallback(window, on_drop);
+        app.set_features(args.features);
         if (!args.mesh.empty() && !app.load_mesh(args.mesh)) std::cerr << "ccbn-viewer: " << app.last_error() << '\n';
         if (args.frames > 0 && !args.paused) app.start_optimizer();  // scripted runs watch the optimizer work
         for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
@@ -108,6 +110,7 @@ int main(int argc, char** argv) {
     cli.add_option("-n", args.n, "Number of points");
     cli.add_option("--seed", args.seed, "Random seed");
     cli.add_option("--view-size", args.view_size, "With --screenshot: the 3D view alone at WIDTHxHEIGHT");
+    cli.add_option("--features", args.features, "Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
     cli.add_option("--msaa", args.samples, "Multisample antialiasing samples (0: off)");
     cli.add_flag("--paused", args.paused, "With --frames: do not start the optimizer");
     cli.add_option("--width", args.width, "Window width");

@@ -46,6 +46,8 @@ bool ViewerApp::load_mesh(const std::string& path) {
         LoadedMesh loaded = ccbn::load_mesh(path, density.mode == DensityMode::File ? density.file : "");
         if (density.mode != DensityMode::File) apply_density(loaded.mesh, density);
         settings_.classes = point_classes();
+        auto features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, features_field_));
+        settings_.features = features->empty() ? nullptr : features;
         auto mesh = std::make_shared<const SurfaceMesh>(std::move(loaded.mesh));
         settings_.n = n_field_;
         settings_.seed = static_cast<std::uint64_t>(seed_field_);
@@ -198,7 +200,9 @@ void ViewerApp::mesh_panel() {
     ImGui::Combo("density", &density_mode_, kDensityModes, IM_ARRAYSIZE(kDensityModes));
     if (density_mode_ == 2 || density_mode_ == 3) ImGui::InputFloat("max/min ratio", &density_ratio_, 10, 100, "%.0f");
     if (density_mode_ == 4) ImGui::InputText("density file", density_file_, sizeof density_file_);
-    if (ImGui::Button("Apply density") && !mesh_path_.empty()) load_mesh(mesh_path_);
+    ImGui::InputText("features", features_field_, sizeof features_field_);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
+    if (ImGui::Button("Apply density and features") && !mesh_path_.empty()) load_mesh(mesh_path_);
     if (!error_.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", error_.c_str());
     if (topology_) ImGui::TextWrapped("%s", describe(*topology_).c_str());
 }
@@ -275,6 +279,7 @@ void ViewerApp::statistics_panel() {
         const double share = std::count(before.begin(), before.end(), 6) / std::max<double>(1, before.size());
         ImGui::Text("noise moved %d points; valence 6 before: %.1f%%", s.noise_perturbed_points, 100 * share);
     }
+    if (s.feature_points > 0) ImGui::Text("on feature curves: %d points, %d at corners", s.feature_points, s.corner_points);
     ImGui::Text("last step %.1f ms", 1e3 * s.last_step_seconds);
     if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
     std::vector<float> log_std, functional;

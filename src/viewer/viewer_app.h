@@ -2,6 +2,7 @@
 // The viewer's state and panels: wires the core (meshes), the optimizer
 // thread (src/live), the scene snapshots and the renderer together. The
 // window and ImGui setup live in main.cpp; this class draws one frame at a time.
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,8 @@ public:
     /// Loads a mesh; on failure keeps the current one and shows the error.
     bool load_mesh(const std::string& path);
     void request_load(const std::string& path) { pending_load_ = path; }
+    /// The features field, used by the next load.
+    void set_features(const std::string& spec) { std::snprintf(features_field_, sizeof features_field_, "%s", spec.c_str()); }
     void start_optimizer();
     void frame();
     /// The window as last drawn (with panels), or the 3D view alone.
@@ -75,6 +78,7 @@ private:
     int density_mode_ = 0;  ///< index into kDensityModes
     float density_ratio_ = 100;
     char density_file_[1024] = {0};
+    char features_field_[1024] = "none";
     char classes_field_[64] = {0};
     char shares_field_[64] = {0};
     int n_field_ = 2000;

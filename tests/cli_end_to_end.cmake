@@ -3,12 +3,7 @@
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 
-function(expect_contains text needle what)
-  string(FIND "${text}" "${needle}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "${what}: expected '${needle}' in:\n${text}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cmake_checks.cmake)
 
 # JSON output with every key, and the capacities file in input order.
 execute_process(COMMAND ${CCBN} rpd ${ASSETS}/sphere966.off --random 500 --seed 3 --json --cells-out ${WORK}/cells.txt

@@ -17,6 +17,7 @@
 #include "scene/scene_builder.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/parse_number.h"
 
 namespace ccbn::cli {
 namespace {
@@ -46,15 +47,9 @@ std::vector<int> parse_sweep(const std::string& text) {
     std::vector<int> sizes;
     if (text == "none") return sizes;
     for (const std::string& part : split(text, ',')) {
-        size_t used = 0;
-        int n = 0;
-        try {
-            n = std::stoi(part, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used != part.size() || n < 1) throw InputError("--sweep", "expected point counts like 1000,2000 (or none), got '" + part + "'");
-        sizes.push_back(n);
+        const std::optional<int> n = parse_int(part);
+        if (!n || *n < 1) throw InputError("--sweep", "expected point counts like 1000,2000 (or none), got '" + part + "'");
+        sizes.push_back(*n);
     }
     return sizes;
 }

@@ -41,7 +41,8 @@ add_library(ccbn_core STATIC
   sampling/sampling_method.cpp
   spatial/point_tree.cpp
   spatial/surface_projector.cpp
-  util/atomic_file.cpp)
+  util/atomic_file.cpp
+  util/parse_number.cpp)
 target_include_directories(ccbn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json PRIVATE ccbn::openmesh nanoflann::nanoflann CGAL::CGAL CGAL::TBB_support ccbn::cholmod)
 ccbn_warnings(ccbn_core)

@@ -8,6 +8,7 @@
 #include "density/local_feature_size.h"
 #include "mesh/mesh_loader.h"
 #include "util/errors.h"
+#include "util/parse_number.h"
 
 namespace ccbn {
 namespace {
@@ -37,16 +38,9 @@ std::vector<char> boundary_vertices(const SurfaceMesh& mesh) {
 }
 
 double parse_ratio(const std::string& text, const std::string& whole) {
-    size_t used = 0;
-    double r = 0;
-    try {
-        r = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || !(r >= 1) || !std::isfinite(r))
-        throw InputError("--density", "'" + whole + "': the ratio after ':' must be a number >= 1");
-    return r;
+    const std::optional<double> r = parse_double(text);
+    if (!r || !(*r >= 1)) throw InputError("--density", "'" + whole + "': the ratio after ':' must be a number >= 1");
+    return *r;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "util/errors.h"
+#include "util/parse_number.h"
 
 namespace ccbn {
 namespace {
@@ -126,16 +127,10 @@ FeatureCurves feature_curves_for(const SurfaceMesh& mesh, const std::string& spe
     if (spec.empty() || spec == "none") return {};
     if (spec == "auto") return detect_feature_curves(mesh);
     if (spec.rfind("auto:", 0) == 0) {
-        size_t used = 0;
-        double angle = -1;
-        try {
-            angle = std::stod(spec.substr(5), &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used != spec.size() - 5 || !(angle > 0 && angle < 180))
+        const std::optional<double> angle = parse_double(spec.substr(5));
+        if (!angle || !(*angle > 0 && *angle < 180))
             throw InputError("--features", "'" + spec + "': the angle must be in degrees, between 0 and 180");
-        return detect_feature_curves(mesh, angle);
+        return detect_feature_curves(mesh, *angle);
     }
     return read_feature_curves(mesh, spec);
 }

@@ -1,21 +1,11 @@
 #include "io/mesh_ply_writer.h"
 
 #include <cstdint>
-#include <cstring>
 
+#include "io/binary_writing.h"
 #include "util/atomic_file.h"
 
 namespace ccbn {
-namespace {
-
-template <class T>
-void write_raw(std::ostream& out, T value) {
-    char bytes[sizeof(T)];
-    std::memcpy(bytes, &value, sizeof(T));  // little-endian machine: the file's order
-    out.write(bytes, sizeof(T));
-}
-
-}  // namespace
 
 void write_mesh_with_density(const SurfaceMesh& mesh, const std::string& path) {
     write_file_atomically(

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/ply_reader.h"
+#include "io/binary_writing.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
@@ -83,13 +84,6 @@ PointSet read_point_set(const std::string& path) {
 
 namespace ccbn {
 namespace {
-
-template <class T>
-void write_raw(std::ostream& out, T value) {
-    char bytes[sizeof(T)];
-    std::memcpy(bytes, &value, sizeof(T));  // little-endian machine: the file's order
-    out.write(bytes, sizeof(T));
-}
 
 void write_ply(std::ostream& out, bool binary, const std::vector<Vec3>& points, const std::vector<double>& weights,
                const PointColumns& columns) {

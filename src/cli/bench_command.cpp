@@ -108,6 +108,7 @@ void run_bench_sample(const BenchSampleArguments& args, const OptimizerOptions& 
     weights_only.params.init_lloyd_iterations = 0;
     weights_only.params.max_vertex_iterations = 0;
     weights_only.params.max_outer_iterations = 1;
+    weights_only.params.noise_sigma = 0;  // the randomness improvement would start a second loop
 
     std::vector<double> full_seconds, weight_seconds;
     SampleRun last_full{}, last_weights{};
@@ -129,6 +130,9 @@ void run_bench_sample(const BenchSampleArguments& args, const OptimizerOptions& 
                         {"weights_only_median_s", median(weight_seconds)},
                         {"weights_only_newton_iterations", last_weights.state.weight_iterations + last_weights.state.final_weight_iterations},
                         {"weights_only_capacity_rel_std", last_weights.state.capacity_rel_std},
+                        {"weights_only_rpd_evaluations", last_weights.state.rpd_evaluations},
+                        {"weights_only_line_search_halvings", last_weights.state.line_search_halvings},
+                        {"rpd_evaluations", s.rpd_evaluations},
                         {"capacity_rel_std", s.capacity_rel_std},
                         {"capacity_max_rel_err", s.capacity_max_rel_err},
                         {"converged", s.converged},

@@ -1,5 +1,6 @@
 #include "sample_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -64,6 +65,8 @@ nlohmann::json run_report(const MethodRun& run, const SampleArguments& args, con
                                       : nlohmann::json{{"mesh", args.mesh}, {"n", args.n}, {"seed", args.seed},
                                                        {"timings", {{"total", run.seconds}}}};
     report["method"] = to_string(run.method);
+    auto [lo, hi] = std::minmax_element(mesh.density.begin(), mesh.density.end());
+    report["density"] = {{"mode", args.density.empty() ? "as loaded" : args.density}, {"min", *lo}, {"max", *hi}};
     if (run.state && run.state->feature_points > 0) {
         const double spacing = hexagonal_spacing(surface_area(mesh), static_cast<int>(run.points.size()));
         report["features"] = {{"curves", features.curves.size()},

@@ -248,6 +248,7 @@ void CapacityOptimizer::fail(const std::string& why) {
 
 RestrictedPowerDiagram CapacityOptimizer::diagram_of(const std::vector<Vec3>& x, const std::vector<double>& w) {
     auto start_time = Clock::now();
+    ++state_.rpd_evaluations;
     RpdOptions options;
     options.keep_geometry = setup_.keep_geometry || setup_.features;  // features need the pieces
     RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh_, x, w, options);

@@ -44,6 +44,7 @@ struct OptimizerState {
     std::vector<int> valence_before_noise;  ///< per point, just before the randomness improvement
     std::vector<int> newton_per_weight_phase;  ///< Newton iterations of each weight phase
     int line_search_halvings = 0;
+    int rpd_evaluations = 0;        ///< restricted power diagrams computed
     int bridges = 0;                ///< weight raises that reconnected separated cells
 
     double functional = 0;

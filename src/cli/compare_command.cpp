@@ -11,6 +11,7 @@
 #include "headless/headless_snapshot.h"
 #include "io/analysis_report.h"
 #include "method_run.h"
+#include "report/color_bar_labels.h"
 #include "report/compare_report.h"
 #include "report/line_plot.h"
 #include "report/spectrum_picture.h"
@@ -99,7 +100,10 @@ void write_cells_picture(const SurfaceMesh& mesh, const MethodRun& run, double e
     headless::SnapshotRequest request;
     std::tie(request.width, request.height) = headless::parse_image_size(size);
     request.draw.show_points = false;
-    render::write_png(headless::render_snapshot(scene::build_scene(data, style), request), path);
+    const render::Scene scene = scene::build_scene(data, style);
+    render::Image image = headless::render_snapshot(scene, request);
+    report::label_color_bar(image, scene.color_bar);
+    render::write_png(image, path);
 }
 
 /// One CSV of curves sharing an x column: x, then one column per series.

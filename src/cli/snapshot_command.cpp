@@ -5,6 +5,7 @@
 #include "cli_common.h"
 #include "headless/headless_snapshot.h"
 #include "render/camera.h"
+#include "report/color_bar_labels.h"
 #include "rpd/restricted_power_diagram.h"
 #include "scene/scene_builder.h"
 #include "util/errors.h"
@@ -60,6 +61,7 @@ void run_snapshot(const SnapshotArguments& args) {
     }
     render::Scene scene = scene::build_scene(data, style);
     render::Image image = headless::render_snapshot(scene, request);
+    if (request.draw.show_color_bar) report::label_color_bar(image, scene.color_bar);
     render::write_png(image, args.output);
     if (!args.save_view.empty()) {
         render::Camera used = request.camera;

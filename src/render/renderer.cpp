@@ -89,8 +89,10 @@ void Renderer::set_scene(SceneHandle scene) {
     std::vector<Rgb> bar_colors;
     const auto& ramp = s.color_bar.ramp;
     for (size_t k = 0; k + 1 < ramp.size(); ++k) {
-        float y0 = -0.7f + 1.4f * k / (ramp.size() - 1), y1 = -0.7f + 1.4f * (k + 1) / (ramp.size() - 1);
-        Float2 quad[6] = {{0.88f, y0}, {0.94f, y0}, {0.94f, y1}, {0.88f, y0}, {0.94f, y1}, {0.88f, y1}};
+        const float span = kColorBarTop - kColorBarBottom;
+        float y0 = kColorBarBottom + span * k / (ramp.size() - 1), y1 = kColorBarBottom + span * (k + 1) / (ramp.size() - 1);
+        const float l = kColorBarLeft, r = kColorBarRight;
+        Float2 quad[6] = {{l, y0}, {r, y0}, {r, y1}, {l, y0}, {r, y1}, {l, y1}};
         Rgb c[6] = {ramp[k], ramp[k], ramp[k + 1], ramp[k], ramp[k + 1], ramp[k + 1]};
         bar.insert(bar.end(), quad, quad + 6);
         bar_colors.insert(bar_colors.end(), c, c + 6);

@@ -35,7 +35,11 @@ struct ColorBar {
     bool visible = false;
     std::vector<Rgb> ramp;  ///< evenly spaced samples from low to high
     double low = 0, high = 0;
+    bool log_scale = false;  ///< the ramp is even in log(value)
 };
+
+/// Where the renderer draws the bar, in normalized device coordinates.
+constexpr float kColorBarLeft = 0.88f, kColorBarRight = 0.94f, kColorBarBottom = -0.7f, kColorBarTop = 0.7f;
 
 struct Scene {
     TriangleMesh surface;

@@ -2,6 +2,7 @@
 # pictures (PNG through render/image), Markdown. No GL calls.
 add_library(ccbn_report STATIC
   canvas.cpp
+  color_bar_labels.cpp
   compare_report.cpp
   line_plot.cpp
   spectrum_picture.cpp)

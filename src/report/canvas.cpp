@@ -40,6 +40,12 @@ Canvas::Canvas(int width, int height, Rgb background) {
     }
 }
 
+Canvas Canvas::wrap(render::Image image) {
+    Canvas canvas(0, 0);
+    canvas.image_ = std::move(image);
+    return canvas;
+}
+
 void Canvas::set(int x, int y, Rgb color) {
     if (x < 0 || y < 0 || x >= image_.width || y >= image_.height) return;
     std::uint8_t* p = &image_.rgba[(static_cast<size_t>(y) * image_.width + x) * 4];

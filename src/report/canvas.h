@@ -30,6 +30,9 @@ public:
     void vertical_text(int x, int y, const std::string& text, Rgb color, int scale = 2);
 
     const render::Image& image() const { return image_; }
+    /// Draws on an existing picture; release() hands it back.
+    static Canvas wrap(render::Image image);
+    render::Image release() { return std::move(image_); }
 
 private:
     render::Image image_;

@@ -49,6 +49,7 @@ void add_mesh_surface(const SurfaceMesh& mesh, bool by_density, const Rgb& plain
     for (int k = 0; k <= 16; ++k) scene.color_bar.ramp.push_back(sequential(k / 16.0));
     scene.color_bar.low = *lo;
     scene.color_bar.high = *hi;
+    scene.color_bar.log_scale = true;
 }
 
 std::vector<double> relative_errors(const SceneData& data) {

@@ -3,6 +3,6 @@ add_executable(ccbn-viewer
   headless_fallback.cpp
   main.cpp
   viewer_app.cpp)
-target_link_libraries(ccbn-viewer PRIVATE ccbn_core ccbn_render ccbn_scene ccbn_live ccbn_imgui_backends glfw OpenGL::GL CLI11::CLI11)
+target_link_libraries(ccbn-viewer PRIVATE ccbn_core ccbn_render ccbn_scene ccbn_report ccbn_live ccbn_imgui_backends glfw OpenGL::GL CLI11::CLI11)
 ccbn_warnings(ccbn-viewer)
 add_dependencies(ccbn-viewer ccbn)  # the headless fallback runs the command line beside it

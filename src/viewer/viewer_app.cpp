@@ -16,6 +16,7 @@
 #include "io/point_set_io.h"
 #include "render/gl.h"
 #include "render/image.h"
+#include "report/color_bar_labels.h"
 #include "util/atomic_file.h"
 
 namespace ccbn::viewer {
@@ -372,7 +373,9 @@ void ViewerApp::save_screenshot(const std::string& path, bool with_panels) {
     }
     // The 3D view alone, at the chosen size, in an offscreen framebuffer.
     int w = std::clamp(screenshot_size_[0], 16, 8192), h = std::clamp(screenshot_size_[1], 16, 8192);
-    render::write_png(renderer_.draw_offscreen(camera_, w, h, draw_), path);
+    render::Image image = renderer_.draw_offscreen(camera_, w, h, draw_);
+    if (draw_.show_color_bar && shown_) report::label_color_bar(image, shown_->scene->color_bar);
+    render::write_png(image, path);
 }
 
 }  // namespace ccbn::viewer

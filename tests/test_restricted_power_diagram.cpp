@@ -34,8 +34,11 @@ Sites random_sites(const SurfaceMesh& mesh, int n, unsigned seed, double weight_
 void expect_matches_brute_force(const SurfaceMesh& mesh, const Sites& s) {
     test::ReferenceCells ref = test::brute_force_cells(mesh, s.x, s.w);
     // Both neighbour searches must give the same, exact diagram.
-    for (NeighbourSearch search : {NeighbourSearch::LiftedKnn, NeighbourSearch::RegularTriangulation}) {
-        SCOPED_TRACE(search == NeighbourSearch::LiftedKnn ? "lifted k-NN" : "regular triangulation");
+    for (NeighbourSearch search :
+         {NeighbourSearch::LiftedKnn, NeighbourSearch::RegularTriangulation, NeighbourSearch::PowerTree}) {
+        SCOPED_TRACE(search == NeighbourSearch::LiftedKnn             ? "lifted k-NN"
+                     : search == NeighbourSearch::RegularTriangulation ? "regular triangulation"
+                                                                       : "power tree");
         RpdOptions options;
         options.search = search;
         RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, s.x, s.w, options);
@@ -74,6 +77,14 @@ TEST(RestrictedPowerDiagram, HiddenAndOffSurfaceSitesMatchBruteForce) {
     RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, s.x, s.w);
     EXPECT_GT(rpd.empty_cells(), 0) << "the case should contain hidden sites";
     expect_matches_brute_force(mesh, s);
+}
+
+TEST(RestrictedPowerDiagram, WeightsSpreadOverManyCellAreasMatchBruteForce) {
+    // Newton steps from random points spread the weights over tens of cell
+    // areas: the lifted neighbourhoods stop certifying, the tree must not care.
+    SurfaceMesh mesh = test::icosphere(3);
+    test::randomize_density(mesh, 13);
+    for (unsigned seed : {21u, 22u}) expect_matches_brute_force(mesh, random_sites(mesh, 60, seed, 30.0));
 }
 
 TEST(RestrictedPowerDiagram, ManySitesPerTriangleMatchBruteForce) {

@@ -17,7 +17,7 @@ namespace ccbn::cli {
 namespace {
 
 struct BenchRpdArguments {
-    std::string mesh;
+    std::string mesh, points;
     int random = 10000;
     unsigned long seed = 1;
     int threads = 0;
@@ -30,14 +30,15 @@ struct BenchRpdArguments {
 void run_bench_rpd(const BenchRpdArguments& args) {
     auto threads = limit_threads(args.threads);
     LoadedMesh loaded = load_mesh(args.mesh);
-    PointSet sites = sites_for_run(loaded.mesh, "", args.random, args.seed, true);
+    PointSet sites = sites_for_run(loaded.mesh, args.points, args.points.empty() ? args.random : 0, args.seed, true);
     if (args.runs < 1) throw InputError("--runs", "must be at least 1");
 
     RpdOptions options;
     options.site_neighbours = args.neighbours;
     if (args.search == "lifted") options.search = NeighbourSearch::LiftedKnn;
     else if (args.search == "rt") options.search = NeighbourSearch::RegularTriangulation;
-    else if (args.search != "auto") throw InputError("--search", "expected auto, lifted or rt");
+    else if (args.search == "tree") options.search = NeighbourSearch::PowerTree;
+    else if (args.search != "auto") throw InputError("--search", "expected auto, lifted, rt or tree");
     std::vector<double> total, hoods, clipping, reduction;
     int fallbacks = 0;
     for (int run = 0; run < args.runs; ++run) {
@@ -51,7 +52,7 @@ void run_bench_rpd(const BenchRpdArguments& args) {
     int used_threads = args.threads > 0 ? args.threads : tbb::info::default_concurrency();
     nlohmann::json j = {{"mesh", args.mesh},
                         {"triangles", loaded.mesh.triangle_count()},
-                        {"n", args.random},
+                        {"n", sites.points.size()},
                         {"threads", used_threads},
                         {"runs", args.runs},
                         {"median_ms", median(total) * 1e3},
@@ -170,11 +171,12 @@ void add_bench_command(CLI::App& app) {
     CLI::App* rpd = bench->add_subcommand("rpd", "Time one restricted power diagram");
     rpd->add_option("mesh", args->mesh, "Mesh file")->required();
     rpd->add_option("--random", args->random, "Number of random sites (random small weights)");
+    rpd->add_option("--points", args->points, "Sites from a file instead (e.g. the output of ccbn sample, with its weights)");
     rpd->add_option("--seed", args->seed, "Seed");
     rpd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     rpd->add_option("--runs", args->runs, "Number of timed runs");
     rpd->add_option("--neighbours", args->neighbours, "k of the per-site 4D neighbourhoods");
-    rpd->add_option("--search", args->search, "Neighbour search: auto, lifted (k-NN) or rt (regular triangulation)");
+    rpd->add_option("--search", args->search, "Neighbour search: auto, lifted (k-NN), rt (regular triangulation) or tree (power kd-tree)");
     rpd->add_flag("--json", args->json, "Print one JSON object");
     rpd->callback([args] { run_bench_rpd(*args); });
 

@@ -31,6 +31,7 @@ add_library(ccbn_core STATIC
   rpd/clip_polygon.cpp
   rpd/lifted_sites.cpp
   rpd/polygon_integrals.cpp
+  rpd/power_tree.cpp
   rpd/regular_triangulation_neighbourhoods.cpp
   rpd/restricted_power_diagram.cpp
   rpd/site_neighbourhoods.cpp

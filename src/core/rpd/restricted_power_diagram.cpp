@@ -1,6 +1,7 @@
 #include "rpd/restricted_power_diagram.h"
 
 #include <algorithm>
+#include <optional>
 #include <tbb/parallel_for.h>
 
 #include "rpd/lifted_sites.h"
@@ -150,15 +151,20 @@ RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh,
     LiftedSites lifted(sites, weights);
     SiteNeighbourhoods neighbourhoods;
     std::vector<int> owner;
-    rpd.used_regular_triangulation = use_regular_triangulation(mesh, lifted, options.search);
-    neighbourhoods = rpd.used_regular_triangulation ? regular_triangulation_neighbourhoods(sites, weights)
-                                                    : lifted_neighbourhoods(lifted, options.site_neighbours);
+    std::optional<PowerTree> tree;
+    if (options.search == NeighbourSearch::PowerTree) {
+        tree.emplace(sites, weights);
+    } else {
+        rpd.used_regular_triangulation = use_regular_triangulation(mesh, lifted, options.search);
+        neighbourhoods = rpd.used_regular_triangulation ? regular_triangulation_neighbourhoods(sites, weights)
+                                                        : lifted_neighbourhoods(lifted, options.site_neighbours);
+    }
     owner = vertex_owners(mesh, lifted);  // the 4D nearest is exact for any weights
     rpd.timings.neighbourhoods = seconds_since(start);
 
     start = Clock::now();
     ClipContext context{mesh,  sites, weights, lifted, neighbourhoods, owner, options.keep_geometry,
-                        1e-12 * bounding_diagonal(mesh)};
+                        1e-12 * bounding_diagonal(mesh), tree ? &*tree : nullptr};
     std::vector<TriangleBatch> batches = clip_all_triangles(context);
     rpd.timings.clipping = seconds_since(start);
 

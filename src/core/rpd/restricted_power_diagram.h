@@ -10,7 +10,7 @@
 namespace ccbn {
 
 /// How the candidate neighbours of each cell are found (site_neighbourhoods.h).
-enum class NeighbourSearch { Auto, LiftedKnn, RegularTriangulation };
+enum class NeighbourSearch { Auto, LiftedKnn, RegularTriangulation, PowerTree };
 
 struct RpdOptions {
     bool keep_geometry = false;  ///< store the cell polygons (for drawing)

@@ -59,10 +59,66 @@ bool TriangleClipper::clip_by_neighbours(int s, const int* order, int count, dou
     return exact || radius * radius >= 4 * reach;  // everything left out is beyond the radius
 }
 
+void TriangleClipper::clip_by_power_tree(int s) {
+    const Vec3& xs = ctx_.sites[s];
+    const double ws = ctx_.weights[s];
+    const PowerTree& tree = *ctx_.power_tree;
+    Vec3 lo, hi;
+    double reach = 0;  // max over the piece of pow_s (convex: at a vertex)
+    auto measure = [&] {
+        lo = hi = front_->points[0];
+        reach = -INFINITY;
+        for (int k = 0; k < front_->count; ++k) {
+            lo = lo.cwiseMin(front_->points[k]);
+            hi = hi.cwiseMax(front_->points[k]);
+            reach = std::max(reach, (front_->points[k] - xs).squaredNorm() - ws);
+        }
+    };
+    measure();
+    const auto later = [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
+        return a.first != b.first ? a.first > b.first : a.second > b.second;  // min-heap, ties by item
+    };
+    auto push = [&](double bound, int item) {
+        if (bound >= reach) return;
+        heap_.emplace_back(bound, item);
+        std::push_heap(heap_.begin(), heap_.end(), later);
+    };
+    heap_.clear();
+    push(tree.node_bound(0, lo, hi), 0);
+    while (!heap_.empty()) {
+        std::pop_heap(heap_.begin(), heap_.end(), later);
+        const auto [bound, item] = heap_.back();
+        heap_.pop_back();
+        if (bound >= reach) break;  // bounds only grow from here: nothing left can cut the piece
+        if (item < 0) {
+            const int j = -item - 1;
+            if (j != s && clip_by_bisector(*front_, xs, ws, ctx_.sites[j], ctx_.weights[j], j, *back_)) {
+                std::swap(front_, back_);
+                if (front_->empty()) return;
+                measure();
+            }
+            continue;
+        }
+        const PowerTree::Node& node = tree.nodes()[item];
+        if (node.left >= 0) {
+            push(tree.node_bound(node.left, lo, hi), node.left);
+            push(tree.node_bound(node.right, lo, hi), node.right);
+            continue;
+        }
+        for (int k = node.begin; k < node.end; ++k) {
+            const int j = tree.order()[k];
+            const Vec3& xj = ctx_.sites[j];
+            push(box_distance_squared(lo, hi, xj, xj) - ctx_.weights[j], -(j + 1));
+        }
+    }
+}
+
 void TriangleClipper::clip_cell(int t, int s, const Vec3& normal, TriangleBatch& out) {
     front_->assign_triangle(ctx_.mesh, t);
     const SiteNeighbourhoods& hoods = ctx_.neighbourhoods;
-    if (!clip_by_neighbours(s, hoods.begin(s), hoods.count(s), hoods.radius[s])) {
+    if (ctx_.power_tree) {
+        clip_by_power_tree(s);
+    } else if (!clip_by_neighbours(s, hoods.begin(s), hoods.count(s), hoods.radius[s])) {
         // Rare: the stored neighbourhood is too small for this piece. Widen
         // the search around s and clip again (clipping twice is harmless).
         ++out.fallbacks;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rpd/clip_polygon.h"
+#include "rpd/power_tree.h"
 #include "rpd/site_neighbourhoods.h"
 
 namespace ccbn {
@@ -53,6 +54,7 @@ struct ClipContext {
     const std::vector<int>& vertex_owner;
     bool keep_geometry;
     double min_edge_length;  ///< shorter bisector edges are treated as contacts
+    const PowerTree* power_tree = nullptr;  ///< set: candidates from the tree, not the neighbourhoods
 };
 
 class TriangleClipper {
@@ -66,6 +68,8 @@ private:
     void clip_cell(int t, int s, const Vec3& normal, TriangleBatch& out);
     /// Clips front_ by the neighbours of s in `order` from `first`; true once certified.
     bool clip_by_neighbours(int s, const int* order, int count, double radius);
+    /// Clips front_ by every site the power tree cannot rule out (always exact).
+    void clip_by_power_tree(int s);
     void record_piece(int t, int s, const Vec3& normal, const ClipPolygon& cell, TriangleBatch& out);
     bool visited(int s) const;
     double max_lifted_squared(int s) const;  ///< max over front_'s vertices of |lift(v) - lift_s|^2
@@ -75,6 +79,7 @@ private:
     std::vector<int> queue_;
     std::vector<int> wide_;
     std::vector<double> wide_squared_;
+    std::vector<std::pair<double, int>> heap_;  ///< power tree search: (bound, node or -(site + 1))
     ClipPolygon buffers_[2];
     ClipPolygon* front_ = &buffers_[0];  ///< the piece being clipped
     ClipPolygon* back_ = &buffers_[1];

@@ -27,10 +27,14 @@ std::vector<int> vertex_owners(const SurfaceMesh& mesh, const LiftedSites& lifte
 // The lifted certificate needs neighbourhoods wider than twice the lift
 // height sqrt(W - w); once the weights spread over more than a fraction of
 // the cell area, k nearest neighbours stop certifying and the exact regular
-// triangulation is cheaper.
-bool use_regular_triangulation(const SurfaceMesh& mesh, const LiftedSites& lifted, NeighbourSearch search) {
-    if (search != NeighbourSearch::Auto) return search == NeighbourSearch::RegularTriangulation;
-    return lifted.weight_spread() > 0.5 * surface_area(mesh) / lifted.size();
+// triangulation is cheaper. The power tree beats it on converged weights
+// (bunny, 2 threads: 104 against 120 ms at 10K sites, 749 against 1160 ms at
+// 100K) but loses on the first Newton steps from random points, whose weights
+// spread over hundreds of cell areas (weights alone at 10K: 1.89 against 1.33 s).
+NeighbourSearch resolved_search(const SurfaceMesh& mesh, const LiftedSites& lifted, NeighbourSearch search) {
+    if (search != NeighbourSearch::Auto) return search;
+    return lifted.weight_spread() > 0.5 * surface_area(mesh) / lifted.size() ? NeighbourSearch::RegularTriangulation
+                                                                              : NeighbourSearch::LiftedKnn;
 }
 
 std::vector<TriangleBatch> clip_all_triangles(const ClipContext& context) {
@@ -152,13 +156,10 @@ RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh,
     SiteNeighbourhoods neighbourhoods;
     std::vector<int> owner;
     std::optional<PowerTree> tree;
-    if (options.search == NeighbourSearch::PowerTree) {
-        tree.emplace(sites, weights);
-    } else {
-        rpd.used_regular_triangulation = use_regular_triangulation(mesh, lifted, options.search);
-        neighbourhoods = rpd.used_regular_triangulation ? regular_triangulation_neighbourhoods(sites, weights)
-                                                        : lifted_neighbourhoods(lifted, options.site_neighbours);
-    }
+    rpd.search = resolved_search(mesh, lifted, options.search);
+    if (rpd.search == NeighbourSearch::PowerTree) tree.emplace(sites, weights);
+    else if (rpd.search == NeighbourSearch::RegularTriangulation) neighbourhoods = regular_triangulation_neighbourhoods(sites, weights);
+    else neighbourhoods = lifted_neighbourhoods(lifted, options.site_neighbours);
     owner = vertex_owners(mesh, lifted);  // the 4D nearest is exact for any weights
     rpd.timings.neighbourhoods = seconds_since(start);
 

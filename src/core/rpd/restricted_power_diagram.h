@@ -57,7 +57,7 @@ struct RestrictedPowerDiagram {
 
     RpdTimings timings;
     int certificate_fallbacks = 0;  ///< cells that needed a wider neighbour search
-    bool used_regular_triangulation = false;
+    NeighbourSearch search = NeighbourSearch::LiftedKnn;  ///< the one Auto chose
 
     int site_count() const { return static_cast<int>(capacity.size()); }
     double total_capacity() const;

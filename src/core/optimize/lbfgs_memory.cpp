@@ -4,6 +4,12 @@
 
 namespace ccbn {
 
+Eigen::VectorXd flatten(const std::vector<Eigen::Vector3d>& points) {
+    Eigen::VectorXd x(3 * points.size());
+    for (size_t i = 0; i < points.size(); ++i) x.segment<3>(3 * i) = points[i];
+    return x;
+}
+
 void LbfgsMemory::push(const Eigen::VectorXd& s, const Eigen::VectorXd& y) {
     double sy = s.dot(y);
     if (!(sy > 1e-16 * s.norm() * y.norm())) return;

@@ -3,8 +3,12 @@
 // steps so that one step() is one quasi-Newton iteration.
 #include <Eigen/Core>
 #include <deque>
+#include <vector>
 
 namespace ccbn {
+
+/// Points as one vector (x0, y0, z0, x1, ...), the variables of L-BFGS.
+Eigen::VectorXd flatten(const std::vector<Eigen::Vector3d>& points);
 
 class LbfgsMemory {
 public:

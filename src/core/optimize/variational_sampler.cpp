@@ -11,12 +11,6 @@ namespace {
 constexpr int kMaxBacktracks = 10;
 constexpr double kArmijo = 1e-4;
 
-Eigen::VectorXd flatten(const std::vector<SurfacePoint>& points) {
-    Eigen::VectorXd x(3 * points.size());
-    for (size_t i = 0; i < points.size(); ++i) x.segment<3>(3 * i) = points[i].position;
-    return x;
-}
-
 std::vector<Vec3> positions(const std::vector<SurfacePoint>& points) {
     std::vector<Vec3> x;
     x.reserve(points.size());
@@ -91,7 +85,7 @@ VariationalResult optimize_variational(const SurfaceMesh& mesh, std::vector<Vec3
             memory.clear();
             d = memory.direction(current.gradient, scale);
         }
-        const Eigen::VectorXd x0 = flatten(points);
+        const Eigen::VectorXd x0 = flatten(positions(points));
         const double slope = current.gradient.dot(d);
         bool accepted = false;
         for (int attempt = 0; attempt < kMaxBacktracks && !accepted; ++attempt) {
@@ -102,7 +96,7 @@ VariationalResult optimize_variational(const SurfaceMesh& mesh, std::vector<Vec3
             Eigen::VectorXd moved_scale(scale.size());
             VariationalEnergy trial = objective.evaluate(moved, &moved_scale);
             if (trial.value <= current.value + kArmijo * tau * slope) {
-                memory.push(flatten(moved) - x0, trial.gradient - current.gradient);
+                memory.push(flatten(positions(moved)) - x0, trial.gradient - current.gradient);
                 points = std::move(moved);
                 current = std::move(trial);
                 scale = std::move(moved_scale);

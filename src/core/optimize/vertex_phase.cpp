@@ -15,11 +15,6 @@ namespace {
 constexpr int kMaxBacktracks = 8;
 constexpr double kArmijo = 1e-4;
 
-Eigen::VectorXd flatten(const std::vector<Vec3>& points) {
-    Eigen::VectorXd x(3 * points.size());
-    for (size_t i = 0; i < points.size(); ++i) x.segment<3>(3 * i) = points[i];
-    return x;
-}
 
 }  // namespace
 

@@ -10,6 +10,7 @@ add_custom_command(
   COMMENT "Embedding shaders")
 
 add_library(ccbn_render STATIC
+  cached_view.cpp
   camera.cpp
   image.cpp
   renderer.cpp

@@ -126,7 +126,7 @@ void ViewerApp::frame() {
     handle_input();
     int width = 0, height = 0;
     glfwGetFramebufferSize(window_, &width, &height);
-    renderer_.draw(camera_, width, height, draw_);
+    view_cache_.draw(renderer_, camera_, width, height, draw_);  // redrawn only when something changed
     draw_panels();
 }
 

@@ -11,6 +11,7 @@
 #include "density/density_field.h"
 #include "live/live_optimization.h"
 #include "mesh/mesh_loader.h"
+#include "render/cached_view.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 
@@ -55,6 +56,7 @@ private:
 
     GLFWwindow* window_;
     render::Renderer renderer_;
+    render::CachedView view_cache_;
     render::Camera camera_;
     render::DrawOptions draw_;
     scene::SceneStyle style_;

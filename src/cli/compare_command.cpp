@@ -207,10 +207,14 @@ void run_compare(const CompareArguments& args) {
     for (size_t m = 0; m < methods.size(); ++m) {
         std::vector<double> x, y;
         for (int n : sweep) {
-            MethodRun run = n == args.n ? results[m].run : run_at(methods[m], n);
-            if (n == args.n) progress(std::string(to_string(methods[m])) + ", n = " + std::to_string(n) + " (done above)");
-            RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, run.points, run.weights);
             x.push_back(n);
+            if (n == args.n) {  // measured above
+                progress(std::string(to_string(methods[m])) + ", n = " + std::to_string(n) + " (done above)");
+                y.push_back(results[m].analysis.capacity.relative_std);
+                continue;
+            }
+            MethodRun run = run_at(methods[m], n);
+            RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, run.points, run.weights);
             y.push_back(capacity_statistics(rpd.capacity, run.targets).relative_std);
         }
         summary.sweep_std.push_back(y);

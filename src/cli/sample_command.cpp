@@ -108,7 +108,7 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     if (!run.point_class.empty()) columns.ints.push_back({"class", &run.point_class});
     write_point_set(args.output, format, run.points, run.weights, columns);
 
-    const PointSetAnalysis analysis = analyze_point_set(loaded.mesh, run.points, run.weights, run.targets);
+    const PointSetAnalysis analysis = analyze_point_set(loaded.mesh, run.points, rpd, run.targets);
     if (!args.report.empty()) {
         nlohmann::json report = run_report(run, args, analysis, loaded.mesh, *features);
         if (!run.point_class.empty()) report["classes"] = {{"ratios", classes.ratios}, {"shares", classes.shares}};

@@ -26,9 +26,14 @@ Spectrum surface_spectrum(const SurfaceMesh& mesh, const std::vector<Vec3>& poin
 PointSetAnalysis analyze_point_set(const SurfaceMesh& mesh, const std::vector<Vec3>& points,
                                    const std::vector<double>& weights, const std::vector<double>& targets,
                                    const AnalysisOptions& options) {
+    return analyze_point_set(mesh, points, compute_restricted_power_diagram(mesh, points, weights), targets, options);
+}
+
+PointSetAnalysis analyze_point_set(const SurfaceMesh& mesh, const std::vector<Vec3>& points,
+                                   const RestrictedPowerDiagram& rpd, const std::vector<double>& targets,
+                                   const AnalysisOptions& options) {
     PointSetAnalysis a;
     a.points = static_cast<int>(points.size());
-    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, points, weights);
     a.capacity = targets.empty() ? capacity_statistics(rpd.capacity, density_integral(mesh))
                                  : capacity_statistics(rpd.capacity, targets);
     a.valence = valence_histogram(rpd.valence);

@@ -9,6 +9,7 @@
 #include "analysis/spacing_statistics.h"
 #include "analysis/valence_histogram.h"
 #include "mesh/surface_mesh.h"
+#include "rpd/restricted_power_diagram.h"
 
 namespace ccbn {
 
@@ -28,6 +29,10 @@ struct PointSetAnalysis {
 /// targets: per-point target capacities, or empty for the uniform M / n.
 PointSetAnalysis analyze_point_set(const SurfaceMesh& mesh, const std::vector<Vec3>& points,
                                    const std::vector<double>& weights, const std::vector<double>& targets,
+                                   const AnalysisOptions& options = {});
+/// The same from the points' diagram, when the caller has computed it already.
+PointSetAnalysis analyze_point_set(const SurfaceMesh& mesh, const std::vector<Vec3>& points,
+                                   const RestrictedPowerDiagram& diagram, const std::vector<double>& targets,
                                    const AnalysisOptions& options = {});
 
 }  // namespace ccbn

@@ -166,7 +166,10 @@ void CapacityOptimizer::start_weight_phase(Phase phase) {
     // Algorithm 1, line 6. The final phase keeps the weights unless a
     // vertex step has hidden a cell: the damped Newton step cannot start
     // from an empty cell, while the Voronoi cells of distinct points are not empty.
-    if (phase == Phase::Weights || rpd_.empty_cells() > 0) {
+    // (rpd_ always belongs to the current points and weights: when they are
+    // zero already, as after the initial Lloyd steps, there is nothing to redo.)
+    const bool zero = std::all_of(weights_.begin(), weights_.end(), [](double w) { return w == 0; });
+    if ((phase == Phase::Weights || rpd_.empty_cells() > 0) && !zero) {
         std::fill(weights_.begin(), weights_.end(), 0.0);
         update_diagram();
     }

@@ -15,6 +15,7 @@ add_library(ccbn_core STATIC
   io/optimizer_report.cpp
   io/ply_reader.cpp
   io/point_set_io.cpp
+  mesh/mesh_edges.cpp
   mesh/mesh_loader.cpp
   mesh/mesh_topology.cpp
   mesh/off_header_fix.cpp

@@ -3,9 +3,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "density/local_feature_size.h"
+#include "mesh/mesh_edges.h"
 #include "mesh/mesh_loader.h"
 #include "util/errors.h"
 #include "util/parse_number.h"
@@ -28,12 +28,9 @@ std::vector<std::vector<int>> vertex_rings(const SurfaceMesh& mesh) {
 }
 
 std::vector<char> boundary_vertices(const SurfaceMesh& mesh) {
-    std::map<std::pair<int, int>, int> edge_count;
-    for (const Triangle& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) ++edge_count[std::minmax(t[k], t[(k + 1) % 3])];
     std::vector<char> boundary(mesh.vertex_count(), 0);
-    for (const auto& [edge, count] : edge_count)
-        if (count != 2) boundary[edge.first] = boundary[edge.second] = 1;
+    for (const auto& [edge, triangles] : edge_triangles(mesh))
+        if (triangles.size() != 2) boundary[edge.first] = boundary[edge.second] = 1;
     return boundary;
 }
 
@@ -115,9 +112,7 @@ std::vector<double> bounded_density(const SurfaceMesh& mesh, std::vector<double>
     std::sort(sorted.begin(), sorted.end());
     const double top = std::max(sorted[static_cast<size_t>(0.99 * (sorted.size() - 1))], 1e-300);
     for (double& r : rho) r = std::clamp(r, top / ratio, top);
-    SurfaceMesh scaled = mesh;
-    scaled.density = rho;
-    const double mean = density_integral(scaled) / surface_area(mesh);
+    const double mean = density_integral(mesh, rho) / surface_area(mesh);
     for (double& r : rho) r /= mean;
     return rho;
 }

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "mesh/mesh_edges.h"
 #include "util/errors.h"
 #include "util/parse_number.h"
 
@@ -14,17 +15,6 @@ namespace ccbn {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-using Edge = std::pair<int, int>;  // (low, high) vertex
-
-Edge edge_of(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
-
-/// Every mesh edge and the triangles that hold it.
-std::map<Edge, std::vector<int>> edge_triangles(const SurfaceMesh& mesh) {
-    std::map<Edge, std::vector<int>> edges;
-    for (int t = 0; t < mesh.triangle_count(); ++t)
-        for (int k = 0; k < 3; ++k) edges[edge_of(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3])].push_back(t);
-    return edges;
-}
 
 /// The angle between the directions of two edges meeting at v, 0 for straight on.
 double turning_angle(const SurfaceMesh& mesh, int before, int v, int after) {
@@ -34,10 +24,10 @@ double turning_angle(const SurfaceMesh& mesh, int before, int v, int after) {
 }
 
 /// Chains feature edges into curves between corners, then closed loops.
-FeatureCurves chain(const SurfaceMesh& mesh, const std::vector<Edge>& feature_edges,
-                    const std::map<Edge, std::vector<int>>& triangles_of, double corner_angle) {
+FeatureCurves chain(const SurfaceMesh& mesh, const std::vector<MeshEdge>& feature_edges,
+                    const std::map<MeshEdge, std::vector<int>>& triangles_of, double corner_angle) {
     std::map<int, std::vector<int>> next;  // feature neighbours of each vertex
-    for (const Edge& e : feature_edges) next[e.first].push_back(e.second), next[e.second].push_back(e.first);
+    for (const MeshEdge& e : feature_edges) next[e.first].push_back(e.second), next[e.second].push_back(e.first);
     FeatureCurves out;
     for (auto& [v, around] : next) {
         std::sort(around.begin(), around.end());
@@ -45,13 +35,13 @@ FeatureCurves chain(const SurfaceMesh& mesh, const std::vector<Edge>& feature_ed
                             turning_angle(mesh, around[0], v, around[1]) > corner_angle * kPi / 180;
         if (corner) out.corners.push_back(v);
     }
-    std::map<Edge, bool> used;
+    std::map<MeshEdge, bool> used;
     auto is_corner = [&](int v) { return std::binary_search(out.corners.begin(), out.corners.end(), v); };
     auto walk = [&](int from, int to) {
         FeatureCurve curve;
         curve.vertices = {from};
         int previous = from, current = to;
-        used[edge_of(from, to)] = true;
+        used[mesh_edge(from, to)] = true;
         while (true) {
             curve.vertices.push_back(current);
             if (current == from) {
@@ -61,8 +51,8 @@ FeatureCurves chain(const SurfaceMesh& mesh, const std::vector<Edge>& feature_ed
             if (is_corner(current)) break;
             const auto& around = next[current];
             int following = around[0] == previous ? around[1] : around[0];
-            if (used[edge_of(current, following)]) break;
-            used[edge_of(current, following)] = true;
+            if (used[mesh_edge(current, following)]) break;
+            used[mesh_edge(current, following)] = true;
             previous = current;
             current = following;
         }
@@ -70,15 +60,15 @@ FeatureCurves chain(const SurfaceMesh& mesh, const std::vector<Edge>& feature_ed
     };
     for (int c : out.corners)
         for (int to : next[c])
-            if (!used[edge_of(c, to)]) walk(c, to);
-    for (const Edge& e : feature_edges)
+            if (!used[mesh_edge(c, to)]) walk(c, to);
+    for (const MeshEdge& e : feature_edges)
         if (!used[e]) walk(e.first, e.second);  // loops without corners
     for (size_t c = 0; c < out.curves.size(); ++c) {
         const auto& v = out.curves[c].vertices;
         for (size_t k = 0; k + 1 < v.size(); ++k) {
             out.edges.push_back({v[k], v[k + 1]});
             out.edge_curve.push_back(static_cast<int>(c));
-            out.edge_triangle.push_back(triangles_of.at(edge_of(v[k], v[k + 1])).front());
+            out.edge_triangle.push_back(triangles_of.at(mesh_edge(v[k], v[k + 1])).front());
         }
     }
     return out;
@@ -89,7 +79,7 @@ FeatureCurves chain(const SurfaceMesh& mesh, const std::vector<Edge>& feature_ed
 FeatureCurves detect_feature_curves(const SurfaceMesh& mesh, double angle_degrees) {
     const auto triangles_of = edge_triangles(mesh);
     const double limit = std::cos(angle_degrees * kPi / 180);
-    std::vector<Edge> feature;
+    std::vector<MeshEdge> feature;
     for (const auto& [edge, tris] : triangles_of) {
         if (tris.size() != 2) continue;  // boundaries and non-manifold edges are not sharp features
         const Vec3 n0 = triangle_normal(mesh, tris[0]), n1 = triangle_normal(mesh, tris[1]);
@@ -102,7 +92,7 @@ FeatureCurves read_feature_curves(const SurfaceMesh& mesh, const std::string& pa
     std::ifstream in(path);
     if (!in) throw InputError(path, "cannot open the feature file (missing or unreadable)");
     const auto triangles_of = edge_triangles(mesh);
-    std::vector<Edge> feature;
+    std::vector<MeshEdge> feature;
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t\r")] == '#') continue;
@@ -113,10 +103,10 @@ FeatureCurves read_feature_curves(const SurfaceMesh& mesh, const std::string& pa
             throw InputError(path, "line " + std::to_string(number) + ": expected two vertex indices");
         if (a < 0 || b < 0 || a >= mesh.vertex_count() || b >= mesh.vertex_count())
             throw InputError(path, "line " + std::to_string(number) + ": vertex index out of range");
-        if (!triangles_of.count(edge_of(int(a), int(b))))
+        if (!triangles_of.count(mesh_edge(int(a), int(b))))
             throw InputError(path, "line " + std::to_string(number) + ": " + std::to_string(a) + " " +
                                        std::to_string(b) + " is not an edge of the mesh");
-        feature.push_back(edge_of(int(a), int(b)));
+        feature.push_back(mesh_edge(int(a), int(b)));
     }
     std::sort(feature.begin(), feature.end());
     feature.erase(std::unique(feature.begin(), feature.end()), feature.end());

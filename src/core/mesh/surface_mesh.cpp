@@ -23,11 +23,13 @@ double surface_area(const SurfaceMesh& mesh) {
     return sum;
 }
 
-double density_integral(const SurfaceMesh& mesh) {
+double density_integral(const SurfaceMesh& mesh) { return density_integral(mesh, mesh.density); }
+
+double density_integral(const SurfaceMesh& mesh, const std::vector<double>& density) {
     double sum = 0;
     for (int t = 0; t < mesh.triangle_count(); ++t) {
         const Triangle& tri = mesh.triangles[t];
-        double mean = (mesh.density[tri[0]] + mesh.density[tri[1]] + mesh.density[tri[2]]) / 3.0;
+        double mean = (density[tri[0]] + density[tri[1]] + density[tri[2]]) / 3.0;
         sum += triangle_area(mesh, t) * mean;
     }
     return sum;

@@ -27,6 +27,8 @@ Vec3 triangle_normal(const SurfaceMesh& mesh, int t);  ///< unit, or zero if deg
 double surface_area(const SurfaceMesh& mesh);
 /// Integral of the linear density over the surface (m_gamma in the paper).
 double density_integral(const SurfaceMesh& mesh);
+/// The same for another per-vertex density on the mesh's triangles.
+double density_integral(const SurfaceMesh& mesh, const std::vector<double>& density);
 /// The linear density of triangle t at p (p in or near the triangle's plane).
 double density_at(const SurfaceMesh& mesh, int t, const Vec3& p);
 /// Axis-aligned bounding box diagonal length.

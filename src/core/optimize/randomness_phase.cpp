@@ -35,7 +35,7 @@ double standard_normal(std::mt19937_64& engine) {
 }  // namespace
 
 void CapacityOptimizer::randomize_regular_points() {
-    auto on_feature = [&](int i) { return !on_feature_.empty() && on_feature_[i]; };
+    auto stays_on_curve = [&](int i) { return !on_feature_.empty() && on_feature_[i]; };
     const std::vector<std::vector<int>> neighbours = neighbour_lists(rpd_);
     const int n = setup_.n;
     std::vector<double> mean_distance(n, 0.0);
@@ -50,7 +50,7 @@ void CapacityOptimizer::randomize_regular_points() {
         const double k = static_cast<double>(neighbours[i].size()), mean = sum / k;
         const double spread = std::sqrt(std::max(0.0, squares / k - mean * mean)) / mean;
         mean_distance[i] = mean;
-        if (neighbours[i].size() == 6 && spread <= setup_.params.regularity_spread && !on_feature(i)) {
+        if (neighbours[i].size() == 6 && spread <= setup_.params.regularity_spread && !stays_on_curve(i)) {
             perturb[i] = 1;
             for (int j : neighbours[i]) perturb[j] = 1;
         }
@@ -60,7 +60,7 @@ void CapacityOptimizer::randomize_regular_points() {
     std::vector<Vec3> proposed = points_;
     int moved = 0;
     for (int i = 0; i < n; ++i) {
-        if (!perturb[i] || on_feature(i)) continue;  // feature points stay on their curves
+        if (!perturb[i] || stays_on_curve(i)) continue;  // feature points stay on their curves
         const Vec3 normal = triangle_normal(mesh_, point_triangle_[i]);
         Vec3 offset(standard_normal(engine), standard_normal(engine), standard_normal(engine));
         offset -= offset.dot(normal) * normal;

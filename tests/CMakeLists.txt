@@ -9,7 +9,8 @@ add_executable(ccbn_tests
   test_point_set_io.cpp
   test_optimizer.cpp
   test_restricted_power_diagram.cpp
-  test_rpd_threads.cpp)
+  test_rpd_threads.cpp
+  test_spatial_order.cpp)
 target_link_libraries(ccbn_tests PRIVATE ccbn_core TBB::tbb GTest::gtest_main)
 target_compile_definitions(ccbn_tests PRIVATE
   CCBN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"

@@ -26,7 +26,6 @@ add_library(ccbn_core STATIC
   optimize/optimizer_params.cpp
   optimize/randomness_phase.cpp
   optimize/variational_sampler.cpp
-  spatial/surface_projector.cpp
   optimize/vertex_phase.cpp
   optimize/weight_phase.cpp
   rpd/clip_polygon.cpp
@@ -41,9 +40,11 @@ add_library(ccbn_core STATIC
   sampling/random_surface_points.cpp
   sampling/sample_elimination.cpp
   sampling/sampling_method.cpp
+  spatial/morton_order.cpp
   spatial/point_tree.cpp
   spatial/surface_projector.cpp
   util/atomic_file.cpp
+  util/memory_reuse.cpp
   util/parse_number.cpp)
 target_include_directories(ccbn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json PRIVATE ccbn::openmesh nanoflann::nanoflann CGAL::CGAL CGAL::TBB_support ccbn::cholmod)

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <vector>
 
+#include "util/memory_reuse.h"
 #include "headless_fallback.h"
 #include "viewer_app.h"
 
@@ -102,6 +103,7 @@ int run_window(GLFWwindow* window, const Arguments& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    ccbn::keep_freed_memory_for_reuse();
     CLI::App cli{"ccbn-viewer: watch, tune and export capacity-constrained blue-noise sampling"};
     Arguments args;
     cli.add_option("mesh", args.mesh, "Mesh file to open");

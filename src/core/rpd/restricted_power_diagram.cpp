@@ -7,6 +7,7 @@
 #include "rpd/lifted_sites.h"
 #include "rpd/site_neighbourhoods.h"
 #include "rpd/triangle_clipper.h"
+#include "spatial/morton_order.h"
 #include "util/stopwatch.h"
 
 namespace ccbn {
@@ -86,7 +87,10 @@ void sum_neighbours(const std::vector<TriangleBatch>& batches, RestrictedPowerDi
     tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
         for (int i = r.begin(); i != r.end(); ++i) {
             auto first = grouped.begin() + offset[i], last = grouped.begin() + offset[i + 1];
-            std::stable_sort(first, last, [](const Grouped& a, const Grouped& b) { return a.j < b.j; });
+            // Insertion sort: stable, allocation-free (std::stable_sort takes a
+            // heap buffer on every call), and the lists are short.
+            for (auto it = first; it != last; ++it)
+                for (auto k = it; k != first && (k - 1)->j > k->j; --k) std::iter_swap(k - 1, k);
             auto out = first;
             for (auto it = first; it != last; ++it) {
                 if (out != first && (out - 1)->j == it->j) {
@@ -140,9 +144,11 @@ Vec3 RestrictedPowerDiagram::barycenter(int i, const Vec3& site) const {
     return capacity[i] > 0 ? Vec3(first_moment[i] / capacity[i]) : site;
 }
 
-RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh, const std::vector<Vec3>& sites,
-                                                        const std::vector<double>& weights,
-                                                        const RpdOptions& options) {
+namespace {
+
+/// The diagram of sites stored in a spatially coherent order.
+RestrictedPowerDiagram compute_in_order(const SurfaceMesh& mesh, const std::vector<Vec3>& sites,
+                                        const std::vector<double>& weights, const RpdOptions& options) {
     const int n = static_cast<int>(sites.size());
     RestrictedPowerDiagram rpd;
     rpd.capacity.assign(n, 0.0);
@@ -174,6 +180,57 @@ RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh,
     sum_neighbours(batches, rpd);
     if (options.keep_geometry) gather_geometry(batches, rpd);
     rpd.timings.reduction = seconds_since(start);
+    return rpd;
+}
+
+}  // namespace
+
+// Every phase looks sites up by index: the kd-trees, the clipping (sites,
+// weights, lifts of the neighbours) and the per-site sums. In input order,
+// which is random for sampled points, those lookups miss the cache; so the
+// diagram is computed on the sites sorted along a Morton curve and its
+// results are put back in input order.
+RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh, const std::vector<Vec3>& sites,
+                                                        const std::vector<double>& weights,
+                                                        const RpdOptions& options) {
+    const auto start = Clock::now();
+    const std::vector<int> order = morton_order(sites);  // order[k]: input index of sorted site k
+    const int n = static_cast<int>(sites.size());
+    std::vector<Vec3> sorted_sites(n);
+    std::vector<double> sorted_weights(n);
+    for (int k = 0; k < n; ++k) sorted_sites[k] = sites[order[k]], sorted_weights[k] = weights[order[k]];
+    const double sorting = seconds_since(start);
+
+    RestrictedPowerDiagram sorted = compute_in_order(mesh, sorted_sites, sorted_weights, options);
+
+    const auto restore = Clock::now();
+    RestrictedPowerDiagram rpd;
+    rpd.capacity.resize(n);
+    rpd.first_moment.resize(n);
+    rpd.energy.resize(n);
+    rpd.valence.resize(n);
+    for (int k = 0; k < n; ++k) {
+        rpd.capacity[order[k]] = sorted.capacity[k];
+        rpd.first_moment[order[k]] = sorted.first_moment[k];
+        rpd.energy[order[k]] = sorted.energy[k];
+        rpd.valence[order[k]] = sorted.valence[k];
+    }
+    rpd.neighbours = std::move(sorted.neighbours);
+    for (NeighbourPair& p : rpd.neighbours) {
+        p.i = order[p.i], p.j = order[p.j];
+        if (p.i > p.j) std::swap(p.i, p.j);
+    }
+    rpd.pieces = std::move(sorted.pieces);
+    for (CellPiece& piece : rpd.pieces) piece.site = order[piece.site];
+    rpd.piece_points = std::move(sorted.piece_points);
+    rpd.piece_edge_labels = std::move(sorted.piece_edge_labels);
+    for (int& label : rpd.piece_edge_labels)
+        if (label >= 0) label = order[label];
+    rpd.timings = sorted.timings;
+    rpd.timings.neighbourhoods += sorting;
+    rpd.timings.reduction += seconds_since(restore);
+    rpd.certificate_fallbacks = sorted.certificate_fallbacks;
+    rpd.search = sorted.search;
     return rpd;
 }
 

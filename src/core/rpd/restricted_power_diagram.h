@@ -49,7 +49,7 @@ struct RestrictedPowerDiagram {
     std::vector<Vec3> first_moment;    ///< integral of rho x over cell i
     std::vector<double> energy;        ///< integral of rho |x - x_i|^2 over cell i
     std::vector<int> valence;          ///< neighbours in the restricted regular triangulation
-    std::vector<NeighbourPair> neighbours;  ///< sorted by (i, j)
+    std::vector<NeighbourPair> neighbours;  ///< each pair once, i < j, in an order fixed by the input
 
     std::vector<CellPiece> pieces;     ///< only with keep_geometry
     std::vector<Vec3> piece_points;

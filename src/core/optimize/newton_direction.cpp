@@ -81,7 +81,19 @@ NewtonDirection newton_direction(const RestrictedPowerDiagram& rpd, const Eigen:
     SparseMatrix L = laplacian(rpd, shift);
 
     if (solver == LinearSolver::Cholesky) {
-        Eigen::CholmodSupernodalLLT<SparseMatrix> cholesky(L);
+        // CHOLMOD's automatic choice, with two settings measured on the bunny
+        // (2 threads): AMD alone, because its default also tries METIS when
+        // AMD fills much, which cost 500 ms of analysis at 100K sites for a
+        // 20% smaller factor; and the supernodal method only from 150 flops
+        // per factor entry up (CHOLMOD: 40). At 10K sites, 78 flops per entry,
+        // the simplicial factorization took 9 ms against 26-33 ms supernodal;
+        // at 100K, 261 per entry, supernodal is faster.
+        Eigen::CholmodDecomposition<SparseMatrix> cholesky;
+        cholesky.setMode(Eigen::CholmodAuto);
+        cholesky.cholmod().nmethods = 1;
+        cholesky.cholmod().method[0].ordering = CHOLMOD_AMD;
+        cholesky.cholmod().supernodal_switch = 150;
+        cholesky.compute(L);
         if (cholesky.info() != Eigen::Success) throw SolverError("the weight Hessian could not be factorized");
         out.dw = cholesky.solve(b);
     } else {

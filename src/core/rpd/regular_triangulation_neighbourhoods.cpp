@@ -6,6 +6,8 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
+#include <limits>
+#include <tbb/parallel_for.h>
 
 #include "rpd/site_neighbourhoods.h"
 
@@ -36,12 +38,43 @@ SiteNeighbourhoods regular_triangulation_neighbourhoods(const std::vector<Vec3>&
     RegularTriangulation::Lock_data_structure locks(CGAL::Bbox_3(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()), 50);
     RegularTriangulation rt(input.begin(), input.end(), &locks);  // spatially sorted, parallel insertion
 
-    // Each finite edge once: count, then fill both directions (CSR).
     SiteNeighbourhoods hoods;
     hoods.exact = true;
     hoods.radius.assign(n, std::numeric_limits<double>::infinity());
+    if (rt.dimension() == 3) {
+        // Every finite edge lies in a finite cell: each cell lists its other
+        // three vertices under each of its four, and the per-site lists drop
+        // the repeats. Cheaper than CGAL's finite edge iterator, which walks
+        // around every edge to visit it once.
+        std::vector<int> raw_offsets(n + 1, 0);
+        for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
+            for (int a = 0; a < 4; ++a) raw_offsets[c->vertex(a)->info() + 1] += 3;
+        for (int i = 0; i < n; ++i) raw_offsets[i + 1] += raw_offsets[i];
+        std::vector<int> raw(raw_offsets[n]);
+        std::vector<int> fill(raw_offsets.begin(), raw_offsets.end() - 1);
+        for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
+            for (int a = 0; a < 4; ++a) {
+                const int i = c->vertex(a)->info();
+                for (int b = 0; b < 4; ++b)
+                    if (b != a) raw[fill[i]++] = c->vertex(b)->info();
+            }
+        std::vector<int> counts(n, 0);
+        tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
+            for (int i = range.begin(); i != range.end(); ++i) {
+                auto first = raw.begin() + raw_offsets[i], last = raw.begin() + raw_offsets[i + 1];
+                std::sort(first, last);
+                counts[i] = static_cast<int>(std::unique(first, last) - first);
+            }
+        });
+        hoods.offsets.assign(n + 1, 0);
+        for (int i = 0; i < n; ++i) hoods.offsets[i + 1] = hoods.offsets[i] + counts[i];
+        hoods.indices.resize(hoods.offsets[n]);
+        for (int i = 0; i < n; ++i)
+            std::copy_n(raw.begin() + raw_offsets[i], counts[i], hoods.indices.begin() + hoods.offsets[i]);
+        return hoods;
+    }
+    // Lower dimensions (coplanar or collinear sites): each finite edge once.
     std::vector<std::pair<int, int>> edges;
-    edges.reserve(size_t(rt.number_of_vertices()) * 8);
     for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e)
         edges.emplace_back(e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info());
     hoods.offsets.assign(n + 1, 0);

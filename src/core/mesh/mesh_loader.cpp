@@ -150,6 +150,7 @@ LoadedMesh load_mesh(const std::string& path, const std::string& density_path) {
 
     validate_mesh(loaded.mesh, path);
     loaded.topology = analyze_topology(loaded.mesh);
+    order_spatially(loaded.mesh);
     return loaded;
 }
 

@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 
+#include "spatial/morton_order.h"
+
 namespace ccbn {
 
 static Vec3 doubled_area_vector(const SurfaceMesh& mesh, int t) {
@@ -33,6 +35,14 @@ double density_integral(const SurfaceMesh& mesh, const std::vector<double>& dens
         sum += triangle_area(mesh, t) * mean;
     }
     return sum;
+}
+
+void order_spatially(SurfaceMesh& mesh) {
+    mesh.vertex_order = morton_order(mesh.positions);
+    std::vector<Vec3> centroids(mesh.triangle_count());
+    for (int t = 0; t < mesh.triangle_count(); ++t)
+        centroids[t] = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
+    mesh.triangle_order = morton_order(centroids);
 }
 
 double bounding_diagonal(const SurfaceMesh& mesh) {

@@ -16,6 +16,11 @@ struct SurfaceMesh {
     std::vector<Vec3> positions;
     std::vector<Triangle> triangles;
     std::vector<double> density;  ///< one strictly positive value per vertex
+    /// The vertices and the triangles (by centroid) along a Morton curve, for
+    /// work that should walk the surface coherently (the RPD); empty or of
+    /// the wrong size: index order.
+    std::vector<int> vertex_order;
+    std::vector<int> triangle_order;
 
     int vertex_count() const { return static_cast<int>(positions.size()); }
     int triangle_count() const { return static_cast<int>(triangles.size()); }
@@ -31,6 +36,8 @@ double density_integral(const SurfaceMesh& mesh);
 double density_integral(const SurfaceMesh& mesh, const std::vector<double>& density);
 /// The linear density of triangle t at p (p in or near the triangle's plane).
 double density_at(const SurfaceMesh& mesh, int t, const Vec3& p);
+/// Sets mesh.vertex_order and mesh.triangle_order (again after the mesh changes).
+void order_spatially(SurfaceMesh& mesh);
 /// Axis-aligned bounding box diagonal length.
 double bounding_diagonal(const SurfaceMesh& mesh);
 

@@ -1,6 +1,7 @@
 #include "rpd/power_tree.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace ccbn {
@@ -52,6 +53,68 @@ int PowerTree::build(int begin, int end) {
 double PowerTree::node_bound(int k, const Vec3& box_lo, const Vec3& box_hi) const {
     const Node& n = nodes_[k];
     return box_distance_squared(box_lo, box_hi, n.lo, n.hi) - n.max_weight;
+}
+
+namespace {
+
+double point_box_distance_squared(const Vec3& x, const Vec3& lo, const Vec3& hi) {
+    double d = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const double below = lo[axis] - x[axis], above = x[axis] - hi[axis];
+        const double gap = below > 0 ? below : above > 0 ? above : 0.0;
+        d += gap * gap;
+    }
+    return d;
+}
+
+}  // namespace
+
+int PowerTree::nearest(const Vec3& x, int guess, std::vector<std::pair<double, int>>& stack) const {
+    double best = guess >= 0 ? (x - sites_[guess]).squaredNorm() - weights_[guess] : INFINITY;
+    int best_site = guess;
+    if (nodes_.empty()) return best_site;
+    auto bound = [&](int k) { return point_box_distance_squared(x, nodes_[k].lo, nodes_[k].hi) - nodes_[k].max_weight; };
+    stack.assign(1, {bound(0), 0});
+    while (!stack.empty()) {
+        const auto [node_bound, k] = stack.back();
+        stack.pop_back();
+        if (node_bound > best) continue;  // ties are searched: the smallest index wins
+        const Node& node = nodes_[k];
+        if (node.left >= 0) {
+            // The nearer child last, so it is searched first and prunes more.
+            const double left = bound(node.left), right = bound(node.right);
+            if (left <= right) stack.emplace_back(right, node.right), stack.emplace_back(left, node.left);
+            else stack.emplace_back(left, node.left), stack.emplace_back(right, node.right);
+            continue;
+        }
+        for (int i = node.begin; i < node.end; ++i) {
+            const int j = order_[i];
+            const double power = (x - sites_[j]).squaredNorm() - weights_[j];
+            if (power < best || (power == best && (best_site < 0 || j < best_site))) best = power, best_site = j;
+        }
+    }
+    return best_site;
+}
+
+void PowerTree::collect(const Vec3& box_lo, const Vec3& box_hi, double bound, std::vector<std::pair<double, int>>& out,
+                        std::vector<int>& stack) const {
+    if (nodes_.empty()) return;
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+        const Node& node = nodes_[stack.back()];
+        stack.pop_back();
+        if (box_distance_squared(box_lo, box_hi, node.lo, node.hi) - node.max_weight > bound) continue;
+        if (node.left >= 0) {
+            stack.push_back(node.right);
+            stack.push_back(node.left);
+            continue;
+        }
+        for (int k = node.begin; k < node.end; ++k) {
+            const int j = order_[k];
+            const double lower = box_distance_squared(box_lo, box_hi, sites_[j], sites_[j]) - weights_[j];
+            if (lower <= bound) out.emplace_back(lower, j);
+        }
+    }
 }
 
 }  // namespace ccbn

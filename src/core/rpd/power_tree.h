@@ -5,6 +5,7 @@
 //   min_{x in box(P)} |x - B|^2 - w_max >= max_{x in P} pow_s(x).
 // Searching nearest-bound-first and stopping at the first such bound gives
 // exact cells for any spread of the weights, without a regular triangulation.
+#include <utility>
 #include <vector>
 
 #include "mesh/surface_mesh.h"
@@ -28,6 +29,16 @@ public:
 
     /// Lower bound of pow_j over a box, for every j in node k.
     double node_bound(int k, const Vec3& box_lo, const Vec3& box_hi) const;
+
+    /// The power-nearest site to x: min (pow_j(x), j), so ties go to the
+    /// smallest index. A guess (a site likely near, or -1) only speeds the
+    /// search up; `stack` is scratch space.
+    int nearest(const Vec3& x, int guess, std::vector<std::pair<double, int>>& stack) const;
+
+    /// Every site j whose lower bound of pow_j over the box, |box - x_j|^2 - w_j,
+    /// is at most `bound`, as (lower bound, j) pairs appended to `out`.
+    void collect(const Vec3& box_lo, const Vec3& box_hi, double bound, std::vector<std::pair<double, int>>& out,
+                 std::vector<int>& stack) const;
 
 private:
     int build(int begin, int end);

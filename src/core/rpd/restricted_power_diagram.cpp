@@ -1,6 +1,7 @@
 #include "rpd/restricted_power_diagram.h"
 
 #include <algorithm>
+#include <numeric>
 #include <optional>
 #include <tbb/parallel_for.h>
 
@@ -17,36 +18,52 @@ namespace {
 // independent of the number of threads.
 constexpr int kTrianglesPerBatch = 256;
 
-std::vector<int> vertex_owners(const SurfaceMesh& mesh, const LiftedSites& lifted) {
-    std::vector<int> owner(mesh.positions.size());
+/// The identity when `order` does not fit `count` items.
+const std::vector<int>& order_or_identity(const std::vector<int>& order, int count, std::vector<int>& identity) {
+    if (static_cast<int>(order.size()) == count) return order;
+    identity.resize(count);
+    std::iota(identity.begin(), identity.end(), 0);
+    return identity;
+}
+
+// Vertices in spatial order, each search starting from the previous one's
+// owner, which is usually the answer or next to it.
+std::vector<int> vertex_owners(const SurfaceMesh& mesh, const PowerTree& tree) {
+    std::vector<int> owner(mesh.positions.size()), identity;
+    const std::vector<int>& order = order_or_identity(mesh.vertex_order, mesh.vertex_count(), identity);
     tbb::parallel_for(tbb::blocked_range<int>(0, mesh.vertex_count(), 512), [&](const tbb::blocked_range<int>& r) {
-        for (int v = r.begin(); v != r.end(); ++v) owner[v] = lifted.nearest(mesh.positions[v]);
+        std::vector<std::pair<double, int>> stack;
+        int guess = -1;
+        for (int k = r.begin(); k != r.end(); ++k) {
+            const int v = order[k];
+            guess = owner[v] = tree.nearest(mesh.positions[v], guess, stack);
+        }
     });
     return owner;
 }
 
-// The lifted certificate needs neighbourhoods wider than twice the lift
-// height sqrt(W - w); once the weights spread over more than a fraction of
-// the cell area, k nearest neighbours stop certifying and the exact regular
-// triangulation is cheaper. The power tree beats it on converged weights
-// (bunny, 2 threads: 104 against 120 ms at 10K sites, 749 against 1160 ms at
-// 100K) but loses on the first Newton steps from random points, whose weights
-// spread over hundreds of cell areas (weights alone at 10K: 1.89 against 1.33 s).
-NeighbourSearch resolved_search(const SurfaceMesh& mesh, const LiftedSites& lifted, NeighbourSearch search) {
-    if (search != NeighbourSearch::Auto) return search;
-    return lifted.weight_spread() > 0.5 * surface_area(mesh) / lifted.size() ? NeighbourSearch::RegularTriangulation
-                                                                              : NeighbourSearch::LiftedKnn;
+// The power tree with candidates per group of triangles is exact for any
+// weights and was the fastest measured (bunny, 2 threads, random sites with
+// random small weights: 41 ms at 10K sites against 47-49 ms for the lifted
+// k-NN; 240 ms at 100K against 270 ms), and it needs no certificate, so it
+// does not slow down when the weights spread over hundreds of cell areas
+// on the first Newton steps, where the lifted neighbourhoods stop certifying
+// and the regular triangulation took 100 ms at 10K.
+NeighbourSearch resolved_search(NeighbourSearch search) {
+    return search == NeighbourSearch::Auto ? NeighbourSearch::PowerTree : search;
 }
 
 std::vector<TriangleBatch> clip_all_triangles(const ClipContext& context) {
     const int triangles = context.mesh.triangle_count();
     const int batches = (triangles + kTrianglesPerBatch - 1) / kTrianglesPerBatch;
     std::vector<TriangleBatch> results(batches);
+    std::vector<int> identity;
+    const std::vector<int>* order = &order_or_identity(context.mesh.triangle_order, triangles, identity);
     tbb::parallel_for(tbb::blocked_range<int>(0, batches, 1), [&](const tbb::blocked_range<int>& r) {
         TriangleClipper clipper(context);
         for (int b = r.begin(); b != r.end(); ++b) {
-            int end = std::min(triangles, (b + 1) * kTrianglesPerBatch);
-            for (int t = b * kTrianglesPerBatch; t < end; ++t) clipper.clip(t, results[b]);
+            const int first = b * kTrianglesPerBatch, end = std::min(triangles, first + kTrianglesPerBatch);
+            clipper.clip_run(order->data() + first, end - first, results[b]);
         }
     });
     return results;
@@ -158,20 +175,29 @@ RestrictedPowerDiagram compute_in_order(const SurfaceMesh& mesh, const std::vect
     if (n == 0) return rpd;
 
     auto start = Clock::now();
-    LiftedSites lifted(sites, weights);
+    rpd.search = resolved_search(options.search);
+    const PowerTree tree(sites, weights);  // the vertex owners, in every search
+    std::optional<LiftedSites> lifted;
     SiteNeighbourhoods neighbourhoods;
-    std::vector<int> owner;
-    std::optional<PowerTree> tree;
-    rpd.search = resolved_search(mesh, lifted, options.search);
-    if (rpd.search == NeighbourSearch::PowerTree) tree.emplace(sites, weights);
-    else if (rpd.search == NeighbourSearch::RegularTriangulation) neighbourhoods = regular_triangulation_neighbourhoods(sites, weights);
-    else neighbourhoods = lifted_neighbourhoods(lifted, options.site_neighbours);
-    owner = vertex_owners(mesh, lifted);  // the 4D nearest is exact for any weights
+    if (rpd.search == NeighbourSearch::LiftedKnn) {
+        lifted.emplace(sites, weights);
+        neighbourhoods = lifted_neighbourhoods(*lifted, options.site_neighbours);
+    } else if (rpd.search == NeighbourSearch::RegularTriangulation) {
+        neighbourhoods = regular_triangulation_neighbourhoods(sites, weights);
+    }
+    const std::vector<int> owner = vertex_owners(mesh, tree);
     rpd.timings.neighbourhoods = seconds_since(start);
 
     start = Clock::now();
-    ClipContext context{mesh,  sites, weights, lifted, neighbourhoods, owner, options.keep_geometry,
-                        1e-12 * bounding_diagonal(mesh), tree ? &*tree : nullptr};
+    ClipContext context{mesh,
+                        sites,
+                        weights,
+                        lifted ? &*lifted : nullptr,
+                        neighbourhoods,
+                        owner,
+                        options.keep_geometry,
+                        1e-12 * bounding_diagonal(mesh),
+                        rpd.search == NeighbourSearch::PowerTree ? &tree : nullptr};
     std::vector<TriangleBatch> batches = clip_all_triangles(context);
     rpd.timings.clipping = seconds_since(start);
 

@@ -49,7 +49,7 @@ struct ClipContext {
     const SurfaceMesh& mesh;
     const std::vector<Vec3>& sites;
     const std::vector<double>& weights;
-    const LiftedSites& lifted;
+    const LiftedSites* lifted;  ///< the lifted k-NN search only
     const SiteNeighbourhoods& neighbourhoods;
     const std::vector<int>& vertex_owner;
     bool keep_geometry;
@@ -62,14 +62,30 @@ public:
     explicit TriangleClipper(const ClipContext& context) : ctx_(context) {}
     TriangleClipper(const TriangleClipper&) = delete;  // front_ and back_ point into buffers_
     TriangleClipper& operator=(const TriangleClipper&) = delete;
-    void clip(int t, TriangleBatch& out);
+    /// Clips the given triangles, in this order (best close along the surface).
+    void clip_run(const int* triangles, int count, TriangleBatch& out);
 
 private:
+    /// Triangle t, number `in_group` of its group of kTrianglesPerSearch.
+    void clip(int t, int in_group, TriangleBatch& out);
+    bool single_owner(int t) const;  ///< one site owns all three corners
     void clip_cell(int t, int s, const Vec3& normal, TriangleBatch& out);
     /// Clips front_ by the neighbours of s in `order` from `first`; true once certified.
     bool clip_by_neighbours(int s, const int* order, int count, double radius);
-    /// Clips front_ by every site the power tree cannot rule out (always exact).
-    void clip_by_power_tree(int s);
+    struct TriangleBound {
+        Vec3 lo, hi;      ///< the triangle's bounding box
+        double envelope;  ///< an upper bound of the power envelope over the triangle
+    };
+    TriangleBound triangle_bound(int t) const;
+    /// The power tree's candidates for a group of triangles (group_candidates_).
+    void gather_group_candidates(const int* triangles, int count);
+    /// Those of them that may own part of the triangle with bound b, sorted
+    /// by their lower bound of power over it (into candidates_).
+    void gather_triangle_candidates(const TriangleBound& b);
+    static constexpr int kTrianglesPerSearch = 8;
+    TriangleBound group_bounds_[kTrianglesPerSearch];
+    /// Clips front_ by the triangle's candidates until none left can cut it (always exact).
+    void clip_by_triangle_candidates(int s);
     void record_piece(int t, int s, const Vec3& normal, const ClipPolygon& cell, TriangleBatch& out);
     bool visited(int s) const;
     double max_lifted_squared(int s) const;  ///< max over front_'s vertices of |lift(v) - lift_s|^2
@@ -79,7 +95,9 @@ private:
     std::vector<int> queue_;
     std::vector<int> wide_;
     std::vector<double> wide_squared_;
-    std::vector<std::pair<double, int>> heap_;  ///< power tree search: (bound, node or -(site + 1))
+    std::vector<std::pair<double, int>> candidates_;  ///< power tree: (lower bound over the triangle, site)
+    std::vector<std::pair<double, int>> group_candidates_;
+    std::vector<int> stack_;
     ClipPolygon buffers_[2];
     ClipPolygon* front_ = &buffers_[0];  ///< the piece being clipped
     ClipPolygon* back_ = &buffers_[1];

@@ -38,7 +38,7 @@ void validate_point_count(const SurfaceMesh& mesh, int n) {
 }
 
 CapacityOptimizer::CapacityOptimizer(std::shared_ptr<const SurfaceMesh> mesh_ptr, OptimizerSetup setup)
-    : mesh_ptr_(std::move(mesh_ptr)), mesh_(*mesh_ptr_), setup_(std::move(setup)), projector_(mesh_) {
+    : mesh_ptr_(std::move(mesh_ptr)), mesh_(*mesh_ptr_), setup_(std::move(setup)) {
     const SurfaceMesh& mesh = mesh_;
     validate(setup_.params);
     const int n = setup_.initial_points.empty() ? setup_.n : static_cast<int>(setup_.initial_points.size());
@@ -74,10 +74,11 @@ void CapacityOptimizer::start() {
     const int n = setup_.n;
     state_ = OptimizerState{};
     set_params(setup_.params);
-    std::vector<Vec3> initial = setup_.initial_points.empty() ? initial_points() : setup_.initial_points;
+    std::vector<SurfacePoint> initial =
+        setup_.initial_points.empty() ? initial_points() : projector().closest_all(setup_.initial_points);
     points_.clear();
     point_triangle_.clear();
-    for (const SurfacePoint& p : projector_.closest_all(initial)) {
+    for (const SurfacePoint& p : initial) {
         points_.push_back(p.position);
         point_triangle_.push_back(p.triangle);
     }
@@ -93,20 +94,31 @@ void CapacityOptimizer::start() {
     record_history();
 }
 
-std::vector<Vec3> CapacityOptimizer::initial_points() const {
-    if (setup_.point_class.empty()) return random_surface_points(mesh_, setup_.n, setup_.seed);
+std::vector<SurfacePoint> CapacityOptimizer::initial_points() const {
+    auto on_surface = [](const std::vector<SurfaceSample>& samples) {
+        std::vector<SurfacePoint> points;
+        for (const SurfaceSample& s : samples) points.push_back({s.position, s.triangle});
+        return points;
+    };
+    if (setup_.point_class.empty()) return on_surface(random_surface_samples(mesh_, setup_.n, setup_.seed));
     // Paper Section 4.1: each class is sampled on its own, so no class
     // starts clustered where another happened to fall.
     int classes = *std::max_element(setup_.point_class.begin(), setup_.point_class.end()) + 1;
-    std::vector<Vec3> points(setup_.n);
+    std::vector<SurfacePoint> points(setup_.n);
     for (int c = 0; c < classes; ++c) {
         std::vector<int> members;
         for (int i = 0; i < setup_.n; ++i)
             if (setup_.point_class[i] == c) members.push_back(i);
-        std::vector<Vec3> drawn = random_surface_points(mesh_, static_cast<int>(members.size()), setup_.seed + 7919 * c);
+        std::vector<SurfacePoint> drawn =
+            on_surface(random_surface_samples(mesh_, static_cast<int>(members.size()), setup_.seed + 7919 * c));
         for (size_t k = 0; k < members.size(); ++k) points[members[k]] = drawn[k];
     }
     return points;
+}
+
+const SurfaceProjector& CapacityOptimizer::projector() {
+    if (!projector_) projector_ = std::make_unique<SurfaceProjector>(mesh_);
+    return *projector_;
 }
 
 bool CapacityOptimizer::step() {

@@ -71,7 +71,9 @@ public:
 
 private:
     void start();
-    std::vector<Vec3> initial_points() const;
+    std::vector<SurfacePoint> initial_points() const;
+    /// Built on first use: a weights-only run never projects a point.
+    const SurfaceProjector& projector();
     void start_weight_phase(Phase phase);
     void step_initializing();
     void step_weights();
@@ -103,7 +105,7 @@ private:
     std::shared_ptr<const SurfaceMesh> mesh_ptr_;
     const SurfaceMesh& mesh_;  ///< *mesh_ptr_
     OptimizerSetup setup_;
-    SurfaceProjector projector_;
+    std::unique_ptr<SurfaceProjector> projector_;
     double total_mass_ = 0;
     double mean_cell_area_ = 0;
     std::vector<Vec3> points_;

@@ -36,7 +36,7 @@ double CapacityOptimizer::functional(const RestrictedPowerDiagram& rpd, const st
 
 void CapacityOptimizer::move_points(const std::vector<Vec3>& proposed) {
     auto start = Clock::now();
-    std::vector<SurfacePoint> projected = projector_.closest_all(proposed);
+    std::vector<SurfacePoint> projected = projector().closest_all(proposed);
     for (size_t i = 0; i < projected.size(); ++i) {
         points_[i] = projected[i].position;
         point_triangle_[i] = projected[i].triangle;

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "headless/headless_snapshot.h"
+#include "headless/osmesa_context.h"
+#include "render/cached_view.h"
+#include "render/renderer.h"
 #include "optimize/capacity_optimizer.h"
 #include "rpd/restricted_power_diagram.h"
 #include "sampling/random_surface_points.h"
@@ -99,6 +103,89 @@ TEST(HeadlessRendering, CellBoundariesAppearOnlyWhenDrawn) {
     int without = dark_pixels(headless::render_snapshot(scene, request));
     EXPECT_GT(with, 1500);  // about 150 cells of boundary, a pixel wide
     EXPECT_LT(without, 50);
+}
+
+TEST(HeadlessRendering, PiecesInOrderGiveTheWholePicture) {
+    // The viewer draws a new scene a bounded piece per frame; the pieces,
+    // drawn in order, must make exactly the picture of one whole draw.
+    SurfaceMesh sphere = test::icosphere(3);
+    std::vector<Vec3> sites = random_surface_points(sphere, 150, 3);
+    RpdOptions options;
+    options.keep_geometry = true;
+    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(sphere, sites, std::vector<double>(150, 0.0), options);
+    scene::SceneData data;
+    data.mesh = &sphere;
+    data.sites = &sites;
+    data.rpd = &rpd;
+    auto scene = std::make_shared<render::Scene>(scene::build_scene(data, scene::SceneStyle{}));
+    const int w = 160, h = 120;
+    headless::OsMesaContext context(w, h);
+    render::Renderer renderer;
+    renderer.set_scene(scene);
+    render::Camera camera;
+    camera.fit(scene->bounds_min, scene->bounds_max);
+    render::DrawOptions draw;
+    draw.show_wireframe = true;
+    renderer.draw(camera, w, h, draw);
+    const render::Image whole = renderer.read_pixels(w, h);
+
+    renderer.set_primitives_per_piece(100);
+    const int pieces = renderer.piece_count(draw);
+    EXPECT_GT(pieces, 20);
+    for (int k = 0; k < pieces / 2; ++k) renderer.draw_piece(camera, w, h, draw, k);
+    EXPECT_NE(renderer.read_pixels(w, h).rgba, whole.rgba);  // half the pieces are not the picture
+    for (int k = pieces / 2; k < pieces; ++k) renderer.draw_piece(camera, w, h, draw, k);
+    EXPECT_EQ(renderer.read_pixels(w, h).rgba, whole.rgba);
+}
+
+TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
+    SurfaceMesh sphere = test::icosphere(3);
+    auto scene_with = [&](int n, unsigned seed, std::uint64_t version) {
+        std::vector<Vec3> sites = random_surface_points(sphere, n, seed);
+        RpdOptions options;
+        options.keep_geometry = true;
+        RestrictedPowerDiagram rpd = compute_restricted_power_diagram(sphere, sites, std::vector<double>(n, 0.0), options);
+        scene::SceneData data;
+        data.mesh = &sphere;
+        data.sites = &sites;
+        data.rpd = &rpd;
+        auto scene = std::make_shared<render::Scene>(scene::build_scene(data, scene::SceneStyle{}));
+        scene->version = version;
+        return scene;
+    };
+    const int w = 160, h = 120;
+    headless::OsMesaContext context(w, h);
+    render::Renderer renderer;
+    renderer.set_primitives_per_piece(200);
+    render::Camera camera;
+    render::DrawOptions draw;
+    auto old_scene = scene_with(100, 1, 1), new_scene = scene_with(200, 2, 2);
+    camera.fit(old_scene->bounds_min, old_scene->bounds_max);
+    auto whole = [&](const render::SceneHandle& scene) {  // a first draw: whole, at once
+        render::CachedView fresh;
+        renderer.set_scene(scene);
+        fresh.draw(renderer, camera, w, h, draw);
+        return renderer.read_pixels(w, h).rgba;
+    };
+    const auto old_picture = whole(old_scene), new_picture = whole(new_scene);
+    ASSERT_NE(old_picture, new_picture);
+
+    render::CachedView view;
+    renderer.set_scene(old_scene);
+    view.draw(renderer, camera, w, h, draw);  // the first draw is whole, at once
+    EXPECT_FALSE(view.busy());
+    EXPECT_EQ(renderer.read_pixels(w, h).rgba, old_picture);
+    renderer.set_scene(new_scene);
+    const int pieces = renderer.piece_count(draw);
+    ASSERT_GT(pieces, 3);
+    for (int k = 0; k + 1 < pieces; ++k) {
+        view.draw(renderer, camera, w, h, draw);
+        EXPECT_TRUE(view.busy());
+        EXPECT_EQ(renderer.read_pixels(w, h).rgba, old_picture);
+    }
+    view.draw(renderer, camera, w, h, draw);
+    EXPECT_FALSE(view.busy());
+    EXPECT_EQ(renderer.read_pixels(w, h).rgba, new_picture);
 }
 
 TEST(HeadlessRendering, ErrorHeatmapIsUniformAfterConvergenceAndNotBefore) {

@@ -4,6 +4,13 @@
 // is a copy (glBlitFramebuffer), so the panels stay responsive while a large
 // scene sits still or waits for the optimizer's next snapshot: software GL
 // spends most of a frame on the scene.
+//
+// A new scene is drawn progressively into a second buffer, a bounded piece a
+// frame (Renderer::draw_piece), while the previous picture stays on screen;
+// the buffers swap when it is complete. So a snapshot of 100K cells, which
+// takes llvmpipe about 300 ms to draw, costs no single frame more than a
+// piece. A change of camera, size or options redraws at once: the user is
+// looking at that frame.
 #include <cstdint>
 
 #include "render/renderer.h"
@@ -20,18 +27,25 @@ public:
     /// Draws into the currently bound framebuffer (samples must match the
     /// window's; they are read from it). \throw GLError if the buffer cannot be made.
     void draw(Renderer& renderer, const Camera& camera, int width, int height, const DrawOptions& options);
+    /// True while a new scene is being drawn: keep the renderer's scene until then.
+    bool busy() const { return next_piece_ >= 0; }
     int redraws() const { return redraws_; }
 
 private:
-    void allocate(int width, int height, int samples);
-    bool unchanged(const Renderer& renderer, const Camera& camera, int width, int height,
-                   const DrawOptions& options) const;
+    struct Buffer {
+        unsigned framebuffer = 0, color = 0, depth = 0;
+    };
+    void allocate(Buffer& buffer, int width, int height, int samples);
+    void release(Buffer& buffer);
+    bool same_view(const Camera& camera, int width, int height, const DrawOptions& options) const;
+    void finish_redraw(const Renderer& renderer, const Camera& camera, const DrawOptions& options);
 
-    unsigned framebuffer_ = 0, color_ = 0, depth_ = 0;
+    Buffer front_, back_;  ///< on screen; being drawn
     int width_ = 0, height_ = 0, samples_ = -1;
-    std::uint64_t scene_version_ = ~0ull;
+    std::uint64_t scene_version_ = ~0ull;  ///< the scene in front_
     Camera camera_;
     DrawOptions options_;
+    int next_piece_ = -1;  ///< of the progressive redraw into back_, or -1
     int redraws_ = 0;
 };
 

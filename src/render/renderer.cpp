@@ -8,7 +8,6 @@
 #include "render/shader_program.h"
 
 namespace ccbn::render {
-namespace {
 
 /// One vertex array with up to three float attributes (location 0, 1, 2)
 /// and an optional index buffer.
@@ -46,13 +45,28 @@ struct GpuArray {
             glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
         }
     }
-    void draw(GLenum mode) const {
-        if (count == 0) return;
+    void draw(GLenum mode) const { draw_range(mode, 0, count); }
+    /// Elements [first, first + n) (indices when indexed, else vertices).
+    void draw_range(GLenum mode, GLsizei first, GLsizei n) const {
+        if (n <= 0) return;
         glBindVertexArray(vao);
-        if (indexed) glDrawElements(mode, count, GL_UNSIGNED_INT, nullptr);
-        else glDrawArrays(mode, 0, count);
+        if (indexed)
+            glDrawElements(mode, n, GL_UNSIGNED_INT, reinterpret_cast<const void*>(sizeof(std::uint32_t) * first));
+        else
+            glDrawArrays(mode, first, n);
     }
 };
+
+namespace {
+
+/// The layers in draw order, with their vertex counts per primitive.
+enum Layer { kSurface, kWireframe, kBoundaries, kPoints, kLayers };
+constexpr GLsizei kVerticesPerPrimitive[kLayers] = {3, 2, 2, 1};
+
+GLsizei pieces_of(GLsizei elements, GLsizei per_primitive, GLsizei per_piece) {
+    const GLsizei primitives = elements / per_primitive;
+    return (primitives + per_piece - 1) / per_piece;
+}
 
 using Float2 = std::array<float, 2>;
 
@@ -107,11 +121,37 @@ void Renderer::set_scene(SceneHandle scene) {
     uploaded_version_ = s.version;
 }
 
+const GpuArray* Renderer::layer_array(int layer, const DrawOptions& options) const {
+    const Gpu& g = *gpu_;
+    switch (layer) {
+        case kSurface: return options.show_surface ? &g.surface_array : nullptr;
+        case kWireframe: return options.show_wireframe ? &g.wireframe_array : nullptr;
+        case kBoundaries: return options.show_cell_boundaries ? &g.boundary_array : nullptr;
+        default: return options.show_points ? &g.point_array : nullptr;
+    }
+}
+
+int Renderer::piece_count(const DrawOptions& options) const {
+    int pieces = 0;
+    if (scene_)
+        for (int layer = 0; layer < kLayers; ++layer)
+            if (const GpuArray* array = layer_array(layer, options))
+                pieces += pieces_of(array->count, kVerticesPerPrimitive[layer], primitives_per_piece_);
+    return std::max(pieces, 1);
+}
+
 void Renderer::draw(const Camera& camera, int width, int height, const DrawOptions& options) {
+    const int pieces = piece_count(options);
+    for (int piece = 0; piece < pieces; ++piece) draw_piece(camera, width, height, options, piece);
+}
+
+void Renderer::draw_piece(const Camera& camera, int width, int height, const DrawOptions& options, int piece) {
     Gpu& g = *gpu_;
     glViewport(0, 0, width, height);
-    glClearColor(options.background[0], options.background[1], options.background[2], 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (piece == 0) {
+        glClearColor(options.background[0], options.background[1], options.background[2], 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
     if (!scene_) return;
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_PROGRAM_POINT_SIZE);
@@ -119,31 +159,40 @@ void Renderer::draw(const Camera& camera, int width, int height, const DrawOptio
     const glm::mat4 projection = camera.projection(height > 0 ? float(width) / height : 1.0f);
     // A small shift toward the eye keeps lines and points above the surface.
     const float offset = 2e-3f * camera.distance;
-
     auto set_matrices = [&](const ShaderProgram& p) {
         p.use();
         glUniformMatrix4fv(p.uniform("view"), 1, GL_FALSE, glm::value_ptr(view));
         glUniformMatrix4fv(p.uniform("projection"), 1, GL_FALSE, glm::value_ptr(projection));
     };
-    if (options.show_surface) {
-        set_matrices(g.surface);
-        g.surface_array.draw(GL_TRIANGLES);
+    // Find the layer and the range of this piece: the layers in draw order,
+    // each cut into runs of primitives_per_piece_.
+    int layer = 0, first_piece = 0;
+    const GpuArray* array = nullptr;
+    for (; layer < kLayers; ++layer) {
+        array = layer_array(layer, options);
+        const int count = array ? pieces_of(array->count, kVerticesPerPrimitive[layer], primitives_per_piece_) : 0;
+        if (piece < first_piece + count) break;
+        first_piece += count;
     }
-    auto draw_lines = [&](const GpuArray& array, const Rgb& color, float shift) {
-        set_matrices(g.lines);
-        glUniform1f(g.lines.uniform("eye_offset"), shift);
-        glUniform3f(g.lines.uniform("line_color"), color[0], color[1], color[2]);
-        array.draw(GL_LINES);
-    };
-    if (options.show_wireframe) draw_lines(g.wireframe_array, options.wireframe_color, 0.5f * offset);
-    if (options.show_cell_boundaries) draw_lines(g.boundary_array, options.boundary_color, offset);
-    if (options.show_points) {
-        set_matrices(g.points);
-        glUniform1f(g.points.uniform("point_size"), options.point_size);
-        glUniform1f(g.points.uniform("eye_offset"), offset);
-        g.point_array.draw(GL_POINTS);
+    if (layer < kLayers) {
+        const GLsizei per = kVerticesPerPrimitive[layer], step = primitives_per_piece_ * per;
+        const GLsizei first = (piece - first_piece) * step, n = std::min(step, array->count - first);
+        const GLenum mode = layer == kSurface ? GL_TRIANGLES : layer == kPoints ? GL_POINTS : GL_LINES;
+        if (layer == kSurface) {
+            set_matrices(g.surface);
+        } else if (layer == kPoints) {
+            set_matrices(g.points);
+            glUniform1f(g.points.uniform("point_size"), options.point_size);
+            glUniform1f(g.points.uniform("eye_offset"), offset);
+        } else {
+            const Rgb& color = layer == kWireframe ? options.wireframe_color : options.boundary_color;
+            set_matrices(g.lines);
+            glUniform1f(g.lines.uniform("eye_offset"), layer == kWireframe ? 0.5f * offset : offset);
+            glUniform3f(g.lines.uniform("line_color"), color[0], color[1], color[2]);
+        }
+        array->draw_range(mode, first, n);
     }
-    if (options.show_color_bar && scene_->color_bar.visible) {
+    if (piece == piece_count(options) - 1 && options.show_color_bar && scene_->color_bar.visible) {
         glDisable(GL_DEPTH_TEST);
         g.overlay.use();
         g.bar_array.draw(GL_TRIANGLES);

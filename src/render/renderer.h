@@ -33,6 +33,13 @@ public:
     void set_scene(SceneHandle scene);
     const SceneHandle& scene() const { return scene_; }
     void draw(const Camera& camera, int width, int height, const DrawOptions& options);
+    /// The same drawing cut into pieces of bounded work, for a redraw spread
+    /// over several frames: draw_piece(0) clears, and pieces 0 .. count-1 in
+    /// order give exactly draw()'s picture.
+    int piece_count(const DrawOptions& options) const;
+    /// The work bound of a piece, in primitives (triangles, segments, points).
+    void set_primitives_per_piece(int primitives) { primitives_per_piece_ = primitives > 0 ? primitives : 1; }
+    void draw_piece(const Camera& camera, int width, int height, const DrawOptions& options, int piece);
     /// The current framebuffer, top row first.
     Image read_pixels(int width, int height) const;
     /// Draws into an offscreen framebuffer of any size and reads it back
@@ -41,9 +48,14 @@ public:
 
 private:
     struct Gpu;
+    const struct GpuArray* layer_array(int layer, const DrawOptions& options) const;
     std::unique_ptr<Gpu> gpu_;
     SceneHandle scene_;
     std::uint64_t uploaded_version_ = ~0ull;
+    /// About 30 ms of llvmpipe on this project's 2-core machine: a 100K-cell
+    /// bunny, 1.4M primitives, took 290-300 ms to draw at 1280x720; in pieces
+    /// of 60K no frame took over 37 ms.
+    int primitives_per_piece_ = 60000;
 };
 
 }  // namespace ccbn::render

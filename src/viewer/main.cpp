@@ -85,7 +85,9 @@ int run_window(GLFWwindow* window, const Arguments& args) {
                                           app.frame_times().end());
                 std::sort(times.begin(), times.end());
                 double median_ms = times.empty() ? 0 : 1e3 * times[times.size() / 2];
-                std::cout << "ccbn-viewer: " << app.status_line() << " median_frame_ms " << median_ms << '\n';
+                double max_ms = times.empty() ? 0 : 1e3 * times.back();
+                std::cout << "ccbn-viewer: " << app.status_line() << " median_frame_ms " << median_ms
+                          << " max_frame_ms " << max_ms << '\n';
                 break;
             }
             glfwSwapBuffers(window);

@@ -118,7 +118,8 @@ void ViewerApp::frame() {
     }
     if (live_) {
         auto latest = live_->latest();  // never waits for the optimizer
-        if (!shown_ || latest->version != shown_->version) {
+        // A snapshot still being drawn keeps the renderer's scene until it is on screen.
+        if (!shown_ || (latest->version != shown_->version && !view_cache_.busy())) {
             shown_ = latest;
             renderer_.set_scene(shown_->scene);
         }

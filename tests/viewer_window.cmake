@@ -20,3 +20,21 @@ if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 LESS 1)
   message(FATAL_ERROR "the optimizer did not advance during the frames:\n${out}")
 endif()
 message(STATUS "viewer screenshot ${size} bytes; ${out}")
+
+# With the panels at a chosen size: the PNG has that size, whatever the window's.
+set(sized "${OUT}.sized.png")
+file(REMOVE "${sized}")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --frames 10 --paused
+                        --screenshot ${sized} --screenshot-size 1000x600
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${sized}")
+  message(FATAL_ERROR "ccbn-viewer --screenshot-size failed (${rc}):\n${err}")
+endif()
+file(READ "${sized}" header HEX OFFSET 16 LIMIT 8)  # the PNG IHDR: width, height (big-endian)
+if(NOT header STREQUAL "000003e800000258")
+  message(FATAL_ERROR "the screenshot with panels is not 1000x600 (IHDR ${header})")
+endif()
+file(SIZE "${sized}" sized_bytes)
+if(sized_bytes LESS 20000)
+  message(FATAL_ERROR "the 1000x600 screenshot is too small to show a mesh and a panel (${sized_bytes} bytes)")
+endif()

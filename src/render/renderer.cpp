@@ -5,6 +5,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/gl.h"
+#include "render/offscreen_target.h"
 #include "render/shader_program.h"
 
 namespace ccbn::render {
@@ -202,29 +203,9 @@ void Renderer::draw_piece(const Camera& camera, int width, int height, const Dra
 }
 
 Image Renderer::draw_offscreen(const Camera& camera, int width, int height, const DrawOptions& options) {
-    GLint previous = 0;
-    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
-    GLuint framebuffer = 0, buffers[2] = {0, 0};
-    glGenFramebuffers(1, &framebuffer);
-    glGenRenderbuffers(2, buffers);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glBindRenderbuffer(GL_RENDERBUFFER, buffers[0]);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, buffers[0]);
-    glBindRenderbuffer(GL_RENDERBUFFER, buffers[1]);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, buffers[1]);
-    const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    Image image;
-    if (complete) {
-        draw(camera, width, height, options);
-        image = read_pixels(width, height);
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
-    glDeleteRenderbuffers(2, buffers);
-    glDeleteFramebuffers(1, &framebuffer);
-    if (!complete) throw GLError("cannot create a " + std::to_string(width) + "x" + std::to_string(height) + " offscreen framebuffer");
-    return image;
+    OffscreenTarget target(width, height);
+    draw(camera, width, height, options);
+    return target.read();
 }
 
 Image Renderer::read_pixels(int width, int height) const {

@@ -7,10 +7,13 @@
 
 #include <algorithm>
 #include <iostream>
+#include <string>
 #include <vector>
 
-#include "util/memory_reuse.h"
 #include "headless_fallback.h"
+#include "render/image.h"
+#include "render/offscreen_target.h"
+#include "util/memory_reuse.h"
 #include "viewer_app.h"
 
 namespace {
@@ -26,6 +29,7 @@ struct Arguments {
     bool paused = false;
     int samples = 0;  ///< multisampling; costly on software renderers
     std::string view_size;  ///< "WxH": screenshot of the 3D view alone at this size
+    std::string screenshot_size;  ///< "WxH": screenshot with the panels at this size (default: the window's)
 };
 
 std::string glfw_error_text;
@@ -53,6 +57,40 @@ GLFWwindow* open_window(const Arguments& args) {
     return window;
 }
 
+/// One ImGui frame, the 3D view and the panels, into the bound framebuffer.
+void draw_frame(ccbn::viewer::ViewerApp& app, int width, int height) {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(float(width), float(height));  // the window's, or a screenshot's
+    io.DisplayFramebufferScale = ImVec2(1, 1);
+    ImGui::NewFrame();
+    app.frame(width, height);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+/// A whole frame, panels included, drawn offscreen at the requested size.
+void write_panel_screenshot(ccbn::viewer::ViewerApp& app, const ccbn::viewer::ViewerApp::PanelScreenshot& shot) {
+    try {
+        ccbn::render::OffscreenTarget target(shot.width, shot.height);
+        draw_frame(app, shot.width, shot.height);
+        ccbn::render::write_png(target.read(), shot.path);
+    } catch (const std::exception& e) {
+        app.show_error(e.what());
+    }
+}
+
+void print_frame_times(const ccbn::viewer::ViewerApp& app) {
+    std::vector<double> times(app.frame_times().begin() + std::min<size_t>(2, app.frame_times().size()),
+                              app.frame_times().end());
+    std::sort(times.begin(), times.end());
+    double median_ms = times.empty() ? 0 : 1e3 * times[times.size() / 2];
+    double max_ms = times.empty() ? 0 : 1e3 * times.back();
+    std::cout << "ccbn-viewer: " << app.status_line() << " median_frame_ms " << median_ms << " max_frame_ms " << max_ms
+              << '\n';
+}
+
 int run_window(GLFWwindow* window, const Arguments& args) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -69,25 +107,19 @@ int run_window(GLFWwindow* window, const Arguments& args) {
         if (args.frames > 0 && !args.paused) app.start_optimizer();  // scripted runs watch the optimizer work
         for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
             glfwPollEvents();
-            ImGui_ImplOpenGL3_NewFrame();
-            ImGui_ImplGlfw_NewFrame();
-            ImGui::NewFrame();
-            app.frame();
-            ImGui::Render();
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            int width = 0, height = 0;
+            glfwGetFramebufferSize(window, &width, &height);
+            draw_frame(app, width, height);
+            if (auto shot = app.take_panel_screenshot()) write_panel_screenshot(app, *shot);
             if (args.frames > 0 && frame + 1 >= args.frames) {
+                print_frame_times(app);  // before the screenshot's own frame
                 if (!args.screenshot.empty()) {
-                    if (!args.view_size.empty()) app.set_screenshot_size(args.view_size);
+                    const std::string& size = args.view_size.empty() ? args.screenshot_size : args.view_size;
+                    app.set_screenshot_size(size.empty() ? std::to_string(width) + "x" + std::to_string(height) : size);
                     app.save_screenshot(args.screenshot, args.view_size.empty());
+                    if (auto shot = app.take_panel_screenshot()) write_panel_screenshot(app, *shot);
                     std::cerr << "ccbn-viewer: wrote " << args.screenshot << '\n';
                 }
-                std::vector<double> times(app.frame_times().begin() + std::min<size_t>(2, app.frame_times().size()),
-                                          app.frame_times().end());
-                std::sort(times.begin(), times.end());
-                double median_ms = times.empty() ? 0 : 1e3 * times[times.size() / 2];
-                double max_ms = times.empty() ? 0 : 1e3 * times.back();
-                std::cout << "ccbn-viewer: " << app.status_line() << " median_frame_ms " << median_ms
-                          << " max_frame_ms " << max_ms << '\n';
                 break;
             }
             glfwSwapBuffers(window);
@@ -114,6 +146,8 @@ int main(int argc, char** argv) {
     cli.add_option("-n", args.n, "Number of points");
     cli.add_option("--seed", args.seed, "Random seed");
     cli.add_option("--view-size", args.view_size, "With --screenshot: the 3D view alone at WIDTHxHEIGHT");
+    cli.add_option("--screenshot-size", args.screenshot_size,
+                   "With --screenshot: the view and the panels at WIDTHxHEIGHT (default: the window's size)");
     cli.add_option("--features", args.features, "Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
     cli.add_option("--msaa", args.samples, "Multisample antialiasing samples (0: off)");
     cli.add_flag("--paused", args.paused, "With --frames: do not start the optimizer");

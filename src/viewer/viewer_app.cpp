@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <iomanip>
 #include <sstream>
+#include <utility>
 
 #include "util/errors.h"
 #include "io/optimizer_report.h"
@@ -108,7 +109,7 @@ std::string ViewerApp::status_line() const {
     return out.str();
 }
 
-void ViewerApp::frame() {
+void ViewerApp::frame(int width, int height) {
     const double now = glfwGetTime();
     frame_times_.push_back(now - last_frame_);
     last_frame_ = now;
@@ -125,8 +126,6 @@ void ViewerApp::frame() {
         }
     }
     handle_input();
-    int width = 0, height = 0;
-    glfwGetFramebufferSize(window_, &width, &height);
     view_cache_.draw(renderer_, camera_, width, height, draw_);  // redrawn only when something changed
     draw_panels();
 }
@@ -330,7 +329,7 @@ void ViewerApp::export_panel() {
     if (!shown_ || !ImGui::CollapsingHeader("Export")) return;
     ImGui::InputText("screenshot", screenshot_field_, sizeof screenshot_field_);
     ImGui::Checkbox("with panels", &screenshot_with_panels_);
-    if (!screenshot_with_panels_) ImGui::InputInt2("size", screenshot_size_);
+    ImGui::InputInt2("size", screenshot_size_);
     if (ImGui::Button("Save PNG")) report_errors(message_, [&] { save_screenshot(screenshot_field_, screenshot_with_panels_); });
     ImGui::InputText("points", points_field_, sizeof points_field_);
     if (ImGui::Button("Save points"))
@@ -366,17 +365,19 @@ void ViewerApp::set_screenshot_size(const std::string& size) {
 }
 
 void ViewerApp::save_screenshot(const std::string& path, bool with_panels) {
+    int w = std::clamp(screenshot_size_[0], 16, 8192), h = std::clamp(screenshot_size_[1], 16, 8192);
     if (with_panels) {
-        int width = 0, height = 0;
-        glfwGetFramebufferSize(window_, &width, &height);
-        render::write_png(renderer_.read_pixels(width, height), path);
+        pending_panel_screenshot_ = PanelScreenshot{path, w, h};
         return;
     }
     // The 3D view alone, at the chosen size, in an offscreen framebuffer.
-    int w = std::clamp(screenshot_size_[0], 16, 8192), h = std::clamp(screenshot_size_[1], 16, 8192);
     render::Image image = renderer_.draw_offscreen(camera_, w, h, draw_);
     if (draw_.show_color_bar && shown_) report::label_color_bar(image, shown_->scene->color_bar);
     render::write_png(image, path);
+}
+
+std::optional<ViewerApp::PanelScreenshot> ViewerApp::take_panel_screenshot() {
+    return std::exchange(pending_panel_screenshot_, std::nullopt);
 }
 
 }  // namespace ccbn::viewer

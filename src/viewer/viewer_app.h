@@ -29,11 +29,22 @@ public:
     /// The features field, used by the next load.
     void set_features(const std::string& spec) { std::snprintf(features_field_, sizeof features_field_, "%s", spec.c_str()); }
     void start_optimizer();
-    void frame();
-    /// The window as last drawn (with panels), or the 3D view alone.
+    /// Draws the 3D view (and, within an ImGui frame, the panels) into the
+    /// bound framebuffer of this size.
+    void frame(int width, int height);
+    /// The 3D view alone is written at once; with panels the picture is a
+    /// whole frame at the chosen size, which main.cpp draws between window
+    /// frames (take_panel_screenshot).
     void save_screenshot(const std::string& path, bool with_panels);
+    struct PanelScreenshot {
+        std::string path;
+        int width, height;
+    };
+    std::optional<PanelScreenshot> take_panel_screenshot();
     const std::string& last_error() const { return error_; }
-    /// "1920x1080" for screenshots without panels (ignored if malformed).
+    /// Shows a message in the export panel (a failed screenshot, say).
+    void show_error(const std::string& message) { message_ = message; }
+    /// "1920x1080" for screenshots (ignored if malformed).
     void set_screenshot_size(const std::string& size);
     /// One line: phase, step, capacity error (printed by scripted runs).
     std::string status_line() const;
@@ -76,7 +87,8 @@ private:
     char points_field_[1024] = "ccbn-points.ply";
     char report_field_[1024] = "ccbn-report.json";
     bool screenshot_with_panels_ = true;
-    int screenshot_size_[2] = {1920, 1080};  ///< for screenshots without panels
+    int screenshot_size_[2] = {1920, 1080};
+    std::optional<PanelScreenshot> pending_panel_screenshot_;
     int density_mode_ = 0;  ///< index into kDensityModes
     float density_ratio_ = 100;
     char density_file_[1024] = {0};

@@ -25,7 +25,7 @@ public:
 
     const std::vector<Node>& nodes() const { return nodes_; }
     const std::vector<int>& order() const { return order_; }  ///< site indices, node ranges contiguous
-    static constexpr int kLeafSize = 8;
+    static constexpr int kLeafSize = 16;
 
     /// Lower bound of pow_j over a box, for every j in node k.
     double node_bound(int k, const Vec3& box_lo, const Vec3& box_hi) const;

@@ -36,6 +36,19 @@ headless::SnapshotRequest small_request(int w, int h) {
     return request;
 }
 
+/// The Voronoi cells of n random sites on a sphere, coloured per cell.
+render::Scene sphere_cells(const SurfaceMesh& sphere, int n, unsigned seed, bool with_points) {
+    std::vector<Vec3> sites = random_surface_points(sphere, n, seed);
+    RpdOptions options;
+    options.keep_geometry = true;
+    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(sphere, sites, std::vector<double>(n, 0.0), options);
+    scene::SceneData data;
+    data.mesh = &sphere;
+    data.sites = with_points ? &sites : nullptr;
+    data.rpd = &rpd;
+    return scene::build_scene(data, scene::SceneStyle{});
+}
+
 TEST(HeadlessRendering, SphereCoversItsProjectedDisk) {
     SurfaceMesh sphere = test::icosphere(4);
     scene::SceneData data;
@@ -83,14 +96,7 @@ TEST(HeadlessRendering, KnownColourReadsBack) {
 
 TEST(HeadlessRendering, CellBoundariesAppearOnlyWhenDrawn) {
     SurfaceMesh sphere = test::icosphere(3);
-    std::vector<Vec3> sites = random_surface_points(sphere, 150, 3);
-    RpdOptions options;
-    options.keep_geometry = true;
-    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(sphere, sites, std::vector<double>(150, 0.0), options);
-    scene::SceneData data;
-    data.mesh = &sphere;
-    data.rpd = &rpd;
-    render::Scene scene = scene::build_scene(data, scene::SceneStyle{});
+    render::Scene scene = sphere_cells(sphere, 150, 3, false);
     auto dark_pixels = [](const render::Image& image) {
         int dark = 0;
         for (size_t k = 0; k < image.rgba.size(); k += 4) dark += image.rgba[k] < 40 && image.rgba[k + 1] < 40 && image.rgba[k + 2] < 40;
@@ -109,15 +115,7 @@ TEST(HeadlessRendering, PiecesInOrderGiveTheWholePicture) {
     // The viewer draws a new scene a bounded piece per frame; the pieces,
     // drawn in order, must make exactly the picture of one whole draw.
     SurfaceMesh sphere = test::icosphere(3);
-    std::vector<Vec3> sites = random_surface_points(sphere, 150, 3);
-    RpdOptions options;
-    options.keep_geometry = true;
-    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(sphere, sites, std::vector<double>(150, 0.0), options);
-    scene::SceneData data;
-    data.mesh = &sphere;
-    data.sites = &sites;
-    data.rpd = &rpd;
-    auto scene = std::make_shared<render::Scene>(scene::build_scene(data, scene::SceneStyle{}));
+    auto scene = std::make_shared<render::Scene>(sphere_cells(sphere, 150, 3, true));
     const int w = 160, h = 120;
     headless::OsMesaContext context(w, h);
     render::Renderer renderer;
@@ -141,15 +139,7 @@ TEST(HeadlessRendering, PiecesInOrderGiveTheWholePicture) {
 TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
     SurfaceMesh sphere = test::icosphere(3);
     auto scene_with = [&](int n, unsigned seed, std::uint64_t version) {
-        std::vector<Vec3> sites = random_surface_points(sphere, n, seed);
-        RpdOptions options;
-        options.keep_geometry = true;
-        RestrictedPowerDiagram rpd = compute_restricted_power_diagram(sphere, sites, std::vector<double>(n, 0.0), options);
-        scene::SceneData data;
-        data.mesh = &sphere;
-        data.sites = &sites;
-        data.rpd = &rpd;
-        auto scene = std::make_shared<render::Scene>(scene::build_scene(data, scene::SceneStyle{}));
+        auto scene = std::make_shared<render::Scene>(sphere_cells(sphere, n, seed, true));
         scene->version = version;
         return scene;
     };

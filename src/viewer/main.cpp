@@ -6,6 +6,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -70,14 +71,17 @@ void draw_frame(ccbn::viewer::ViewerApp& app, int width, int height) {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-/// A whole frame, panels included, drawn offscreen at the requested size.
-void write_panel_screenshot(ccbn::viewer::ViewerApp& app, const ccbn::viewer::ViewerApp::PanelScreenshot& shot) {
+/// A whole frame, panels included, drawn offscreen at the requested size;
+/// false (and the error shown in the panel) if it could not be written.
+bool write_panel_screenshot(ccbn::viewer::ViewerApp& app, const ccbn::viewer::ViewerApp::PanelScreenshot& shot) {
     try {
         ccbn::render::OffscreenTarget target(shot.width, shot.height);
         draw_frame(app, shot.width, shot.height);
         ccbn::render::write_png(target.read(), shot.path);
+        return true;
     } catch (const std::exception& e) {
         app.show_error(e.what());
+        return false;
     }
 }
 
@@ -117,7 +121,11 @@ int run_window(GLFWwindow* window, const Arguments& args) {
                     const std::string& size = args.view_size.empty() ? args.screenshot_size : args.view_size;
                     app.set_screenshot_size(size.empty() ? std::to_string(width) + "x" + std::to_string(height) : size);
                     app.save_screenshot(args.screenshot, args.view_size.empty());
-                    if (auto shot = app.take_panel_screenshot()) write_panel_screenshot(app, *shot);
+                    if (auto shot = app.take_panel_screenshot(); shot && !write_panel_screenshot(app, *shot)) {
+                        std::cerr << "ccbn-viewer: " << app.message() << '\n';
+                        status = 1;
+                        break;
+                    }
                     std::cerr << "ccbn-viewer: wrote " << args.screenshot << '\n';
                 }
                 break;
@@ -154,6 +162,15 @@ int main(int argc, char** argv) {
     cli.add_option("--width", args.width, "Window width");
     cli.add_option("--height", args.height, "Window height");
     CLI11_PARSE(cli, argc, argv);
+    for (const std::string* size : {&args.view_size, &args.screenshot_size}) {
+        int w = 0, h = 0;
+        char rest = 0;
+        if (!size->empty() && (std::sscanf(size->c_str(), "%dx%d%c", &w, &h, &rest) != 2 || w < 16 || h < 16 ||
+                               w > 8192 || h > 8192)) {
+            std::cerr << "ccbn-viewer: " << *size << ": a screenshot size is WIDTHxHEIGHT, each from 16 to 8192\n";
+            return 1;
+        }
+    }
     try {
         GLFWwindow* window = open_window(args);
         if (!window) {

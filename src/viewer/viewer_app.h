@@ -44,6 +44,7 @@ public:
     const std::string& last_error() const { return error_; }
     /// Shows a message in the export panel (a failed screenshot, say).
     void show_error(const std::string& message) { message_ = message; }
+    const std::string& message() const { return message_; }
     /// "1920x1080" for screenshots (ignored if malformed).
     void set_screenshot_size(const std::string& size);
     /// One line: phase, step, capacity error (printed by scripted runs).

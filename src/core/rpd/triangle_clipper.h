@@ -1,16 +1,22 @@
 #pragma once
-// Clips one mesh triangle into the power cells that reach it.
+// Clips mesh triangles into the power cells that reach them.
 //
-// Which cells: every corner's owner is exact (kd-tree), and the cells met in
-// a convex triangle form a connected adjacency graph, so a breadth-first walk
-// over the bisector edges from the corner owners finds them all.
+// Which cells: every corner's owner is exact (power tree), and the cells met
+// in a convex triangle form a connected adjacency graph, so a breadth-first
+// walk over the bisector edges from the corner owners finds them all.
 //
-// Each cell's piece: clip the triangle by the bisectors with the site's 4D
-// neighbours, nearest first. A neighbour j at lifted distance d_j with
-//   d_j >= 2 max_{v in piece} |lift(v) - lift_s|
-// cannot cut the piece (|lift(x) - lift_j| >= d_j - |lift(x) - lift_s|), nor
-// can any farther site, so the clipping stops there (Geogram's security
-// radius). If the stored neighbourhood runs out first, a wider search runs.
+// Each cell's piece: the triangle clipped by the bisectors with candidate
+// sites, in one of three ways (RpdOptions::search):
+//  - power tree (the default): the sites whose lower bound of power over the
+//    triangle is below an upper bound of the power envelope there (see
+//    triangle_bound), by increasing bound, until the next bound exceeds the
+//    piece's largest power: no later site can cut it;
+//  - lifted k-NN: the site's 4D neighbours, nearest first. A neighbour j at
+//    lifted distance d_j >= 2 max_{v in piece} |lift(v) - lift_s| cannot cut
+//    the piece (|lift(x) - lift_j| >= d_j - |lift(x) - lift_s|), nor can any
+//    farther site (Geogram's security radius); if the stored neighbourhood
+//    runs out first, a wider search runs;
+//  - regular triangulation: the exact power neighbours, all of them.
 #include <vector>
 
 #include "rpd/clip_polygon.h"

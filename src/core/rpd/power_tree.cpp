@@ -60,8 +60,7 @@ namespace {
 double point_box_distance_squared(const Vec3& x, const Vec3& lo, const Vec3& hi) {
     double d = 0;
     for (int axis = 0; axis < 3; ++axis) {
-        const double below = lo[axis] - x[axis], above = x[axis] - hi[axis];
-        const double gap = below > 0 ? below : above > 0 ? above : 0.0;
+        const double gap = std::max({0.0, lo[axis] - x[axis], x[axis] - hi[axis]});  // branch-free
         d += gap * gap;
     }
     return d;
@@ -76,18 +75,21 @@ int PowerTree::nearest(const Vec3& x, int guess, std::vector<std::pair<double, i
     auto bound = [&](int k) { return point_box_distance_squared(x, nodes_[k].lo, nodes_[k].hi) - nodes_[k].max_weight; };
     stack.assign(1, {bound(0), 0});
     while (!stack.empty()) {
-        const auto [node_bound, k] = stack.back();
+        auto [node_bound, k] = stack.back();
         stack.pop_back();
-        if (node_bound > best) continue;  // ties are searched: the smallest index wins
-        const Node& node = nodes_[k];
-        if (node.left >= 0) {
-            // The nearer child last, so it is searched first and prunes more.
+        // Down the nearer child at once, the farther one kept for later;
+        // ties are searched, so the smallest index wins among equal powers.
+        while (node_bound <= best && nodes_[k].left >= 0) {
+            const Node& node = nodes_[k];
             const double left = bound(node.left), right = bound(node.right);
-            if (left <= right) stack.emplace_back(right, node.right), stack.emplace_back(left, node.left);
-            else stack.emplace_back(left, node.left), stack.emplace_back(right, node.right);
-            continue;
+            const bool left_first = left <= right;
+            stack.emplace_back(left_first ? right : left, left_first ? node.right : node.left);
+            node_bound = left_first ? left : right;
+            k = left_first ? node.left : node.right;
         }
-        for (int i = node.begin; i < node.end; ++i) {
+        if (node_bound > best) continue;
+        const Node& leaf = nodes_[k];
+        for (int i = leaf.begin; i < leaf.end; ++i) {
             const int j = order_[i];
             const double power = (x - sites_[j]).squaredNorm() - weights_[j];
             if (power < best || (power == best && (best_site < 0 || j < best_site))) best = power, best_site = j;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <tbb/parallel_invoke.h>
 
 namespace ccbn {
 
@@ -15,17 +16,28 @@ double box_distance_squared(const Vec3& a_lo, const Vec3& a_hi, const Vec3& b_lo
     return d;
 }
 
+namespace {
+
+/// Nodes of the subtree over `count` sites: its shape depends on the count only.
+int subtree_nodes(int count) {
+    return count > PowerTree::kLeafSize ? 1 + subtree_nodes(count / 2) + subtree_nodes(count - count / 2) : 1;
+}
+
+}  // namespace
+
 PowerTree::PowerTree(const std::vector<Vec3>& sites, const std::vector<double>& weights)
     : sites_(sites), weights_(weights), order_(sites.size()) {
     std::iota(order_.begin(), order_.end(), 0);
-    nodes_.reserve(2 * sites.size() / kLeafSize + 2);
-    if (!sites.empty()) build(0, static_cast<int>(sites.size()));
+    if (sites.empty()) return;
+    nodes_.resize(subtree_nodes(static_cast<int>(sites.size())));
+    build(0, 0, static_cast<int>(sites.size()));
 }
 
-int PowerTree::build(int begin, int end) {
-    const int index = static_cast<int>(nodes_.size());
-    nodes_.push_back(Node{Vec3::Zero(), Vec3::Zero(), 0, 0, 0});
-    Node node;
+// Node `index` gets its subtree's nodes right after it, the left child's
+// first, so the layout is fixed before any work and large subtrees are
+// built in parallel (same tree, same bits, with any thread count).
+void PowerTree::build(int index, int begin, int end) {
+    Node& node = nodes_[index];
     node.begin = begin;
     node.end = end;
     node.lo = node.hi = sites_[order_[begin]];
@@ -35,19 +47,23 @@ int PowerTree::build(int begin, int end) {
         node.hi = node.hi.cwiseMax(sites_[order_[k]]);
         node.max_weight = std::max(node.max_weight, weights_[order_[k]]);
     }
-    if (end - begin > kLeafSize) {
-        int axis = 0;
-        (node.hi - node.lo).maxCoeff(&axis);
-        const int middle = begin + (end - begin) / 2;
-        // Ties broken by index: the same tree, and so the same bits, every time.
-        std::nth_element(order_.begin() + begin, order_.begin() + middle, order_.begin() + end, [&](int a, int b) {
-            return sites_[a][axis] != sites_[b][axis] ? sites_[a][axis] < sites_[b][axis] : a < b;
-        });
-        node.left = build(begin, middle);
-        node.right = build(middle, end);
+    if (end - begin <= kLeafSize) return;
+    int axis = 0;
+    (node.hi - node.lo).maxCoeff(&axis);
+    const int middle = begin + (end - begin) / 2;
+    // Ties broken by index: the same tree, and so the same bits, every time.
+    std::nth_element(order_.begin() + begin, order_.begin() + middle, order_.begin() + end, [&](int a, int b) {
+        return sites_[a][axis] != sites_[b][axis] ? sites_[a][axis] < sites_[b][axis] : a < b;
+    });
+    node.left = index + 1;
+    node.right = index + 1 + subtree_nodes(middle - begin);
+    const int left = node.left, right = node.right;  // `node` may not be touched from the tasks
+    if (end - begin >= 8192) {
+        tbb::parallel_invoke([&] { build(left, begin, middle); }, [&] { build(right, middle, end); });
+    } else {
+        build(left, begin, middle);
+        build(right, middle, end);
     }
-    nodes_[index] = node;
-    return index;
 }
 
 double PowerTree::node_bound(int k, const Vec3& box_lo, const Vec3& box_hi) const {

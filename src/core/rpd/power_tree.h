@@ -41,7 +41,7 @@ public:
                  std::vector<int>& stack) const;
 
 private:
-    int build(int begin, int end);
+    void build(int index, int begin, int end);
 
     const std::vector<Vec3>& sites_;
     const std::vector<double>& weights_;

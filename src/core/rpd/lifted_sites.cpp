@@ -51,8 +51,6 @@ LiftedSites::LiftedSites(const std::vector<Vec3>& sites, const std::vector<doubl
     std::vector<double> flat(weights.size());
     for (size_t i = 0; i < weights.size(); ++i) flat[i] = weights[i] + 2 * t.dot(sites[i]);
     double top = flat.empty() ? 0.0 : *std::max_element(flat.begin(), flat.end());
-    double bottom = flat.empty() ? 0.0 : *std::min_element(flat.begin(), flat.end());
-    spread_ = top - bottom;
     lifted_.resize(sites.size());
     for (size_t i = 0; i < sites.size(); ++i) {
         Vec3 x = sites[i] + t;

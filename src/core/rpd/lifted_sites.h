@@ -27,8 +27,6 @@ public:
     LiftedSites& operator=(const LiftedSites&) = delete;
 
     int size() const { return static_cast<int>(lifted_.size()); }
-    /// Spread of the flattened weights (max - min): the largest squared lift height.
-    double weight_spread() const { return spread_; }
     const Vec4& lifted(int i) const { return lifted_[i]; }
     static Vec4 lift_point(const Vec3& x) { return Vec4(x.x(), x.y(), x.z(), 0.0); }
     /// |lift(x) - lift_i|^2 = pow(x, i) + (a term that depends on x only).
@@ -50,7 +48,6 @@ private:
     struct Tree;
     std::vector<int> spatial_order_;
     std::vector<Vec4> lifted_;
-    double spread_ = 0;
     std::unique_ptr<Tree> tree_;
 };
 

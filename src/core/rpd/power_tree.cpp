@@ -71,24 +71,15 @@ double PowerTree::node_bound(int k, const Vec3& box_lo, const Vec3& box_hi) cons
     return box_distance_squared(box_lo, box_hi, n.lo, n.hi) - n.max_weight;
 }
 
-namespace {
-
-double point_box_distance_squared(const Vec3& x, const Vec3& lo, const Vec3& hi) {
-    double d = 0;
-    for (int axis = 0; axis < 3; ++axis) {
-        const double gap = std::max({0.0, lo[axis] - x[axis], x[axis] - hi[axis]});  // branch-free
-        d += gap * gap;
-    }
-    return d;
+double PowerTree::site_bound(int j, const Vec3& box_lo, const Vec3& box_hi) const {
+    return box_distance_squared(box_lo, box_hi, sites_[j], sites_[j]) - weights_[j];
 }
-
-}  // namespace
 
 int PowerTree::nearest(const Vec3& x, int guess, std::vector<std::pair<double, int>>& stack) const {
     double best = guess >= 0 ? (x - sites_[guess]).squaredNorm() - weights_[guess] : INFINITY;
     int best_site = guess;
     if (nodes_.empty()) return best_site;
-    auto bound = [&](int k) { return point_box_distance_squared(x, nodes_[k].lo, nodes_[k].hi) - nodes_[k].max_weight; };
+    auto bound = [&](int k) { return node_bound(k, x, x); };
     stack.assign(1, {bound(0), 0});
     while (!stack.empty()) {
         auto [node_bound, k] = stack.back();
@@ -119,17 +110,18 @@ void PowerTree::collect(const Vec3& box_lo, const Vec3& box_hi, double bound, st
     if (nodes_.empty()) return;
     stack.assign(1, 0);
     while (!stack.empty()) {
-        const Node& node = nodes_[stack.back()];
+        const int k = stack.back();
         stack.pop_back();
-        if (box_distance_squared(box_lo, box_hi, node.lo, node.hi) - node.max_weight > bound) continue;
+        if (node_bound(k, box_lo, box_hi) > bound) continue;
+        const Node& node = nodes_[k];
         if (node.left >= 0) {
             stack.push_back(node.right);
             stack.push_back(node.left);
             continue;
         }
-        for (int k = node.begin; k < node.end; ++k) {
-            const int j = order_[k];
-            const double lower = box_distance_squared(box_lo, box_hi, sites_[j], sites_[j]) - weights_[j];
+        for (int i = node.begin; i < node.end; ++i) {
+            const int j = order_[i];
+            const double lower = site_bound(j, box_lo, box_hi);
             if (lower <= bound) out.emplace_back(lower, j);
         }
     }

@@ -1,10 +1,10 @@
 #pragma once
-// A 3D kd-tree over the sites whose nodes also keep their largest weight, so
-// that a whole node can be ruled out of a cell: no site j in a node with box B
-// and largest weight w_max can beat site s anywhere in a polygon P when
-//   min_{x in box(P)} |x - B|^2 - w_max >= max_{x in P} pow_s(x).
-// Searching nearest-bound-first and stopping at the first such bound gives
-// exact cells for any spread of the weights, without a regular triangulation.
+// A 3D kd-tree over the weighted sites whose nodes also keep their largest
+// weight: for any box B and node with box N and largest weight w_max,
+//   |B - N|^2 - w_max <= pow_j(x)   for every site j of the node and x in B,
+// so whole nodes can be ruled out of a power query. Used for the power-nearest
+// site of the mesh vertices and for the candidate sites of groups of mesh
+// triangles (triangle_clipper.h); exact for any spread of the weights.
 #include <utility>
 #include <vector>
 
@@ -23,12 +23,12 @@ public:
 
     PowerTree(const std::vector<Vec3>& sites, const std::vector<double>& weights);
 
-    const std::vector<Node>& nodes() const { return nodes_; }
-    const std::vector<int>& order() const { return order_; }  ///< site indices, node ranges contiguous
     static constexpr int kLeafSize = 16;
 
     /// Lower bound of pow_j over a box, for every j in node k.
     double node_bound(int k, const Vec3& box_lo, const Vec3& box_hi) const;
+    /// Lower bound of pow_j over a box: |box - x_j|^2 - w_j.
+    double site_bound(int j, const Vec3& box_lo, const Vec3& box_hi) const;
 
     /// The power-nearest site to x: min (pow_j(x), j), so ties go to the
     /// smallest index. A guess (a site likely near, or -1) only speeds the

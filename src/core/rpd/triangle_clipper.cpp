@@ -123,7 +123,7 @@ void TriangleClipper::gather_group_candidates(const int* triangles, int count) {
 void TriangleClipper::gather_triangle_candidates(const TriangleBound& b) {
     candidates_.clear();
     for (const auto& [group_lower, j] : group_candidates_) {
-        const double lower = box_distance_squared(b.lo, b.hi, ctx_.sites[j], ctx_.sites[j]) - ctx_.weights[j];
+        const double lower = ctx_.power_tree->site_bound(j, b.lo, b.hi);
         if (lower <= b.envelope) candidates_.emplace_back(lower, j);
     }
     std::sort(candidates_.begin(), candidates_.end());  // by lower bound, ties by index

@@ -76,7 +76,7 @@ private:
     void clip(int t, int in_group, TriangleBatch& out);
     bool single_owner(int t) const;  ///< one site owns all three corners
     void clip_cell(int t, int s, const Vec3& normal, TriangleBatch& out);
-    /// Clips front_ by the neighbours of s in `order` from `first`; true once certified.
+    /// Clips front_ by the neighbours of s in `order`; true once certified.
     bool clip_by_neighbours(int s, const int* order, int count, double radius);
     struct TriangleBound {
         Vec3 lo, hi;      ///< the triangle's bounding box
@@ -88,8 +88,6 @@ private:
     /// Those of them that may own part of the triangle with bound b, sorted
     /// by their lower bound of power over it (into candidates_).
     void gather_triangle_candidates(const TriangleBound& b);
-    static constexpr int kTrianglesPerSearch = 8;
-    TriangleBound group_bounds_[kTrianglesPerSearch];
     /// Clips front_ by the triangle's candidates until none left can cut it (always exact).
     void clip_by_triangle_candidates(int s);
     void record_piece(int t, int s, const Vec3& normal, const ClipPolygon& cell, TriangleBatch& out);
@@ -102,6 +100,8 @@ private:
     std::vector<int> wide_;
     std::vector<double> wide_squared_;
     std::vector<std::pair<double, int>> candidates_;  ///< power tree: (lower bound over the triangle, site)
+    static constexpr int kTrianglesPerSearch = 8;
+    TriangleBound group_bounds_[kTrianglesPerSearch];  ///< of the group's triangles with several owners
     std::vector<std::pair<double, int>> group_candidates_;
     std::vector<int> stack_;
     ClipPolygon buffers_[2];

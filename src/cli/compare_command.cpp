@@ -9,6 +9,7 @@
 #include "analysis/point_set_analysis.h"
 #include "cli_common.h"
 #include "headless/headless_snapshot.h"
+#include "render/image.h"
 #include "io/analysis_report.h"
 #include "method_run.h"
 #include "report/color_bar_labels.h"
@@ -98,7 +99,7 @@ void write_cells_picture(const SurfaceMesh& mesh, const MethodRun& run, double e
     style.coloring = scene::CellColoring::CapacityError;
     style.error_range = error_range;
     headless::SnapshotRequest request;
-    std::tie(request.width, request.height) = headless::parse_image_size(size);
+    std::tie(request.width, request.height) = render::parse_image_size(size);
     request.draw.show_points = false;
     const render::Scene scene = scene::build_scene(data, style);
     render::Image image = headless::render_snapshot(scene, request);
@@ -155,7 +156,7 @@ void run_compare(const CompareArguments& args) {
     for (const std::string& name : split(args.methods, ',')) methods.push_back(parse_sampling_method(name));
     if (methods.empty()) throw InputError("--methods", "name at least one method");
     const std::vector<int> sweep = parse_sweep(args.sweep);
-    headless::parse_image_size(args.size);  // fail early on a bad size
+    render::parse_image_size(args.size);  // fail early on a bad size
     const std::filesystem::path folder = prepare_folder(args.out);
     LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     const SurfaceMesh& mesh = loaded.mesh;

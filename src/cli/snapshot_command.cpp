@@ -4,6 +4,7 @@
 
 #include "cli_common.h"
 #include "headless/headless_snapshot.h"
+#include "render/image.h"
 #include "render/camera.h"
 #include "report/color_bar_labels.h"
 #include "rpd/restricted_power_diagram.h"
@@ -25,7 +26,7 @@ struct SnapshotArguments {
 void run_snapshot(const SnapshotArguments& args) {
     LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     headless::SnapshotRequest request;
-    std::tie(request.width, request.height) = headless::parse_image_size(args.size);
+    std::tie(request.width, request.height) = render::parse_image_size(args.size);
     if (args.supersample < 1 || args.supersample > 4) throw InputError("--supersample", "must be 1 to 4");
     request.supersample = args.supersample;
     if (!args.view.empty()) {

@@ -1,10 +1,8 @@
 #include "headless/headless_snapshot.h"
 
-#include <cstdio>
 #include <memory>
 
 #include "headless/osmesa_context.h"
-#include "util/errors.h"
 
 namespace ccbn::headless {
 
@@ -20,15 +18,6 @@ render::Image render_snapshot(const render::Scene& scene, const SnapshotRequest&
     draw.point_size *= factor;
     renderer.draw(camera, w, h, draw);
     return render::downsampled(renderer.read_pixels(w, h), factor);
-}
-
-std::pair<int, int> parse_image_size(const std::string& text) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x')
-        throw InputError("--size", "expected WIDTHxHEIGHT, e.g. 1280x720, got '" + text + "'");
-    if (w < 16 || h < 16 || w > 8192 || h > 8192) throw InputError("--size", "each side must be in [16, 8192]");
-    return {w, h};
 }
 
 }  // namespace ccbn::headless

@@ -1,8 +1,6 @@
 #pragma once
 // One picture of a scene, rendered offscreen through OSMesa with the same
 // renderer and shaders as the window.
-#include <string>
-
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "render/scene.h"
@@ -18,8 +16,5 @@ struct SnapshotRequest {
 };
 
 render::Image render_snapshot(const render::Scene& scene, const SnapshotRequest& request);
-
-/// "1280x720" -> (1280, 720). \throw InputError for other forms or sizes out of [16, 8192].
-std::pair<int, int> parse_image_size(const std::string& text);
 
 }  // namespace ccbn::headless

@@ -1,5 +1,6 @@
 #include "render/image.h"
 
+#include <cstdio>
 #include <cstring>
 
 #include "util/atomic_file.h"
@@ -61,6 +62,15 @@ Image read_png(const std::string& path) {
     image.rgba.assign(data, data + size_t(w) * h * 4);
     stbi_image_free(data);
     return image;
+}
+
+std::pair<int, int> parse_image_size(const std::string& text, const std::string& option) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x')
+        throw InputError(option, "expected WIDTHxHEIGHT, e.g. 1280x720, got '" + text + "'");
+    if (w < 16 || h < 16 || w > 8192 || h > 8192) throw InputError(option, "each side must be in [16, 8192]");
+    return {w, h};
 }
 
 }  // namespace ccbn::render

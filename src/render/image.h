@@ -2,6 +2,7 @@
 // An RGBA8 image in memory, top row first, and its PNG file.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ccbn::render {
@@ -21,5 +22,8 @@ Image downsampled(const Image& image, int factor);
 void write_png(const Image& image, const std::string& path);
 /// Reads a PNG (for tests). \throw InputError naming the path.
 Image read_png(const std::string& path);
+/// "1280x720" -> (1280, 720). \throw InputError naming `option` for other
+/// forms or sides out of [16, 8192].
+std::pair<int, int> parse_image_size(const std::string& text, const std::string& option = "--size");
 
 }  // namespace ccbn::render

@@ -6,9 +6,9 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "headless_fallback.h"
@@ -31,6 +31,7 @@ struct Arguments {
     int samples = 0;  ///< multisampling; costly on software renderers
     std::string view_size;  ///< "WxH": screenshot of the 3D view alone at this size
     std::string screenshot_size;  ///< "WxH": screenshot with the panels at this size (default: the window's)
+    std::pair<int, int> screenshot_pixels{0, 0};  ///< the one of the two sizes given, parsed; 0 x 0: the window's
 };
 
 std::string glfw_error_text;
@@ -118,8 +119,9 @@ int run_window(GLFWwindow* window, const Arguments& args) {
             if (args.frames > 0 && frame + 1 >= args.frames) {
                 print_frame_times(app);  // before the screenshot's own frame
                 if (!args.screenshot.empty()) {
-                    const std::string& size = args.view_size.empty() ? args.screenshot_size : args.view_size;
-                    app.set_screenshot_size(size.empty() ? std::to_string(width) + "x" + std::to_string(height) : size);
+                    const auto [w, h] = args.screenshot_pixels;
+                    if (w > 0) app.set_screenshot_size(w, h);
+                    else app.set_screenshot_size(width, height);
                     app.save_screenshot(args.screenshot, args.view_size.empty());
                     if (auto shot = app.take_panel_screenshot(); shot && !write_panel_screenshot(app, *shot)) {
                         std::cerr << "ccbn-viewer: " << app.message() << '\n';
@@ -162,16 +164,10 @@ int main(int argc, char** argv) {
     cli.add_option("--width", args.width, "Window width");
     cli.add_option("--height", args.height, "Window height");
     CLI11_PARSE(cli, argc, argv);
-    for (const std::string* size : {&args.view_size, &args.screenshot_size}) {
-        int w = 0, h = 0;
-        char rest = 0;
-        if (!size->empty() && (std::sscanf(size->c_str(), "%dx%d%c", &w, &h, &rest) != 2 || w < 16 || h < 16 ||
-                               w > 8192 || h > 8192)) {
-            std::cerr << "ccbn-viewer: " << *size << ": a screenshot size is WIDTHxHEIGHT, each from 16 to 8192\n";
-            return 1;
-        }
-    }
     try {
+        if (!args.screenshot_size.empty())
+            args.screenshot_pixels = ccbn::render::parse_image_size(args.screenshot_size, "--screenshot-size");
+        if (!args.view_size.empty()) args.screenshot_pixels = ccbn::render::parse_image_size(args.view_size, "--view-size");
         GLFWwindow* window = open_window(args);
         if (!window) {
             if (args.mesh.empty()) {

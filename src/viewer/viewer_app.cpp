@@ -359,11 +359,6 @@ void ViewerApp::picked_panel() {
     ImGui::Text("relative error %.3e   weight %.4g", (m - t) / t, shown_->weights[i]);
 }
 
-void ViewerApp::set_screenshot_size(const std::string& size) {
-    int w = 0, h = 0;
-    if (std::sscanf(size.c_str(), "%dx%d", &w, &h) == 2) screenshot_size_[0] = w, screenshot_size_[1] = h;
-}
-
 void ViewerApp::save_screenshot(const std::string& path, bool with_panels) {
     int w = std::clamp(screenshot_size_[0], 16, 8192), h = std::clamp(screenshot_size_[1], 16, 8192);
     if (with_panels) {

@@ -45,8 +45,8 @@ public:
     /// Shows a message in the export panel (a failed screenshot, say).
     void show_error(const std::string& message) { message_ = message; }
     const std::string& message() const { return message_; }
-    /// "1920x1080" for screenshots (ignored if malformed).
-    void set_screenshot_size(const std::string& size);
+    /// The size of the next screenshots (the export panel's field).
+    void set_screenshot_size(int width, int height) { screenshot_size_[0] = width, screenshot_size_[1] = height; }
     /// One line: phase, step, capacity error (printed by scripted runs).
     std::string status_line() const;
     const std::vector<double>& frame_times() const { return frame_times_; }

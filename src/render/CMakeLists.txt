@@ -12,6 +12,7 @@ add_custom_command(
 add_library(ccbn_render STATIC
   cached_view.cpp
   camera.cpp
+  framebuffer.cpp
   image.cpp
   offscreen_target.cpp
   renderer.cpp

@@ -1,6 +1,5 @@
 #include "render/cached_view.h"
 
-#include <string>
 #include <utility>
 
 #include "render/gl.h"
@@ -24,35 +23,6 @@ std::uint64_t version_of(const Renderer& renderer) { return renderer.scene() ? r
 
 }  // namespace
 
-CachedView::~CachedView() {
-    release(front_);
-    release(back_);
-}
-
-void CachedView::release(Buffer& buffer) {
-    if (buffer.framebuffer) glDeleteFramebuffers(1, &buffer.framebuffer);
-    if (buffer.color) glDeleteRenderbuffers(1, &buffer.color);
-    if (buffer.depth) glDeleteRenderbuffers(1, &buffer.depth);
-    buffer = Buffer{};
-}
-
-void CachedView::allocate(Buffer& buffer, int width, int height, int samples) {
-    if (!buffer.framebuffer) {
-        glGenFramebuffers(1, &buffer.framebuffer);
-        glGenRenderbuffers(1, &buffer.color);
-        glGenRenderbuffers(1, &buffer.depth);
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, buffer.framebuffer);
-    glBindRenderbuffer(GL_RENDERBUFFER, buffer.color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, buffer.color);
-    glBindRenderbuffer(GL_RENDERBUFFER, buffer.depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, buffer.depth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw GLError("cannot create the " + std::to_string(width) + "x" + std::to_string(height) + " view cache");
-}
-
 bool CachedView::same_view(const Camera& camera, int width, int height, const DrawOptions& options) const {
     return redraws_ > 0 && width == width_ && height == height_ && same_camera(camera, camera_) &&
            same_options(options, options_);
@@ -72,25 +42,25 @@ void CachedView::draw(Renderer& renderer, const Camera& camera, int width, int h
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
     glGetIntegerv(GL_SAMPLES, &samples);
     if (width != width_ || height != height_ || samples != samples_) {
-        allocate(front_, width, height, samples);
-        allocate(back_, width, height, samples);
+        front_.allocate(width, height, samples);
+        back_.allocate(width, height, samples);
         width_ = width, height_ = height, samples_ = samples;
         redraws_ = 0;  // force a draw into the new buffers
     }
     if (!same_view(camera, width, height, options)) {
-        glBindFramebuffer(GL_FRAMEBUFFER, front_.framebuffer);  // at once, whole
+        glBindFramebuffer(GL_FRAMEBUFFER, front_.id());  // at once, whole
         renderer.draw(camera, width, height, options);
         finish_redraw(renderer, camera, options);
     } else if (busy() || version_of(renderer) != scene_version_) {
         if (!busy()) next_piece_ = 0;
-        glBindFramebuffer(GL_FRAMEBUFFER, back_.framebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, back_.id());
         renderer.draw_piece(camera, width, height, options, next_piece_++);
         if (next_piece_ == renderer.piece_count(options)) {
             std::swap(front_, back_);
             finish_redraw(renderer, camera, options);
         }
     }
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, front_.framebuffer);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, front_.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));

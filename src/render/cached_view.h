@@ -13,17 +13,13 @@
 // looking at that frame.
 #include <cstdint>
 
+#include "render/framebuffer.h"
 #include "render/renderer.h"
 
 namespace ccbn::render {
 
 class CachedView {
 public:
-    CachedView() = default;
-    ~CachedView();
-    CachedView(const CachedView&) = delete;
-    CachedView& operator=(const CachedView&) = delete;
-
     /// Draws into the currently bound framebuffer (samples must match the
     /// window's; they are read from it). \throw GLError if the buffer cannot be made.
     void draw(Renderer& renderer, const Camera& camera, int width, int height, const DrawOptions& options);
@@ -32,15 +28,10 @@ public:
     int redraws() const { return redraws_; }
 
 private:
-    struct Buffer {
-        unsigned framebuffer = 0, color = 0, depth = 0;
-    };
-    void allocate(Buffer& buffer, int width, int height, int samples);
-    void release(Buffer& buffer);
     bool same_view(const Camera& camera, int width, int height, const DrawOptions& options) const;
     void finish_redraw(const Renderer& renderer, const Camera& camera, const DrawOptions& options);
 
-    Buffer front_, back_;  ///< on screen; being drawn
+    Framebuffer front_, back_;  ///< on screen; being drawn
     int width_ = 0, height_ = 0, samples_ = -1;
     std::uint64_t scene_version_ = ~0ull;  ///< the scene in front_
     Camera camera_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/offscreen_target.h"
 #include "render/shader_program.h"
@@ -208,14 +209,6 @@ Image Renderer::draw_offscreen(const Camera& camera, int width, int height, cons
     return target.read();
 }
 
-Image Renderer::read_pixels(int width, int height) const {
-    Image image;
-    image.width = width;
-    image.height = height;
-    image.rgba.resize(size_t(width) * height * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
-    return flipped_vertically(image);
-}
+Image Renderer::read_pixels(int width, int height) const { return read_bound_pixels(width, height); }
 
 }  // namespace ccbn::render

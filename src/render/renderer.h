@@ -52,10 +52,11 @@ private:
     std::unique_ptr<Gpu> gpu_;
     SceneHandle scene_;
     std::uint64_t uploaded_version_ = ~0ull;
-    /// About 30 ms of llvmpipe on this project's 2-core machine: a 100K-cell
-    /// bunny, 1.4M primitives, took 290-300 ms to draw at 1280x720; in pieces
-    /// of 60K no frame took over 37 ms.
-    int primitives_per_piece_ = 60000;
+    /// Well under 50 ms of llvmpipe on this project's 2-core machine, even in
+    /// its slow hours: a 100K-cell bunny, 1.4M primitives, took 290-300 ms to
+    /// draw at 1280x720; in pieces of 60K the longest frame took 37 ms in a
+    /// fast hour but 53-60 ms in a slow one, where pieces of 40K took 35-36 ms.
+    int primitives_per_piece_ = 40000;
 };
 
 }  // namespace ccbn::render

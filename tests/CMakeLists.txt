@@ -11,7 +11,8 @@ add_executable(ccbn_tests
   test_restricted_power_diagram.cpp
   test_rpd_threads.cpp
   test_spatial_order.cpp)
-target_link_libraries(ccbn_tests PRIVATE ccbn_core TBB::tbb GTest::gtest_main)
+# OpenMesh: an independent reader the mesh loading tests compare with.
+target_link_libraries(ccbn_tests PRIVATE ccbn_core ccbn::openmesh TBB::tbb GTest::gtest_main)
 target_compile_definitions(ccbn_tests PRIVATE
   CCBN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   CCBN_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")

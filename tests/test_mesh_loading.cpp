@@ -1,7 +1,16 @@
 // Mesh input: the formats, the density sources, and every bad-input reason.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cstring>
 #include <filesystem>
+
+// GCC 12 flags OpenMesh's property containers with a false -Wmaybe-uninitialized.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <fstream>
+#include <sstream>
 
 #include "mesh/mesh_loader.h"
 #include "temp_dir.h"
@@ -11,6 +20,9 @@ namespace ccbn {
 namespace {
 
 const std::string kTetra = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+const std::string kPlyHeader = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                               "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+const std::string kStlFacet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
 
 std::string error_of(const std::string& path, const std::string& density = "") {
     try {
@@ -19,6 +31,26 @@ std::string error_of(const std::string& path, const std::string& density = "") {
         return e.what();
     }
     return "";
+}
+
+template <class T>
+void append(std::string& bytes, T value, bool big_endian = false) {
+    char raw[sizeof(T)];
+    std::memcpy(raw, &value, sizeof(T));
+    if (big_endian) std::reverse(raw, raw + sizeof(T));
+    bytes.append(raw, sizeof(T));
+}
+
+/// A binary STL of `triangles`, each given by 9 floats.
+std::string binary_stl(const std::vector<std::array<float, 9>>& triangles) {
+    std::string bytes(80, ' ');
+    append<std::uint32_t>(bytes, static_cast<std::uint32_t>(triangles.size()));
+    for (const auto& t : triangles) {
+        for (int k = 0; k < 3; ++k) append<float>(bytes, 0.0f);  // normal
+        for (float v : t) append<float>(bytes, v);
+        append<std::uint16_t>(bytes, 0);
+    }
+    return bytes;
 }
 
 TEST(MeshLoading, ReadsSphereWithCommentsBeforeTheHeader) {
@@ -42,28 +74,147 @@ TEST(MeshLoading, ReadsAndCountsTheSharedMeshes) {
     EXPECT_EQ(eight.mesh.vertex_count() - eight.mesh.triangle_count() / 2, -2);
 }
 
-TEST(MeshLoading, ReadsObjPlyAndStlAndTriangulatesPolygons) {
+// OpenMesh as an independent reader: the same counts, and coordinates equal
+// to within its float rounding, on every shared mesh.
+TEST(MeshLoading, AgreesWithOpenMeshOnTheSharedMeshes) {
+    const std::string dir = CCBN_SHARED_MESHES_DIR;
+    if (!std::filesystem::exists(dir)) GTEST_SKIP() << "shared meshes not present";
+    int compared = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ".off") continue;
+        SCOPED_TRACE(entry.path().string());
+        OpenMesh::TriMesh_ArrayKernelT<> reference;
+        // OpenMesh wants the keyword first and no comment lines.
+        std::ifstream text(entry.path());
+        std::string line, contents;
+        while (std::getline(text, line))
+            if (line.find_first_not_of(" \t\r") != std::string::npos && line[line.find_first_not_of(" \t\r")] != '#')
+                contents += line + "\n";
+        std::istringstream stream(contents.substr(contents.find("OFF")));
+        OpenMesh::IO::Options options;
+        ASSERT_TRUE(OpenMesh::IO::read_mesh(reference, stream, ".off", options));
+        LoadedMesh ours = load_mesh(entry.path().string());
+        ASSERT_EQ(ours.mesh.vertex_count(), static_cast<int>(reference.n_vertices()));
+        ASSERT_EQ(ours.mesh.triangle_count(), static_cast<int>(reference.n_faces()));
+        for (auto v : reference.vertices())
+            for (int axis = 0; axis < 3; ++axis) {
+                const double mine = ours.mesh.positions[v.idx()][axis];
+                EXPECT_NEAR(mine, reference.point(v)[axis], 6e-8 * std::abs(mine) + 1e-300);
+            }
+        ++compared;
+    }
+    EXPECT_GE(compared, 5);
+}
+
+TEST(MeshLoading, CoordinatesAreTheFilesNumbersNotFloats) {
     test::TempDir dir;
-    std::string obj = dir.file("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
-    LoadedMesh q = load_mesh(obj);
+    // None of these is a float; 1e7 + 0.1 loses 0.1's last digits in a float entirely.
+    const char* digits[] = {"0.1234567", "10000000.1", "-3.000001"};
+    std::string off = "OFF\n3 1 0\n";
+    for (int v = 0; v < 3; ++v) off += std::string(digits[v]) + " " + digits[(v + 1) % 3] + " " + digits[(v + 2) % 3] + "\n";
+    off += "3 0 1 2\n";
+    LoadedMesh m = load_mesh(dir.file("digits.off", off));
+    for (int v = 0; v < 3; ++v)
+        for (int axis = 0; axis < 3; ++axis) EXPECT_EQ(m.mesh.positions[v][axis], std::strtod(digits[(v + axis) % 3], nullptr));
+
+    LoadedMesh obj = load_mesh(dir.file("digits.obj", "v 0.1234567 10000000.1 -3.000001\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    EXPECT_EQ(obj.mesh.positions[0], Vec3(0.1234567, 10000000.1, -3.000001));
+    LoadedMesh ply = load_mesh(dir.file("digits.ply", kPlyHeader + "0.1234567 10000000.1 -3.000001\n1 0 0\n0 1 0\n3 0 1 2\n"));
+    EXPECT_EQ(ply.mesh.positions[0], Vec3(0.1234567, 10000000.1, -3.000001));
+    LoadedMesh stl = load_mesh(dir.file("digits.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0.1234567 10000000.1 -3.000001\n"
+                                                      "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid s\n"));
+    EXPECT_EQ(stl.mesh.positions[0], Vec3(0.1234567, 10000000.1, -3.000001));
+}
+
+TEST(MeshLoading, BinaryPlyKeepsDoublesAndFloatsAsStored) {
+    test::TempDir dir;
+    for (bool big : {false, true}) {
+        std::string bytes = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                            " 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty float z\n"
+                            "property ushort density\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n";
+        const double xy[3][2] = {{1e7 + 0.1, 0.3}, {1e7 + 1.1, 0.3}, {1e7 + 0.1, 1.7}};
+        for (int v = 0; v < 3; ++v) {
+            append<double>(bytes, xy[v][0], big);
+            append<double>(bytes, xy[v][1], big);
+            append<float>(bytes, 0.1f, big);
+            append<std::uint16_t>(bytes, static_cast<std::uint16_t>(v + 1), big);
+        }
+        append<std::uint8_t>(bytes, 3);
+        for (std::uint32_t v = 0; v < 3; ++v) append<std::uint32_t>(bytes, v, big);
+        LoadedMesh m = load_mesh(dir.file(big ? "big.ply" : "little.ply", bytes));
+        ASSERT_EQ(m.mesh.vertex_count(), 3);
+        EXPECT_EQ(m.mesh.positions[1], Vec3(1e7 + 1.1, 0.3, double(0.1f)));
+        EXPECT_EQ(m.mesh.density[2], 3.0);  // an integer-typed density is a density
+        EXPECT_NEAR(surface_area(m.mesh), 0.5 * 1.0 * 1.4, 1e-8);
+    }
+}
+
+TEST(MeshLoading, ReadsObjPlyAndStlVariants) {
+    test::TempDir dir;
+    LoadedMesh q = load_mesh(dir.file("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n"
+                                                  "g quad\nusemtl m\ns 1\nf 1/1/1 2/1/1 3//1 -1\n"));
     EXPECT_EQ(q.mesh.triangle_count(), 2);
     EXPECT_EQ(q.polygons_triangulated, 1);
     EXPECT_NEAR(surface_area(q.mesh), 1.0, 1e-15);
 
-    std::string ply = dir.file("tri.ply",
-                               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                               "property float z\nproperty float density\nelement face 1\n"
-                               "property list uchar int vertex_indices\nend_header\n0 0 0 1\n1 0 0 2\n0 1 0 3\n3 0 1 2\n");
-    LoadedMesh p = load_mesh(ply);
+    LoadedMesh p = load_mesh(dir.file("tri.ply",
+                                      "ply\nformat ascii 1.0\ncomment made by hand\nelement vertex 3\nproperty int x\n"
+                                      "property int y\nproperty int z\nproperty float density\nelement face 1\n"
+                                      "property list uchar int vertex_indices\nend_header\n0 0 0 1\n1 0 0 2\n0 1 0 3\n3 0 1 2\n"));
     ASSERT_EQ(p.mesh.vertex_count(), 3);
-    EXPECT_EQ(p.mesh.density[0], 1.0);
     EXPECT_EQ(p.mesh.density[2], 3.0);
     EXPECT_NEAR(density_integral(p.mesh), 0.5 * 2.0, 1e-12);  // area 1/2, mean density 2
 
-    std::string stl = dir.file("tri.stl",
-                               "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 2 0 0\nvertex 0 2 0\n"
-                               "endloop\nendfacet\nendsolid t\n");
-    EXPECT_NEAR(surface_area(load_mesh(stl).mesh), 2.0, 1e-12);
+    // Ascii STL: two facets sharing an edge are four vertices, not six.
+    LoadedMesh s = load_mesh(dir.file("two.stl", "solid t\n" + kStlFacet +
+                                                     "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\n"
+                                                     "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n"));
+    EXPECT_EQ(s.mesh.vertex_count(), 4);
+    EXPECT_EQ(s.topology.boundary_edges, 4);
+    EXPECT_NEAR(surface_area(s.mesh), 1.0, 1e-12);
+
+    // Binary STL, even one whose header starts with "solid".
+    std::string bytes = binary_stl({{{0, 0, 0, 2, 0, 0, 0, 2, 0}}, {{2, 0, 0, 2, 2, 0, 0, 2, 0}}});
+    bytes.replace(0, 5, "solid");
+    LoadedMesh b = load_mesh(dir.file("bin.stl", bytes));
+    EXPECT_EQ(b.mesh.vertex_count(), 4);
+    EXPECT_NEAR(surface_area(b.mesh), 4.0, 1e-12);
+
+    LoadedMesh bom = load_mesh(dir.file("bom.off", "\xEF\xBB\xBF" + kTetra));
+    EXPECT_EQ(bom.mesh.triangle_count(), 4);
+    LoadedMesh coff = load_mesh(dir.file("c.off", "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2\n"));
+    EXPECT_EQ(coff.mesh.triangle_count(), 1);
+}
+
+TEST(MeshLoading, NonConvexPolygonsKeepTheirArea) {
+    test::TempDir dir;
+    // An L of area 3 listed from a corner that does not see the whole L: a
+    // fan from it would cover area 4, part of it outside the face.
+    LoadedMesh l = load_mesh(dir.file("l.obj", "v 0 2 0\nv 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nf 1 2 3 4 5 6\n"));
+    EXPECT_EQ(l.mesh.triangle_count(), 4);
+    EXPECT_NEAR(surface_area(l.mesh), 3.0, 1e-14);
+    for (int t = 0; t < l.mesh.triangle_count(); ++t) EXPECT_GT(triangle_normal(l.mesh, t).z(), 0.99);  // orientation kept
+    // A dart (arrowhead) in a tilted plane (y = z), listed from a base corner:
+    // the fan's first triangle would be the notch, which lies outside it.
+    LoadedMesh dart = load_mesh(dir.file("dart.off", "OFF\n4 1 0\n0 0 0\n2 0.5 0.5\n4 0 0\n2 2 2\n4 0 1 2 3\n"));
+    const double expected = 0.5 * Vec3(4, 0, 0).cross(Vec3(2, 2, 2)).norm() - 0.5 * Vec3(4, 0, 0).cross(Vec3(2, 0.5, 0.5)).norm();
+    EXPECT_NEAR(surface_area(dart.mesh), expected, 1e-12);
+    EXPECT_NE(error_of(dir.file("bowtie.obj", "v 0 0 0\nv 2 2 0\nv 2 0 0\nv 0 3 0\nf 1 2 3 4\n")).find("crosses itself"),
+              std::string::npos);
+}
+
+TEST(MeshLoading, NonManifoldAndDuplicateFacesKeepTheFilesVertices) {
+    test::TempDir dir;
+    // Three triangles on one edge, and one face listed twice: the vertex list
+    // is the file's, so a per-vertex density file still fits.
+    const std::string off = dir.file("nm.off", "OFF\n5 4 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n"
+                                               "3 0 1 2\n3 1 0 3\n3 0 1 4\n3 0 1 4\n");
+    LoadedMesh m = load_mesh(off, dir.file("d.txt", "1 2 3 4 5\n"));
+    EXPECT_EQ(m.mesh.vertex_count(), 5);
+    EXPECT_EQ(m.mesh.triangle_count(), 4);
+    EXPECT_EQ(m.mesh.density[4], 5.0);
+    EXPECT_EQ(m.topology.non_manifold_edges, 1);
+    EXPECT_EQ(m.topology.duplicate_triangles, 1);
 }
 
 TEST(MeshLoading, DensityFromATextFile) {
@@ -73,38 +224,116 @@ TEST(MeshLoading, DensityFromATextFile) {
     LoadedMesh m = load_mesh(off, density);
     EXPECT_EQ(m.mesh.density[3], 4.0);
     EXPECT_NE(error_of(off, dir.file("short.txt", "1 2 3")).find("has 3 density values"), std::string::npos);
+    EXPECT_NE(error_of(off, dir.file("long.txt", "1 2 3 4 5")).find("more density values"), std::string::npos);
     EXPECT_NE(error_of(off, dir.file("neg.txt", "1 2 -3 4")).find("not a positive"), std::string::npos);
     EXPECT_NE(error_of(off, dir.file("nan.txt", "1 nan 3 4")).find("not a positive"), std::string::npos);
+    EXPECT_NE(error_of(off, dir.file("word.txt", "1 two 3 4")).find("'two' is not a number"), std::string::npos);
+}
+
+struct BadFile {
+    std::string name, contents, reason;
+};
+
+std::vector<BadFile> bad_files() {
+    const std::string ply_vertices = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+    std::string truncated_binary_ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                                       "property float y\nproperty float z\nend_header\n";
+    for (int k = 0; k < 7; ++k) append<float>(truncated_binary_ply, 1.0f);
+    std::string nan_stl = binary_stl({{{0, 0, 0, 1, 0, 0, 0, 1, 0}}});
+    std::memcpy(&nan_stl[84 + 12 + 4], "\x00\x00\xc0\x7f", 4);  // a quiet NaN for y of the first corner
+    std::string short_stl = binary_stl({{{0, 0, 0, 1, 0, 0, 0, 1, 0}}, {{0, 0, 0, 1, 0, 0, 0, 1, 0}}});
+    short_stl.resize(short_stl.size() - 30);
+    return {
+        // every format
+        {"empty.off", "", "the file is empty"},
+        {"blank.obj", "\n  \n", "the file is empty"},
+        {"mesh.xyz", "1 2 3\n", "unknown mesh format"},
+        // OFF
+        {"nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "no faces"},
+        {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "line 4: vertex 1: coordinate 'nan' is not a finite number"},
+        {"inf.off", "OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n", "'inf' is not a finite number"},
+        {"overflow.off", "OFF\n3 1 0\n0 0 0\n1e400 0 0\n0 1 0\n3 0 1 2\n", "'1e400' is not a finite number"},
+        {"huge.off", "OFF\n3 1 0\n0 0 0\n1e308 0 0\n0 1 0\n3 0 1 2\n", "coordinate 1e+308 is beyond"},
+        {"tiny.off", "OFF\n3 1 0\n0 0 0\n1e-80 0 0\n0 1e-80 0\n3 0 1 2\n", "extent"},
+        {"word.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n", "'zero' is not a number"},
+        {"twocoords.off", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", "fewer than three coordinates"},
+        {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "face 0: refers to vertex 7 but the file has 3 vertices"},
+        {"negindex.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "refers to vertex -1"},
+        {"floatindex.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2.0\n", "'2.0' is not a vertex index"},
+        {"twocorners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "has 2 corners"},
+        {"fewcorners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", "fewer vertex indices"},
+        {"short.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "ends after 1 of the 2 faces"},
+        {"shortcoff.off", "COFF\n3 2 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 2\n", "ends after 1 of the 2 faces"},
+        {"extra.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n", "line 7: more lines after the 1 faces"},
+        {"billions.off", "OFF\n2000000000 1 0\n0 0 0\n", "announces 2000000000 vertices but the file holds only"},
+        {"toomany.off", "OFF\n30000000000 1 0\n0 0 0\n", "more than ccbn can index"},
+        {"negative.off", "OFF\n-3 1 0\n0 0 0\n", "negative vertices count"},
+        {"nocounts.off", "OFF\n", "no vertex and face counts"},
+        {"garbage.off", "hello world\n", "not an OFF file"},
+        {"fouroff.off", "4OFF\n3 1 0\n", "only three-dimensional"},
+        {"binary.off", "OFF BINARY\n", "binary OFF"},
+        {"flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n", "zero total area"},
+        // OBJ
+        {"zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "line 4: vertex index 0"},
+        {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "line 4: refers to vertex 9 but the file has 3 vertices"},
+        {"relative.obj", "v 0 0 0\nv 1 0 0\nf 1 2 -3\n", "reaches before the first vertex"},
+        {"two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "a face with 2 corners"},
+        {"nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "line 2: vertex 2: coordinate 'nan' is not a finite number"},
+        {"unknown.obj", "v 0 0 0\nq 1 2\n", "unknown OBJ statement 'q'"},
+        {"curve.obj", "v 0 0 0\ncstype bspline\n", "free-form geometry"},
+        {"letters.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf a b c\n", "'a' is not a face corner"},
+        // PLY
+        {"half.ply", ply_vertices + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0.0 0.0 0.0\n1.0 0.0 0.0\n",
+         "element vertex 2: the file ends here (2 of 3 rows)"},
+        {"halfshort.ply", ply_vertices + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n",
+         "element vertex: the header announces 3 rows but the file holds only 12 bytes of data (truncated"},
+        {"nan.ply", ply_vertices + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n",
+         "element vertex 1: property y is not a finite number"},
+        {"billions.ply", "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\nproperty float z\n"
+                         "end_header\n0 0 0\n", "announces 4000000000 rows but the file holds only"},
+        {"negative.ply", "ply\nformat ascii 1.0\nelement vertex -3\nend_header\n", "negative count"},
+        {"floatindex.ply", ply_vertices + "element face 1\nproperty list uchar float vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+         "vertex indices must be integers"},
+        {"range.ply", ply_vertices + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n",
+         "element face 0: refers to vertex 5"},
+        {"extra.ply", ply_vertices + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+         "more values than the element's properties"},
+        {"after.ply", ply_vertices + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n",
+         "data after the last element"},
+        {"noface.ply", ply_vertices + "end_header\n0 0 0\n1 0 0\n0 1 0\n", "no face element"},
+        {"noz.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n0 0\n1 0\n0 1\n3 0 1 2\n", "property z is missing"},
+        {"type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty quad x\nend_header\n", "unknown property type 'quad'"},
+        {"noend.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", "no end_header"},
+        {"notply.ply", "hello\n", "not a PLY file"},
+        {"truncated_binary.ply", truncated_binary_ply, "the header announces 3 rows but the file holds only 28 bytes"},
+        {"uchar.ply", ply_vertices + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n300 0 1 2\n",
+         "'300' is not a uint8"},
+        // STL
+        {"cut.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n", "the file ends inside facet 0"},
+        {"nan.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 nan 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n",
+         "line 5: vertex: coordinate 'nan' is not a finite number"},
+        {"noend.stl", "solid t\n" + kStlFacet, "the file ends inside facet 1"},
+        {"fourvertex.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\n"
+                           "endloop\nendfacet\nendsolid t\n", "expected 'endloop'"},
+        {"nanbinary.stl", nan_stl, "facet 0: a coordinate is not a finite number"},
+        {"shortbinary.stl", short_stl, "binary STL announces 2 triangles"},
+    };
 }
 
 TEST(MeshLoading, BadFilesGiveOneLineNamingTheFileAndReason) {
     test::TempDir dir;
-    struct Case {
-        std::string name, contents, reason;
-    };
-    std::vector<Case> cases = {
-        {"empty.off", "", "empty"},
-        {"nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "no faces"},
-        {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "non-finite"},
-        {"inf.off", "OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n", "non-finite"},
-        {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "refers to vertex 7"},
-        {"short.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "ends early"},
-        {"flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n", "zero total area"},
-        {"garbage.off", "hello world\n", "not an OFF file"},
-        {"mesh.xyz", "1 2 3\n", "unknown mesh format"},
-        {"bad.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                    "property float density\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                    "0 0 0 1\n1 0 0 0\n0 1 0 1\n3 0 1 2\n", "not a positive"},
-    };
-    for (const Case& c : cases) {
+    for (const BadFile& c : bad_files()) {
+        if (c.reason.empty()) continue;
         std::string path = dir.file(c.name, c.contents);
         std::string message = error_of(path);
-        EXPECT_NE(message.find(path), std::string::npos) << c.name << ": " << message;
+        EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << c.name << ": " << message;
         EXPECT_NE(message.find(c.reason), std::string::npos) << c.name << ": " << message;
         EXPECT_EQ(message.find('\n'), std::string::npos) << c.name << ": " << message;
     }
-    std::string missing = dir.path("missing.off");
-    EXPECT_NE(error_of(missing).find("cannot open"), std::string::npos);
+    EXPECT_NE(error_of(dir.path("missing.off")).find("no such file"), std::string::npos);
+    std::filesystem::create_directory(dir.path("folder.off"));
+    EXPECT_NE(error_of(dir.path("folder.off")).find("is a directory"), std::string::npos);
 }
 
 TEST(MeshLoading, ReportsDegenerateNonManifoldBoundaryAndComponents) {

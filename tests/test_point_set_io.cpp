@@ -64,9 +64,9 @@ TEST(PointSetIo, BadPointFilesNameTheReason) {
     EXPECT_NE(error_of(dir.file("n.xyz", "0 0 nan\n")).find("non-finite"), std::string::npos);
     EXPECT_NE(error_of(dir.file("w.xyz", "0 0\n")).find("expected"), std::string::npos);
     EXPECT_NE(error_of(dir.file("t.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                                         "property float y\nproperty float z\nend_header\n0 0 0\n")).find("ends early"),
+                                         "property float y\nproperty float z\nend_header\n0 0 0\n")).find("truncated"),
               std::string::npos);
-    EXPECT_NE(error_of(dir.path("none.ply")).find("cannot open"), std::string::npos);
+    EXPECT_NE(error_of(dir.path("none.ply")).find("no such file"), std::string::npos);
 }
 
 TEST(AtomicFile, FailedWriteLeavesNoFile) {

@@ -13,12 +13,19 @@ add_library(ccbn_core STATIC
   io/analysis_report.cpp
   io/mesh_ply_writer.cpp
   io/optimizer_report.cpp
-  io/ply_reader.cpp
+  io/input_file.cpp
+  io/obj_format.cpp
+  io/off_format.cpp
+  io/ply_format.cpp
+  io/ply_mesh.cpp
+  io/soup_checks.cpp
+  io/stl_format.cpp
+  io/text_lines.cpp
   io/point_set_io.cpp
   mesh/mesh_edges.cpp
   mesh/mesh_loader.cpp
   mesh/mesh_topology.cpp
-  mesh/off_header_fix.cpp
+  mesh/polygon_triangulation.cpp
   mesh/surface_mesh.cpp
   optimize/capacity_optimizer.cpp
   optimize/lbfgs_memory.cpp
@@ -47,5 +54,5 @@ add_library(ccbn_core STATIC
   util/memory_reuse.cpp
   util/parse_number.cpp)
 target_include_directories(ccbn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json PRIVATE ccbn::openmesh nanoflann::nanoflann CGAL::CGAL CGAL::TBB_support ccbn::cholmod)
+target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json PRIVATE nanoflann::nanoflann CGAL::CGAL CGAL::TBB_support ccbn::cholmod)
 ccbn_warnings(ccbn_core)

@@ -6,7 +6,10 @@
 #include <iomanip>
 #include <sstream>
 
-#include "io/ply_reader.h"
+#include "io/input_file.h"
+#include "io/ply_format.h"
+#include "io/text_lines.h"
+#include "util/parse_number.h"
 #include "io/binary_writing.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -19,18 +22,27 @@ bool has_ply_extension(const std::string& path) {
 }
 
 PointSet read_ply_points(const std::string& path) {
-    PlyVertices ply = read_ply_vertices(path);
-    for (const char* axis : {"x", "y", "z"})
-        if (!ply.properties.count(axis)) throw InputError(path, std::string("the PLY vertices have no property ") + axis);
+    const PlyData ply = read_ply(read_input_file(path), path);
+    const PlyElementData* vertices = ply.element("vertex");
+    if (!vertices) throw InputError(path, "the PLY file has no vertex element");
+    const PlyScalarColumn* axes[3] = {vertices->scalar("x"), vertices->scalar("y"), vertices->scalar("z")};
+    for (int axis = 0; axis < 3; ++axis)
+        if (!axes[axis]) throw InputError(path, std::string("element vertex: no scalar property ") + "xyz"[axis]);
     PointSet set;
-    const auto &x = ply.properties["x"], &y = ply.properties["y"], &z = ply.properties["z"];
-    for (size_t i = 0; i < ply.count; ++i) set.points.emplace_back(x[i], y[i], z[i]);
-    set.has_weights = ply.properties.count("weight") > 0;
-    set.weights = set.has_weights ? ply.properties["weight"] : std::vector<double>(ply.count, 0.0);
-    if (ply.properties.count("class"))
-        for (double c : ply.properties["class"]) set.classes.push_back(static_cast<int>(c));
-    if (ply.properties.count("target")) {
-        set.targets = ply.properties["target"];
+    for (size_t i = 0; i < vertices->count; ++i)
+        set.points.emplace_back(axes[0]->values[i], axes[1]->values[i], axes[2]->values[i]);
+    const PlyScalarColumn* weight = vertices->scalar("weight");
+    set.has_weights = weight != nullptr;
+    set.weights = weight ? weight->values : std::vector<double>(vertices->count, 0.0);
+    if (const PlyScalarColumn* classes = vertices->scalar("class")) {
+        for (double c : classes->values) {
+            if (c != std::floor(c) || c < 0 || c > 1e6)
+                throw InputError(path, "element vertex: property class must hold small non-negative integers");
+            set.classes.push_back(static_cast<int>(c));
+        }
+    }
+    if (const PlyScalarColumn* targets = vertices->scalar("target")) {
+        set.targets = targets->values;
         for (double t : set.targets)
             if (!(t > 0) || !std::isfinite(t)) throw InputError(path, "a target capacity is not positive and finite");
     }
@@ -38,30 +50,25 @@ PointSet read_ply_points(const std::string& path) {
 }
 
 PointSet read_text_points(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, "cannot open the file (missing or unreadable)");
+    const std::string text = read_input_file(path);
+    TextLines lines(without_byte_order_mark(text), '#');
     PointSet set;
-    std::string line;
-    int line_number = 0;
-    while (std::getline(in, line)) {
-        ++line_number;
-        size_t start = line.find_first_not_of(" \t\r");
-        if (start == std::string::npos || line[start] == '#') continue;
-        std::istringstream words(line);
-        std::vector<double> values;
-        std::string token;
-        while (words >> token) {
-            char* end = nullptr;
-            double v = std::strtod(token.c_str(), &end);
-            if (*end != '\0') throw InputError(path, "line " + std::to_string(line_number) + ": '" + token + "' is not a number");
-            values.push_back(v);
+    std::string_view line;
+    while (lines.next(line)) {
+        const std::string where = path + ": " + line_prefix(lines.line_number());
+        LineTokens tokens(line);
+        double values[4];
+        int count = 0;
+        for (std::string_view token = tokens.next(); !token.empty(); token = tokens.next(), ++count) {
+            const std::optional<double> v = parse_real(token);
+            if (!v) throw InputError(where + "'" + std::string(token) + "' is not a number");
+            if (count < 4) values[count] = *v;
         }
-        if (values.size() != 3 && values.size() != 4)
-            throw InputError(path, "line " + std::to_string(line_number) + " has " + std::to_string(values.size()) +
-                                       " values; expected 'x y z' or 'x y z w'");
-        bool weighted = values.size() == 4;
+        if (count != 3 && count != 4)
+            throw InputError(where + std::to_string(count) + " values; expected 'x y z' or 'x y z w'");
+        const bool weighted = count == 4;
         if (!set.points.empty() && weighted != set.has_weights)
-            throw InputError(path, "line " + std::to_string(line_number) + ": some lines have a weight and some do not");
+            throw InputError(where + "some lines have a weight and some do not");
         set.has_weights = weighted;
         set.points.emplace_back(values[0], values[1], values[2]);
         set.weights.push_back(weighted ? values[3] : 0.0);

@@ -1,27 +1,18 @@
 #include "mesh/mesh_loader.h"
 
-// GCC 12 flags OpenMesh's property containers (instantiated here) with a false
-// -Wmaybe-uninitialized; the warning is about library code, not ours.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
-#include "mesh/off_header_fix.h"
+#include "io/input_file.h"
+#include "io/mesh_formats.h"
+#include "io/text_lines.h"
+#include "mesh/polygon_triangulation.h"
 #include "util/errors.h"
+#include "util/parse_number.h"
 
 namespace ccbn {
 namespace {
-
-struct DoubleTraits : OpenMesh::DefaultTraits {
-    typedef OpenMesh::Vec3d Point;
-    typedef OpenMesh::Vec3d Normal;
-};
-using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits>;
 
 std::string lowercase_extension(const std::string& path) {
     size_t dot = path.find_last_of('.');
@@ -32,62 +23,29 @@ std::string lowercase_extension(const std::string& path) {
     return ext;
 }
 
-std::string read_whole_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "cannot open the file (missing or unreadable)");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+bool only_whitespace(std::string_view bytes) {
+    return std::all_of(bytes.begin(), bytes.end(), [](unsigned char c) { return std::isspace(c); });
 }
 
-/// OpenMesh reports problems on its own error stream; keep them out of the
-/// user's console (our own message names the file and the reason).
-/// (Connecting omerr to a string stream instead leaks in OpenMesh 9.)
-class OpenMeshSilence {
-public:
-    OpenMeshSilence() { omerr().disable(); }
-    ~OpenMeshSilence() { omerr().enable(); }
-};
-
-void read_with_openmesh(const std::string& path, const std::string& ext, PolyMesh& mesh, OpenMesh::IO::Options& options) {
-    OpenMeshSilence silence;
-    bool ok = false;
-    if (ext == "off") {
-        std::istringstream text(normalize_off_text(read_whole_file(path), path));
-        ok = OpenMesh::IO::read_mesh(mesh, text, ".off", options);
-    } else {
-        read_whole_file(path);  // distinguishes "missing" from "malformed"
-        ok = OpenMesh::IO::read_mesh(mesh, path, options);
-    }
-    if (!ok) throw InputError(path, "cannot read the file as " + ext + " (malformed or unsupported variant)");
+PolygonSoup read_soup(const std::string& path, const std::string& ext) {
+    const std::string bytes = read_input_file(path);
+    if (only_whitespace(without_byte_order_mark(bytes))) throw InputError(path, "the file is empty");
+    if (ext == "off") return read_off(bytes, path);
+    if (ext == "obj") return read_obj(bytes, path);
+    if (ext == "ply") return read_ply_mesh(bytes, path);
+    return read_stl(bytes, path);
 }
 
-std::vector<double> ply_density(PolyMesh& mesh) {
-    std::vector<double> density;
-    OpenMesh::VPropHandleT<double> as_double;
-    OpenMesh::VPropHandleT<float> as_float;
-    bool has_double = mesh.get_property_handle(as_double, "density");
-    bool has_float = !has_double && mesh.get_property_handle(as_float, "density");
-    if (!has_double && !has_float) return density;
-    for (auto v : mesh.vertices())
-        density.push_back(has_double ? mesh.property(as_double, v) : double(mesh.property(as_float, v)));
-    return density;
-}
-
-LoadedMesh to_surface_mesh(const PolyMesh& mesh) {
+LoadedMesh to_surface_mesh(PolygonSoup& soup, const std::string& path) {
     LoadedMesh loaded;
     SurfaceMesh& out = loaded.mesh;
-    out.positions.reserve(mesh.n_vertices());
-    for (auto v : mesh.vertices()) {
-        const auto& p = mesh.point(v);
-        out.positions.emplace_back(p[0], p[1], p[2]);
-    }
-    for (auto f : mesh.faces()) {
-        std::vector<int> corners;
-        for (auto v : mesh.fv_range(f)) corners.push_back(v.idx());
-        if (corners.size() > 3) ++loaded.polygons_triangulated;
-        for (size_t k = 1; k + 1 < corners.size(); ++k)  // fan: exact for the convex faces files hold
-            out.triangles.push_back({corners[0], corners[k], corners[k + 1]});
+    out.positions = std::move(soup.positions);
+    out.triangles.reserve(soup.corners.size() / 3);
+    for (int f = 0; f < soup.face_count(); ++f) {
+        const int first = soup.face_start[f], count = soup.face_start[f + 1] - first;
+        if (count > 3) ++loaded.polygons_triangulated;
+        if (!triangulate_polygon(out.positions, soup.corners.data() + first, count, out.triangles))
+            throw InputError(path, "face " + std::to_string(f) + ": the polygon crosses itself (no triangulation)");
     }
     return loaded;
 }
@@ -98,17 +56,45 @@ void check_density(const std::vector<double>& density, const std::string& source
             throw InputError(source, "density of vertex " + std::to_string(v) + " is not a positive finite number");
 }
 
+std::string number(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
+void check_coordinates(const SurfaceMesh& mesh, const std::string& source) {
+    for (size_t v = 0; v < mesh.positions.size(); ++v) {
+        const Vec3& p = mesh.positions[v];
+        if (!p.allFinite()) throw InputError(source, "vertex " + std::to_string(v) + " has a non-finite coordinate");
+        if (p.cwiseAbs().maxCoeff() > kMaxCoordinate)
+            throw InputError(source, "vertex " + std::to_string(v) + ": coordinate " + number(p.cwiseAbs().maxCoeff()) +
+                                         " is beyond +-" + number(kMaxCoordinate) +
+                                         ", where squared distances leave the range of a double (scale the mesh)");
+    }
+    const double extent = bounding_diagonal(mesh);
+    if (extent < kMinExtent)
+        throw InputError(source, "the mesh's extent " + number(extent) + " is below " + number(kMinExtent) +
+                                     ", where squared distances leave the range of a double (scale the mesh)");
+}
+
 }  // namespace
 
 std::vector<double> load_density_file(const std::string& path, int vertex_count) {
-    std::istringstream in(read_whole_file(path));
+    const std::string text = read_input_file(path);
+    TextLines lines(without_byte_order_mark(text), '#');
     std::vector<double> density;
-    std::string token;
-    while (in >> token) {
-        char* end = nullptr;
-        double value = std::strtod(token.c_str(), &end);
-        if (*end != '\0') throw InputError(path, "'" + token + "' is not a number");
-        density.push_back(value);
+    std::string_view line;
+    while (lines.next(line)) {
+        LineTokens tokens(line);
+        for (std::string_view token = tokens.next(); !token.empty(); token = tokens.next()) {
+            const std::optional<double> value = parse_real(token);
+            if (!value)
+                throw InputError(path, line_prefix(lines.line_number()) + "'" + std::string(token) + "' is not a number");
+            if (density.size() == static_cast<size_t>(vertex_count))
+                throw InputError(path, line_prefix(lines.line_number()) + "more density values than the mesh's " +
+                                           std::to_string(vertex_count) + " vertices");
+            density.push_back(*value);
+        }
     }
     if (static_cast<int>(density.size()) != vertex_count)
         throw InputError(path, "has " + std::to_string(density.size()) + " density values but the mesh has " +
@@ -119,30 +105,27 @@ std::vector<double> load_density_file(const std::string& path, int vertex_count)
 
 void validate_mesh(const SurfaceMesh& mesh, const std::string& source) {
     if (mesh.triangles.empty()) throw InputError(source, "the mesh has no faces");
-    for (size_t v = 0; v < mesh.positions.size(); ++v)
-        if (!mesh.positions[v].allFinite())
-            throw InputError(source, "vertex " + std::to_string(v) + " has a non-finite coordinate");
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
         for (int index : mesh.triangles[t])
             if (index < 0 || index >= mesh.vertex_count())
                 throw InputError(source, "face " + std::to_string(t) + " refers to a vertex out of range");
+    check_coordinates(mesh, source);
     if (mesh.density.size() != mesh.positions.size()) throw InputError(source, "density count differs from vertex count");
     check_density(mesh.density, source);
-    if (!(surface_area(mesh) > 0)) throw InputError(source, "the mesh has zero total area");
+    const double area = surface_area(mesh);
+    if (!(area > 0)) throw InputError(source, "the mesh has zero total area (every face is degenerate)");
+    if (!std::isfinite(area) || !std::isfinite(density_integral(mesh)))
+        throw InputError(source, "the mesh's area or mass overflows a double (scale the mesh or the density)");
 }
 
 LoadedMesh load_mesh(const std::string& path, const std::string& density_path) {
-    std::string ext = lowercase_extension(path);
+    const std::string ext = lowercase_extension(path);
     if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
         throw InputError(path, "unknown mesh format '" + ext + "' (expected .off, .obj, .ply or .stl)");
 
-    PolyMesh mesh;
-    OpenMesh::IO::Options options;
-    options += OpenMesh::IO::Options::Custom;
-    read_with_openmesh(path, ext, mesh, options);
-
-    LoadedMesh loaded = to_surface_mesh(mesh);
-    std::vector<double> density = ply_density(mesh);
+    PolygonSoup soup = read_soup(path, ext);
+    std::vector<double> density = std::move(soup.density);
+    LoadedMesh loaded = to_surface_mesh(soup, path);
     if (!density.empty()) check_density(density, path + " (property density)");
     if (!density_path.empty()) density = load_density_file(density_path, loaded.mesh.vertex_count());
     if (density.empty()) density.assign(loaded.mesh.positions.size(), 1.0);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -45,8 +46,12 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     std::vector<int> parent(topo.distinct_positions);
     std::iota(parent.begin(), parent.end(), 0);
     std::vector<char> used(topo.distinct_positions, 0);
+    std::set<std::array<int, 3>> seen;
     for (int t = 0; t < mesh.triangle_count(); ++t) {
         if (triangle_area(mesh, t) <= 0) ++topo.degenerate_triangles;
+        std::array<int, 3> corners = {id[mesh.triangles[t][0]], id[mesh.triangles[t][1]], id[mesh.triangles[t][2]]};
+        std::sort(corners.begin(), corners.end());
+        if (!seen.insert(corners).second) ++topo.duplicate_triangles;
         for (int k = 0; k < 3; ++k) {
             int a = id[mesh.triangles[t][k]], b = id[mesh.triangles[t][(k + 1) % 3]];
             used[a] = 1;
@@ -69,6 +74,7 @@ std::string describe(const MeshTopology& t) {
     out << t.vertices << " vertices, " << t.triangles << " triangles, " << t.components << " component"
         << (t.components == 1 ? "" : "s") << ", " << t.boundary_edges << " boundary edges, "
         << t.non_manifold_edges << " non-manifold edges, " << t.degenerate_triangles << " degenerate triangles";
+    if (t.duplicate_triangles > 0) out << ", " << t.duplicate_triangles << " duplicate triangles (counted twice)";
     return out.str();
 }
 

@@ -14,6 +14,7 @@ struct MeshTopology {
     int degenerate_triangles = 0;
     int boundary_edges = 0;
     int non_manifold_edges = 0;  ///< edges with more than two triangles
+    int duplicate_triangles = 0; ///< triangles on the same three positions as an earlier one
     int components = 0;          ///< connected through shared positions
 };
 

@@ -5,6 +5,7 @@ add_executable(ccbn_tests
   test_baselines.cpp
   test_density.cpp
   test_features.cpp
+  test_input_precision.cpp
   test_mesh_loading.cpp
   test_point_set_io.cpp
   test_optimizer.cpp

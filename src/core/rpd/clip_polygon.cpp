@@ -2,9 +2,12 @@
 
 namespace ccbn {
 
-void ClipPolygon::assign_triangle(const SurfaceMesh& mesh, int t) {
+void ClipPolygon::assign_triangle(const SurfaceMesh& mesh, const std::vector<Vec3>& positions, int t) {
     reserve(3);
-    for (int k = 0; k < 3; ++k) set(k, mesh.corner(t, k), mesh.density[mesh.triangles[t][k]], kTriangleSide);
+    for (int k = 0; k < 3; ++k) {
+        const int v = mesh.triangles[t][k];
+        set(k, positions[v], mesh.density[v], kTriangleSide);
+    }
     count = 3;
 }
 

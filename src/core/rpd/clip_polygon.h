@@ -32,7 +32,8 @@ struct ClipPolygon {
         density[k] = rho;
         edge_label[k] = label;
     }
-    void assign_triangle(const SurfaceMesh& mesh, int t);
+    /// Triangle t with corners from `positions` (the mesh's, or in the diagram's frame).
+    void assign_triangle(const SurfaceMesh& mesh, const std::vector<Vec3>& positions, int t);
 };
 
 /// Keeps the part of `in` where site s is at least as power-close as site j:

@@ -28,15 +28,15 @@ const std::vector<int>& order_or_identity(const std::vector<int>& order, int cou
 
 // Vertices in spatial order, each search starting from the previous one's
 // owner, which is usually the answer or next to it.
-std::vector<int> vertex_owners(const SurfaceMesh& mesh, const PowerTree& tree) {
-    std::vector<int> owner(mesh.positions.size()), identity;
+std::vector<int> vertex_owners(const SurfaceMesh& mesh, const std::vector<Vec3>& positions, const PowerTree& tree) {
+    std::vector<int> owner(positions.size()), identity;
     const std::vector<int>& order = order_or_identity(mesh.vertex_order, mesh.vertex_count(), identity);
     tbb::parallel_for(tbb::blocked_range<int>(0, mesh.vertex_count(), 512), [&](const tbb::blocked_range<int>& r) {
         std::vector<std::pair<double, int>> stack;
         int guess = -1;
         for (int k = r.begin(); k != r.end(); ++k) {
             const int v = order[k];
-            guess = owner[v] = tree.nearest(mesh.positions[v], guess, stack);
+            guess = owner[v] = tree.nearest(positions[v], guess, stack);
         }
     });
     return owner;
@@ -163,9 +163,11 @@ Vec3 RestrictedPowerDiagram::barycenter(int i, const Vec3& site) const {
 
 namespace {
 
-/// The diagram of sites stored in a spatially coherent order.
-RestrictedPowerDiagram compute_in_order(const SurfaceMesh& mesh, const std::vector<Vec3>& sites,
-                                        const std::vector<double>& weights, const RpdOptions& options) {
+/// The diagram of sites stored in a spatially coherent order; `positions`
+/// are the mesh's vertices in the sites' frame.
+RestrictedPowerDiagram compute_in_order(const SurfaceMesh& mesh, const std::vector<Vec3>& positions,
+                                        const std::vector<Vec3>& sites, const std::vector<double>& weights,
+                                        const RpdOptions& options) {
     const int n = static_cast<int>(sites.size());
     RestrictedPowerDiagram rpd;
     rpd.capacity.assign(n, 0.0);
@@ -185,11 +187,12 @@ RestrictedPowerDiagram compute_in_order(const SurfaceMesh& mesh, const std::vect
     } else if (rpd.search == NeighbourSearch::RegularTriangulation) {
         neighbourhoods = regular_triangulation_neighbourhoods(sites, weights);
     }
-    const std::vector<int> owner = vertex_owners(mesh, tree);
+    const std::vector<int> owner = vertex_owners(mesh, positions, tree);
     rpd.timings.neighbourhoods = seconds_since(start);
 
     start = Clock::now();
     ClipContext context{mesh,
+                        positions,
                         sites,
                         weights,
                         lifted ? &*lifted : nullptr,
@@ -209,6 +212,25 @@ RestrictedPowerDiagram compute_in_order(const SurfaceMesh& mesh, const std::vect
     return rpd;
 }
 
+/// Where the diagram is computed: at the mesh's centre when the mesh lies
+/// far from the origin for its size. Clipped points are rounded to the
+/// spacing of doubles at their coordinates; a unit mesh at 1e7 would lose
+/// 1e-9 of its extent there, and its cells 1e-8 of their area.
+Vec3 diagram_origin(const SurfaceMesh& mesh) {
+    if (mesh.positions.empty()) return Vec3::Zero();
+    Vec3 lo = mesh.positions[0], hi = lo;
+    for (const Vec3& p : mesh.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const Vec3 centre = 0.5 * (lo + hi);
+    return centre.norm() > (hi - lo).norm() ? centre : Vec3::Zero();
+}
+
+/// Results of a diagram computed around `origin`, in the caller's frame.
+void move_to_frame(RestrictedPowerDiagram& rpd, const Vec3& origin) {
+    for (size_t i = 0; i < rpd.capacity.size(); ++i) rpd.first_moment[i] += rpd.capacity[i] * origin;
+    for (NeighbourPair& p : rpd.neighbours) p.bisector_moment += p.hessian * origin;
+    for (Vec3& p : rpd.piece_points) p += origin;
+}
+
 }  // namespace
 
 // Every phase looks sites up by index: the kd-trees, the clipping (sites,
@@ -222,12 +244,20 @@ RestrictedPowerDiagram compute_restricted_power_diagram(const SurfaceMesh& mesh,
     const auto start = Clock::now();
     const std::vector<int> order = morton_order(sites);  // order[k]: input index of sorted site k
     const int n = static_cast<int>(sites.size());
+    const Vec3 origin = diagram_origin(mesh);
     std::vector<Vec3> sorted_sites(n);
     std::vector<double> sorted_weights(n);
-    for (int k = 0; k < n; ++k) sorted_sites[k] = sites[order[k]], sorted_weights[k] = weights[order[k]];
+    for (int k = 0; k < n; ++k) sorted_sites[k] = sites[order[k]] - origin, sorted_weights[k] = weights[order[k]];
+    std::vector<Vec3> local_positions;
+    if (origin != Vec3::Zero()) {
+        local_positions.resize(mesh.positions.size());
+        for (size_t v = 0; v < local_positions.size(); ++v) local_positions[v] = mesh.positions[v] - origin;
+    }
     const double sorting = seconds_since(start);
 
-    RestrictedPowerDiagram sorted = compute_in_order(mesh, sorted_sites, sorted_weights, options);
+    RestrictedPowerDiagram sorted = compute_in_order(
+        mesh, origin != Vec3::Zero() ? local_positions : mesh.positions, sorted_sites, sorted_weights, options);
+    move_to_frame(sorted, origin);
 
     const auto restore = Clock::now();
     RestrictedPowerDiagram rpd;

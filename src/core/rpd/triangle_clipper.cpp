@@ -26,7 +26,7 @@ void TriangleClipper::clip(int t, int in_group, TriangleBatch& out) {
     if (single_owner(t)) {
         // Power cells are convex in space: a triangle whose corners one site
         // owns lies entirely in that site's cell (no bisector edge, so no normal).
-        front_->assign_triangle(ctx_.mesh, t);
+        front_->assign_triangle(ctx_.mesh, ctx_.positions, t);
         record_piece(t, ctx_.vertex_owner[tri[0]], Vec3::Zero(), *front_, out);
         return;
     }
@@ -88,15 +88,15 @@ bool TriangleClipper::clip_by_neighbours(int s, const int* order, int count, dou
 TriangleClipper::TriangleBound TriangleClipper::triangle_bound(int t) const {
     const Triangle& tri = ctx_.mesh.triangles[t];
     TriangleBound b;
-    b.lo = b.hi = ctx_.mesh.positions[tri[0]];
+    b.lo = b.hi = ctx_.positions[tri[0]];
     for (int k = 1; k < 3; ++k)
-        b.lo = b.lo.cwiseMin(ctx_.mesh.positions[tri[k]]), b.hi = b.hi.cwiseMax(ctx_.mesh.positions[tri[k]]);
+        b.lo = b.lo.cwiseMin(ctx_.positions[tri[k]]), b.hi = b.hi.cwiseMax(ctx_.positions[tri[k]]);
     b.envelope = INFINITY;
     for (int k = 0; k < 3; ++k) {
         const int o = ctx_.vertex_owner[tri[k]];
         double top = -INFINITY;
         for (int c = 0; c < 3; ++c)
-            top = std::max(top, (ctx_.mesh.positions[tri[c]] - ctx_.sites[o]).squaredNorm() - ctx_.weights[o]);
+            top = std::max(top, (ctx_.positions[tri[c]] - ctx_.sites[o]).squaredNorm() - ctx_.weights[o]);
         b.envelope = std::min(b.envelope, top);
     }
     return b;
@@ -148,7 +148,7 @@ void TriangleClipper::clip_by_triangle_candidates(int s) {
 }
 
 void TriangleClipper::clip_cell(int t, int s, const Vec3& normal, TriangleBatch& out) {
-    front_->assign_triangle(ctx_.mesh, t);
+    front_->assign_triangle(ctx_.mesh, ctx_.positions, t);
     const SiteNeighbourhoods& hoods = ctx_.neighbourhoods;
     if (ctx_.power_tree) {
         clip_by_triangle_candidates(s);

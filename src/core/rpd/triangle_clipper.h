@@ -53,6 +53,7 @@ struct TriangleBatch {
 
 struct ClipContext {
     const SurfaceMesh& mesh;
+    const std::vector<Vec3>& positions;  ///< the mesh's vertices in the frame of `sites`
     const std::vector<Vec3>& sites;
     const std::vector<double>& weights;
     const LiftedSites* lifted;  ///< the lifted k-NN search only

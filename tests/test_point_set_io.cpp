@@ -5,7 +5,7 @@
 
 #include "io/point_set_io.h"
 #include "temp_dir.h"
-#include "util/atomic_file.h"
+#include "util/output_files.h"
 #include "util/errors.h"
 
 namespace ccbn {

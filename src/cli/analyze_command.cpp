@@ -6,8 +6,8 @@
 #include "analysis/point_set_analysis.h"
 #include "cli_common.h"
 #include "io/analysis_report.h"
+#include "render/image.h"
 #include "report/spectrum_picture.h"
-#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace ccbn::cli {
@@ -32,14 +32,24 @@ void print_summary(const PointSetAnalysis& a) {
     size_t peak = 0;
     for (size_t k = 0; k < a.spectrum.radial_power.size(); ++k)
         if (a.spectrum.radial_power[k] > a.spectrum.radial_power[peak]) peak = k;
-    std::cout << "radial power peak   " << a.spectrum.radial_power[peak] << " at f = " << a.spectrum.radial_frequency[peak]
-              << " / d_hex\n";
+    std::cout << "radial power peak   " << a.spectrum.radial_power[peak]
+              << " at f = " << a.spectrum.radial_frequency[peak] << " / d_hex\n";
 }
 
 void run_analyze(const AnalyzeArguments& args) {
     auto threads = limit_threads(args.threads);
     if (args.no_spectrum && !(args.spectrum_png.empty() && args.radial_csv.empty() && args.anisotropy_csv.empty()))
         throw InputError("--no-spectrum", "conflicts with the spectrum outputs");
+    OutputFiles outputs;
+    add_inputs(outputs, args.mesh, args.density);
+    outputs.add_input(args.points);
+    const std::pair<const std::string*, const char*> files[] = {{&args.json, "--json"},
+                                                                {&args.spectrum_png, "--spectrum"},
+                                                                {&args.radial_csv, "--radial-csv"},
+                                                                {&args.anisotropy_csv, "--anisotropy-csv"}};
+    for (const auto& [path, option] : files)
+        if (!path->empty()) outputs.add(*path, option);
+    if (!args.spectrum_png.empty()) render::image_format_for(args.spectrum_png);
     LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     PointSet set = read_point_set(args.points);
     if (!set.targets.empty() && set.targets.size() != set.points.size())
@@ -52,20 +62,30 @@ void run_analyze(const AnalyzeArguments& args) {
         nlohmann::json j = analysis_json(a);
         j["mesh"] = args.mesh;
         j["points_file"] = args.points;
-        write_file_atomically(args.json, [&](std::ostream& out) { out << std::setprecision(17) << j.dump(1) << '\n'; });
+        outputs.write(args.json, [&](std::ostream& out) { out << std::setprecision(17) << j.dump(1) << '\n'; });
     }
-    if (!args.spectrum_png.empty()) render::write_png(report::spectrum_picture(a.spectrum), args.spectrum_png);
-    if (!args.radial_csv.empty()) write_radial_power_csv(a.spectrum, args.radial_csv);
-    if (!args.anisotropy_csv.empty()) write_anisotropy_csv(a.spectrum, args.anisotropy_csv);
+    if (!args.spectrum_png.empty()) {
+        const render::Image picture = report::spectrum_picture(a.spectrum);
+        outputs.write(args.spectrum_png, [&](std::ostream& out) {
+            render::encode_image(picture, render::image_format_for(args.spectrum_png), out);
+        });
+    }
+    if (!args.radial_csv.empty())
+        outputs.write(args.radial_csv, [&](std::ostream& out) { write_radial_power_csv(a.spectrum, out); });
+    if (!args.anisotropy_csv.empty())
+        outputs.write(args.anisotropy_csv, [&](std::ostream& out) { write_anisotropy_csv(a.spectrum, out); });
+    outputs.commit();
 }
 
 }  // namespace
 
 void add_analyze_command(CLI::App& app) {
     auto args = std::make_shared<AnalyzeArguments>();
-    CLI::App* cmd = app.add_subcommand("analyze", "Measures of a point set: capacity error, valences, spacing, spectrum");
+    CLI::App* cmd =
+        app.add_subcommand("analyze", "Measures of a point set: capacity error, valences, spacing, spectrum");
     cmd->add_option("mesh", args->mesh, "Mesh file")->required();
-    cmd->add_option("--points", args->points, "Points (PLY with optional weight/target, or text 'x y z [w]')")->required();
+    cmd->add_option("--points", args->points, "Points (PLY with optional weight/target, or text 'x y z [w]')")
+        ->required();
     cmd->add_option("--density", args->density, kDensityHelp);
     cmd->add_option("--json", args->json, "Write the measures as JSON");
     cmd->add_option("--spectrum", args->spectrum_png, "Write the 2D DDA spectrum as PNG");

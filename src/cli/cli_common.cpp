@@ -1,8 +1,10 @@
 #include "cli_common.h"
 
-#include <algorithm>
-#include <random>
 #include <sys/resource.h>
+
+#include <algorithm>
+#include <iostream>
+#include <random>
 
 #include "density/density_field.h"
 #include "sampling/random_surface_points.h"
@@ -11,10 +13,18 @@
 namespace ccbn::cli {
 
 LoadedMesh load_mesh_with_density(const std::string& path, const std::string& density) {
-    const DensitySpec spec = parse_density_spec(density);
-    LoadedMesh loaded = load_mesh(path, spec.mode == DensityMode::File ? spec.file : "");
-    if (spec.mode != DensityMode::File) apply_density(loaded.mesh, spec);
+    std::string note;
+    LoadedMesh loaded = ccbn::load_mesh_with_density(path, parse_density_spec(density), note);
+    if (!note.empty()) std::cerr << "ccbn: note: " << path << ": " << note << '\n';
     return loaded;
+}
+
+void add_inputs(OutputFiles& outputs, const std::string& mesh, const std::string& density,
+                const std::string& features) {
+    outputs.add_input(mesh);
+    const DensitySpec spec = parse_density_spec(density);
+    if (spec.mode == DensityMode::File) outputs.add_input(spec.file);
+    if (!features.empty() && features != "none" && features.rfind("auto", 0) != 0) outputs.add_input(features);
 }
 
 std::unique_ptr<tbb::global_control> limit_threads(int threads) {

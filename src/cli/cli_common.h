@@ -7,6 +7,7 @@
 
 #include "io/point_set_io.h"
 #include "mesh/mesh_loader.h"
+#include "util/output_files.h"
 
 namespace ccbn::cli {
 
@@ -25,6 +26,11 @@ inline constexpr const char* kDensityHelp =
 /// The mesh with the density a --density option names: empty (the PLY
 /// property or 1), uniform, lfs[:RATIO], curvature[:RATIO] or a file.
 LoadedMesh load_mesh_with_density(const std::string& path, const std::string& density);
+
+/// Declares the files a run reads (the mesh, a density file, a feature
+/// file), so that no output can replace one of them.
+void add_inputs(OutputFiles& outputs, const std::string& mesh, const std::string& density,
+                const std::string& features = "");
 
 /// Peak resident memory of this process, in MiB.
 double peak_memory_mib();

@@ -1,24 +1,26 @@
 #include "compare_command.h"
 
+#include <tbb/global_control.h>
+
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <tbb/global_control.h>
 
 #include "analysis/point_set_analysis.h"
 #include "cli_common.h"
 #include "headless/headless_snapshot.h"
-#include "render/image.h"
 #include "io/analysis_report.h"
 #include "method_run.h"
+#include "render/image.h"
 #include "report/color_bar_labels.h"
 #include "report/compare_report.h"
 #include "report/line_plot.h"
 #include "report/spectrum_picture.h"
 #include "scene/scene_builder.h"
-#include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/output_files.h"
 #include "util/parse_number.h"
 
 namespace ccbn::cli {
@@ -50,19 +52,41 @@ std::vector<int> parse_sweep(const std::string& text) {
     if (text == "none") return sizes;
     for (const std::string& part : split(text, ',')) {
         const std::optional<int> n = parse_int(part);
-        if (!n || *n < 1) throw InputError("--sweep", "expected point counts like 1000,2000 (or none), got '" + part + "'");
+        if (!n || *n < 1)
+            throw InputError("--sweep", "expected point counts like 1000,2000 (or none), got '" + part + "'");
         sizes.push_back(*n);
     }
     return sizes;
 }
 
-std::filesystem::path prepare_folder(const std::string& out) {
-    std::filesystem::path folder(out);
-    std::error_code error;
-    std::filesystem::create_directories(folder, error);
-    if (!std::filesystem::is_directory(folder)) throw OutputError(out, "cannot create the output folder");
-    return folder;
-}
+/// The files compare writes into its folder, declared before any work.
+class CompareFiles {
+public:
+    CompareFiles(const CompareArguments& args, const std::vector<SamplingMethod>& methods, bool sweep)
+        : folder_(args.out) {
+        add_inputs(outputs_, args.mesh, args.density);
+        outputs_.add_folder(args.out, "--out");
+        std::vector<std::string> names = {"radial_power.png", "anisotropy.png", "radial_power.csv",
+                                          "anisotropy.csv",   "summary.csv",    "report.md"};
+        if (sweep) names.insert(names.end(), {"capacity_vs_n.png", "capacity_vs_n.csv"});
+        for (SamplingMethod m : methods)
+            for (const char* suffix : {".ply", "_cells.png", "_spectrum.png"})
+                names.push_back(to_string(m) + std::string(suffix));
+        for (const std::string& name : names) outputs_.add(path(name), "--out");
+    }
+    std::string path(const std::string& name) const { return (folder_ / name).string(); }
+    void write(const std::string& name, const std::function<void(std::ostream&)>& fill) {
+        outputs_.write(path(name), fill);
+    }
+    void write_png(const std::string& name, const render::Image& image) {
+        write(name, [&](std::ostream& out) { render::encode_image(image, render::ImageFormat::Png, out); });
+    }
+    void commit() { outputs_.commit(); }
+
+private:
+    std::filesystem::path folder_;
+    OutputFiles outputs_;
+};
 
 report::MethodSummary summarize(const MethodResult& r) {
     const PointSetAnalysis& a = r.analysis;
@@ -77,7 +101,8 @@ report::MethodSummary summarize(const MethodResult& r) {
     const Spectrum& s = a.spectrum;
     int low = 0;
     for (size_t k = 0; k < s.radial_power.size(); ++k) {
-        if (s.radial_power[k] > m.peak_power) m.peak_power = s.radial_power[k], m.peak_frequency = s.radial_frequency[k];
+        if (s.radial_power[k] > m.peak_power)
+            m.peak_power = s.radial_power[k], m.peak_frequency = s.radial_frequency[k];
         if (s.radial_frequency[k] < 0.5) m.low_frequency_power += s.radial_power[k], ++low;
     }
     if (low > 0) m.low_frequency_power /= low;
@@ -85,8 +110,8 @@ report::MethodSummary summarize(const MethodResult& r) {
 }
 
 /// The cells coloured by capacity error, one colour range for all methods.
-void write_cells_picture(const SurfaceMesh& mesh, const MethodRun& run, double error_range, const std::string& size,
-                         const std::string& path) {
+render::Image cells_picture(const SurfaceMesh& mesh, const MethodRun& run, double error_range,
+                            const std::string& size) {
     RpdOptions options;
     options.keep_geometry = true;
     RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, run.points, run.weights, options);
@@ -104,37 +129,33 @@ void write_cells_picture(const SurfaceMesh& mesh, const MethodRun& run, double e
     const render::Scene scene = scene::build_scene(data, style);
     render::Image image = headless::render_snapshot(scene, request);
     report::label_color_bar(image, scene.color_bar);
-    render::write_png(image, path);
+    return image;
 }
 
 /// One CSV of curves sharing an x column: x, then one column per series.
-void write_curves_csv(const std::string& path, const std::string& x_name, const std::vector<report::PlotSeries>& series) {
-    write_file_atomically(path, [&](std::ostream& out) {
-        out << x_name;
-        for (const auto& s : series) out << ',' << s.name;
-        out << '\n' << std::setprecision(10);
-        const size_t rows = series.empty() ? 0 : series.front().x.size();
-        for (size_t k = 0; k < rows; ++k) {
-            out << series.front().x[k];
-            for (const auto& s : series) out << ',' << (k < s.y.size() ? s.y[k] : NAN);
-            out << '\n';
-        }
-    });
+void write_curves_csv(std::ostream& out, const std::string& x_name, const std::vector<report::PlotSeries>& series) {
+    out << x_name;
+    for (const auto& s : series) out << ',' << s.name;
+    out << '\n' << std::setprecision(10);
+    const size_t rows = series.empty() ? 0 : series.front().x.size();
+    for (size_t k = 0; k < rows; ++k) {
+        out << series.front().x[k];
+        for (const auto& s : series) out << ',' << (k < s.y.size() ? s.y[k] : NAN);
+        out << '\n';
+    }
 }
 
-void write_summary_csv(const std::string& path, const report::CompareSummary& summary) {
-    write_file_atomically(path, [&](std::ostream& out) {
-        out << "method,seconds,capacity_rel_std,capacity_max_rel_err,valence6_share,min_spacing_rel,mean_spacing_rel,"
-               "peak_frequency,peak_power,low_frequency_power\n"
-            << std::setprecision(10);
-        for (const auto& m : summary.methods)
-            out << m.name << ',' << m.seconds << ',' << m.capacity_rel_std << ',' << m.capacity_max_rel_err << ','
-                << m.valence6_share << ',' << m.min_spacing << ',' << m.mean_spacing << ',' << m.peak_frequency << ','
-                << m.peak_power << ',' << m.low_frequency_power << '\n';
-    });
+void write_summary_csv(std::ostream& out, const report::CompareSummary& summary) {
+    out << "method,seconds,capacity_rel_std,capacity_max_rel_err,valence6_share,min_spacing_rel,mean_spacing_rel,"
+           "peak_frequency,peak_power,low_frequency_power\n"
+        << std::setprecision(10);
+    for (const auto& m : summary.methods)
+        out << m.name << ',' << m.seconds << ',' << m.capacity_rel_std << ',' << m.capacity_max_rel_err << ','
+            << m.valence6_share << ',' << m.min_spacing << ',' << m.mean_spacing << ',' << m.peak_frequency << ','
+            << m.peak_power << ',' << m.low_frequency_power << '\n';
 }
 
-void write_spectrum_figures(const std::vector<MethodResult>& results, const std::filesystem::path& folder) {
+void write_spectrum_figures(const std::vector<MethodResult>& results, CompareFiles& files) {
     report::LinePlot radial{"Radial power (DDA)", "frequency (1 / d_hex)", "power", false, false, {}, 1.0};
     report::LinePlot anisotropy{"Anisotropy", "frequency (1 / d_hex)", "anisotropy (dB)", false, false, {}, NAN};
     for (size_t m = 0; m < results.size(); ++m) {
@@ -142,12 +163,12 @@ void write_spectrum_figures(const std::vector<MethodResult>& results, const std:
         const std::string name = to_string(results[m].run.method);
         radial.series.push_back({name, s.radial_frequency, s.radial_power, report::series_color(int(m))});
         anisotropy.series.push_back({name, s.anisotropy_frequency, s.anisotropy_db, report::series_color(int(m))});
-        render::write_png(report::spectrum_picture(s), (folder / (name + "_spectrum.png")).string());
+        files.write_png(name + "_spectrum.png", report::spectrum_picture(s));
     }
-    render::write_png(report::draw_line_plot(radial), (folder / "radial_power.png").string());
-    render::write_png(report::draw_line_plot(anisotropy), (folder / "anisotropy.png").string());
-    write_curves_csv((folder / "radial_power.csv").string(), "frequency", radial.series);
-    write_curves_csv((folder / "anisotropy.csv").string(), "frequency", anisotropy.series);
+    files.write_png("radial_power.png", report::draw_line_plot(radial));
+    files.write_png("anisotropy.png", report::draw_line_plot(anisotropy));
+    files.write("radial_power.csv", [&](std::ostream& out) { write_curves_csv(out, "frequency", radial.series); });
+    files.write("anisotropy.csv", [&](std::ostream& out) { write_curves_csv(out, "frequency", anisotropy.series); });
 }
 
 void run_compare(const CompareArguments& args) {
@@ -157,7 +178,7 @@ void run_compare(const CompareArguments& args) {
     if (methods.empty()) throw InputError("--methods", "name at least one method");
     const std::vector<int> sweep = parse_sweep(args.sweep);
     render::parse_image_size(args.size);  // fail early on a bad size
-    const std::filesystem::path folder = prepare_folder(args.out);
+    CompareFiles files(args, methods, !sweep.empty());
     LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     const SurfaceMesh& mesh = loaded.mesh;
     validate_point_count(mesh, args.n);
@@ -181,8 +202,9 @@ void run_compare(const CompareArguments& args) {
     for (SamplingMethod method : methods) {
         MethodResult r{run_at(method, args.n), {}};
         r.analysis = analyze_point_set(mesh, r.run.points, r.run.weights, r.run.targets);
-        write_point_set((folder / (std::string(to_string(method)) + ".ply")).string(), PointFileFormat::BinaryPly,
-                        r.run.points, r.run.weights, {});
+        files.write(std::string(to_string(method)) + ".ply", [&](std::ostream& out) {
+            write_point_set(out, PointFileFormat::BinaryPly, r.run.points, r.run.weights);
+        });
         results.push_back(std::move(r));
     }
     report::CompareSummary summary;
@@ -199,9 +221,9 @@ void run_compare(const CompareArguments& args) {
     // looks white, the worst saturates, the others can be told apart.
     const double error_range = std::clamp(3 * median(stds), 1e-6, 1.0);
     for (const MethodResult& r : results)
-        write_cells_picture(mesh, r.run, error_range, args.size,
-                            (folder / (std::string(to_string(r.run.method)) + "_cells.png")).string());
-    write_spectrum_figures(results, folder);
+        files.write_png(std::string(to_string(r.run.method)) + "_cells.png",
+                        cells_picture(mesh, r.run, error_range, args.size));
+    write_spectrum_figures(results, files);
 
     summary.sweep_n = sweep;
     report::LinePlot sweep_plot{"Capacity std against n", "n", "relative capacity std", true, true, {}, NAN};
@@ -222,19 +244,21 @@ void run_compare(const CompareArguments& args) {
         sweep_plot.series.push_back({to_string(methods[m]), x, y, report::series_color(int(m)), true});
     }
     if (!sweep.empty()) {
-        render::write_png(report::draw_line_plot(sweep_plot), (folder / "capacity_vs_n.png").string());
-        write_curves_csv((folder / "capacity_vs_n.csv").string(), "n", sweep_plot.series);
+        files.write_png("capacity_vs_n.png", report::draw_line_plot(sweep_plot));
+        files.write("capacity_vs_n.csv", [&](std::ostream& out) { write_curves_csv(out, "n", sweep_plot.series); });
     }
-    write_summary_csv((folder / "summary.csv").string(), summary);
-    report::write_compare_markdown(summary, (folder / "report.md").string());
-    if (!args.quiet) std::cerr << "ccbn compare: wrote " << (folder / "report.md").string() << '\n';
+    files.write("summary.csv", [&](std::ostream& out) { write_summary_csv(out, summary); });
+    files.write("report.md", [&](std::ostream& out) { report::write_compare_markdown(summary, out); });
+    files.commit();
+    if (!args.quiet) std::cerr << "ccbn compare: wrote " << files.path("report.md") << '\n';
 }
 
 }  // namespace
 
 void add_compare_command(CLI::App& app) {
     auto args = std::make_shared<CompareArguments>();
-    CLI::App* cmd = app.add_subcommand("compare", "Compare ccbn with the baselines: table, spectra, figures (report.md)");
+    CLI::App* cmd =
+        app.add_subcommand("compare", "Compare ccbn with the baselines: table, spectra, figures (report.md)");
     cmd->add_option("mesh", args->mesh, "Mesh file")->required();
     cmd->add_option("-n", args->n, "Number of points")->required();
     cmd->add_option("--methods", args->methods, "Comma-separated: ccbn, cvt, capcvt, poisson, random");

@@ -10,10 +10,12 @@
 #include "sample_command.h"
 #include "snapshot_command.h"
 #include "util/errors.h"
+#include "util/interruption.h"
 #include "util/memory_reuse.h"
 
 int main(int argc, char** argv) {
     ccbn::keep_freed_memory_for_reuse();
+    ccbn::install_interrupt_handlers();
     CLI::App app{"ccbn: capacity-constrained blue-noise sampling on surfaces"};
     app.require_subcommand(1);
     ccbn::cli::add_rpd_command(app);

@@ -8,7 +8,6 @@
 #include "analysis/capacity_statistics.h"
 #include "cli_common.h"
 #include "rpd/restricted_power_diagram.h"
-#include "util/atomic_file.h"
 
 namespace ccbn::cli {
 namespace {
@@ -21,28 +20,36 @@ struct RpdArguments {
     bool json = false;
 };
 
-void write_capacities(const std::string& path, const std::vector<double>& capacity) {
-    write_file_atomically(path, [&](std::ostream& out) {
-        out << std::setprecision(17);
-        for (double m : capacity) out << m << '\n';
-    });
+void write_capacities(std::ostream& out, const std::vector<double>& capacity) {
+    out << std::setprecision(17);
+    for (double m : capacity) out << m << '\n';
 }
 
 void run_rpd(const RpdArguments& args) {
     auto threads = limit_threads(args.threads);
+    OutputFiles outputs;
+    add_inputs(outputs, args.mesh, args.density);
+    outputs.add_input(args.points);
+    if (!args.cells_out.empty()) outputs.add(args.cells_out, "--cells-out");
     LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     PointSet sites = sites_for_run(loaded.mesh, args.points, args.random, args.seed, false);
 
     RestrictedPowerDiagram rpd = compute_restricted_power_diagram(loaded.mesh, sites.points, sites.weights);
     const double mass = density_integral(loaded.mesh);
     CapacityStatistics stats = capacity_statistics(rpd.capacity, mass);
-    if (!args.cells_out.empty()) write_capacities(args.cells_out, rpd.capacity);
+    if (!args.cells_out.empty()) {
+        outputs.write(args.cells_out, [&](std::ostream& out) { write_capacities(out, rpd.capacity); });
+        outputs.commit();
+    }
 
     if (args.json) {
-        nlohmann::json j = {{"n", rpd.site_count()},           {"mass", mass},
-                            {"sum_capacity", rpd.total_capacity()}, {"capacity_rel_std", stats.relative_std},
+        nlohmann::json j = {{"n", rpd.site_count()},
+                            {"mass", mass},
+                            {"sum_capacity", rpd.total_capacity()},
+                            {"capacity_rel_std", stats.relative_std},
                             {"capacity_max_rel_err", stats.max_relative_error},
-                            {"empty_cells", stats.empty_cells}, {"seconds", rpd.timings.total()}};
+                            {"empty_cells", stats.empty_cells},
+                            {"seconds", rpd.timings.total()}};
         std::cout << std::setprecision(17) << j.dump() << '\n';
         return;
     }

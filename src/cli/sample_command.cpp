@@ -1,22 +1,19 @@
 #include "sample_command.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <unistd.h>
 
-#include "cli_common.h"
-#include "optimizer_options.h"
 #include "analysis/point_set_analysis.h"
+#include "cli_common.h"
+#include "features/feature_snapping.h"
 #include "io/analysis_report.h"
 #include "io/optimizer_report.h"
-#include "features/feature_snapping.h"
 #include "method_run.h"
+#include "optimizer_options.h"
 #include "sampling/point_classes.h"
-#include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/output_files.h"
 
 namespace ccbn::cli {
 namespace {
@@ -28,18 +25,6 @@ struct SampleArguments {
     int threads = 0;
     bool ascii = false, quiet = false;
 };
-
-/// Fails before a long run, not after it, when the output cannot be written.
-void check_writable(const std::string& path, const char* option) {
-    std::filesystem::path folder = std::filesystem::path(path).parent_path();
-    if (folder.empty()) folder = ".";
-    if (!std::filesystem::is_directory(folder)) throw OutputError(path, std::string("folder does not exist (") + option + ")");
-    std::string probe = (folder / (".ccbn_probe_" + std::to_string(::getpid()))).string();
-    FILE* f = std::fopen(probe.c_str(), "w");
-    if (!f) throw OutputError(path, std::string("folder is not writable (") + option + ")");
-    std::fclose(f);
-    std::remove(probe.c_str());
-}
 
 /// The targets of --classes / --class-shares, or none.
 PointClasses classes_from(const SampleArguments& args, OptimizerSetup& setup) {
@@ -61,9 +46,10 @@ PointClasses classes_from(const SampleArguments& args, OptimizerSetup& setup) {
 
 nlohmann::json run_report(const MethodRun& run, const SampleArguments& args, const PointSetAnalysis& analysis,
                           const SurfaceMesh& mesh, const FeatureCurves& features) {
-    nlohmann::json report = run.state ? optimizer_report(*run.state, run.params, args.n, args.mesh, args.seed, run.seconds)
-                                      : nlohmann::json{{"mesh", args.mesh}, {"n", args.n}, {"seed", args.seed},
-                                                       {"timings", {{"total", run.seconds}}}};
+    nlohmann::json report =
+        run.state ? optimizer_report(*run.state, run.params, args.n, args.mesh, args.seed, run.seconds)
+                  : nlohmann::json{
+                        {"mesh", args.mesh}, {"n", args.n}, {"seed", args.seed}, {"timings", {{"total", run.seconds}}}};
     report["method"] = to_string(run.method);
     auto [lo, hi] = std::minmax_element(mesh.density.begin(), mesh.density.end());
     report["density"] = {{"mode", args.density.empty() ? "as loaded" : args.density}, {"min", *lo}, {"max", *hi}};
@@ -87,9 +73,11 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     setup.n = args.n;
     setup.seed = args.seed;
     PointClasses classes = classes_from(args, setup);
-    PointFileFormat format = point_format_for(args.output, args.ascii);
-    check_writable(args.output, "-o");
-    if (!args.report.empty()) check_writable(args.report, "--report");
+    const PointFileFormat format = point_format_for(args.output, args.ascii);
+    OutputFiles outputs;
+    add_inputs(outputs, args.mesh, args.density, args.features);
+    outputs.add(args.output, "-o");
+    if (!args.report.empty()) outputs.add(args.report, "--report");
     LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     auto features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, args.features));
     if (!features->empty()) {
@@ -106,14 +94,16 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     columns.doubles.push_back({"capacity", &rpd.capacity});
     columns.doubles.push_back({"target", &run.targets});
     if (!run.point_class.empty()) columns.ints.push_back({"class", &run.point_class});
-    write_point_set(args.output, format, run.points, run.weights, columns);
+    outputs.write(args.output,
+                  [&](std::ostream& out) { write_point_set(out, format, run.points, run.weights, columns); });
 
     const PointSetAnalysis analysis = analyze_point_set(loaded.mesh, run.points, rpd, run.targets);
     if (!args.report.empty()) {
         nlohmann::json report = run_report(run, args, analysis, loaded.mesh, *features);
         if (!run.point_class.empty()) report["classes"] = {{"ratios", classes.ratios}, {"shares", classes.shares}};
-        write_file_atomically(args.report, [&](std::ostream& out) { out << std::setprecision(17) << report.dump(1) << '\n'; });
+        outputs.write(args.report, [&](std::ostream& out) { out << std::setprecision(17) << report.dump(1) << '\n'; });
     }
+    outputs.commit();
     print("ccbn: " + std::to_string(run.points.size()) + " " + to_string(method) + " points in " +
           std::to_string(run.seconds) + " s, capacity rel std " + std::to_string(analysis.capacity.relative_std) +
           ", max rel err " + std::to_string(analysis.capacity.max_relative_error) + ", valence-6 share " +
@@ -135,8 +125,9 @@ void add_sample_command(CLI::App& app) {
     cmd->add_option("-n", args->n, "Number of points")->required();
     cmd->add_option("--seed", args->seed, "Random seed (same seed, same points)");
     cmd->add_option("--method", args->method, "ccbn (the paper's), cvt, capcvt, poisson or random");
-    cmd->add_option("--features", args->features,
-                    "Sharp features: auto[:ANGLE] (dihedral angle, default 60 degrees), a file of vertex index pairs, or none");
+    cmd->add_option(
+        "--features", args->features,
+        "Sharp features: auto[:ANGLE] (dihedral angle, default 60 degrees), a file of vertex index pairs, or none");
     cmd->add_option("--density", args->density, kDensityHelp);
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     cmd->add_option("-o,--output", args->output, "Point file: .ply (binary; --ascii), .xyz or .csv")->required();

@@ -4,8 +4,8 @@
 
 #include "cli_common.h"
 #include "headless/headless_snapshot.h"
-#include "render/image.h"
 #include "render/camera.h"
+#include "render/image.h"
 #include "report/color_bar_labels.h"
 #include "rpd/restricted_power_diagram.h"
 #include "scene/scene_builder.h"
@@ -24,6 +24,17 @@ struct SnapshotArguments {
 };
 
 void run_snapshot(const SnapshotArguments& args) {
+    OutputFiles outputs;
+    add_inputs(outputs, args.mesh, args.density);
+    outputs.add_input(args.points);
+    outputs.add_input(args.view);
+    outputs.add(args.output, "-o");
+    const render::ImageFormat format = render::image_format_for(args.output);
+    if (!args.points_out.empty()) {
+        point_format_for(args.points_out, false);
+        outputs.add(args.points_out, "--points-out");
+    }
+    if (!args.save_view.empty()) outputs.add(args.save_view, "--save-view");
     LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
     headless::SnapshotRequest request;
     std::tie(request.width, request.height) = render::parse_image_size(args.size);
@@ -58,17 +69,20 @@ void run_snapshot(const SnapshotArguments& args) {
         if (!has_sites) throw InputError("--points-out", "needs --points or --random");
         PointColumns columns;
         columns.doubles.push_back({"capacity", &rpd.capacity});
-        write_point_set(args.points_out, point_format_for(args.points_out, false), sites.points, sites.weights, columns);
+        outputs.write(args.points_out, [&](std::ostream& out) {
+            write_point_set(out, point_format_for(args.points_out, false), sites.points, sites.weights, columns);
+        });
     }
     render::Scene scene = scene::build_scene(data, style);
     render::Image image = headless::render_snapshot(scene, request);
     if (request.draw.show_color_bar) report::label_color_bar(image, scene.color_bar);
-    render::write_png(image, args.output);
+    outputs.write(args.output, [&](std::ostream& out) { render::encode_image(image, format, out); });
     if (!args.save_view.empty()) {
         render::Camera used = request.camera;
         if (request.fit_camera) used.fit(scene.bounds_min, scene.bounds_max);
-        render::save_camera(used, args.save_view);
+        outputs.write(args.save_view, [&](std::ostream& out) { render::write_camera(used, out); });
     }
+    outputs.commit();
     std::cerr << "ccbn: wrote " << args.output << " (" << request.width << "x" << request.height << ")\n";
 }
 
@@ -92,7 +106,7 @@ void add_snapshot_command(CLI::App& app) {
     cmd->add_flag("--no-boundaries", args->no_boundaries, "Hide the cell boundaries");
     cmd->add_flag("--wireframe", args->wireframe, "Draw the mesh edges");
     cmd->add_option("--points-out", args->points_out, "Also write the sites (PLY/XYZ/CSV with capacity)");
-    cmd->add_option("-o,--output", args->output, "PNG file to write")->required();
+    cmd->add_option("-o,--output", args->output, "Picture to write (.png, .jpg)")->required();
     cmd->callback([args] { run_snapshot(*args); });
 }
 

@@ -50,7 +50,8 @@ add_library(ccbn_core STATIC
   spatial/morton_order.cpp
   spatial/point_tree.cpp
   spatial/surface_projector.cpp
-  util/atomic_file.cpp
+  util/interruption.cpp
+  util/output_files.cpp
   util/memory_reuse.cpp
   util/parse_number.cpp)
 target_include_directories(ccbn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

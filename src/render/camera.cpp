@@ -6,7 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
-#include "util/atomic_file.h"
+#include "util/output_files.h"
 #include "util/errors.h"
 
 namespace ccbn::render {
@@ -64,14 +64,18 @@ Camera load_camera(const std::string& path) {
     }
 }
 
-void save_camera(const Camera& c, const std::string& path) {
+void write_camera(const Camera& c, std::ostream& out) {
     nlohmann::json j = {{"target", {c.target.x, c.target.y, c.target.z}},
                         {"distance", c.distance},
                         {"yaw", c.yaw},
                         {"pitch", c.pitch},
                         {"fov_y", c.fov_y},
                         {"up", {c.up.x, c.up.y, c.up.z}}};
-    write_file_atomically(path, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
+    out << j.dump(2) << '\n';
+}
+
+void save_camera(const Camera& camera, const std::string& path) {
+    write_file_atomically(path, [&](std::ostream& out) { write_camera(camera, out); });
 }
 
 }  // namespace ccbn::render

@@ -2,6 +2,7 @@
 // An orbit camera: a target point, a distance, two angles and a field of view.
 // Saved to and loaded from a small JSON file so figures are reproducible.
 #include <glm/glm.hpp>
+#include <ostream>
 #include <string>
 
 #include "render/scene.h"
@@ -28,6 +29,9 @@ struct Camera {
 
 /// \throw std::runtime_error naming the file on malformed JSON.
 Camera load_camera(const std::string& path);
+/// The view file's text (JSON).
+void write_camera(const Camera& camera, std::ostream& out);
+/// Written atomically. \throw OutputError naming the path.
 void save_camera(const Camera& camera, const std::string& path);
 
 }  // namespace ccbn::render

@@ -1,9 +1,11 @@
 #include "render/image.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 
-#include "util/atomic_file.h"
+#include "util/output_files.h"
 #include "util/errors.h"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -39,17 +41,27 @@ Image downsampled(const Image& image, int factor) {
     return out;
 }
 
-void write_png(const Image& image, const std::string& path) {
-    write_file_atomically(
-        path,
-        [&](std::ostream& out) {
-            auto sink = [](void* context, void* data, int size) {
-                static_cast<std::ostream*>(context)->write(static_cast<const char*>(data), size);
-            };
-            if (!stbi_write_png_to_func(sink, &out, image.width, image.height, 4, image.rgba.data(), image.width * 4))
-                throw OutputError(path, "PNG encoding failed");
-        },
-        true);
+ImageFormat image_format_for(const std::string& path) {
+    std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".png") return ImageFormat::Png;
+    if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
+    throw OutputError(path, "unknown image extension (expected .png, .jpg or .jpeg)");
+}
+
+void encode_image(const Image& image, ImageFormat format, std::ostream& out) {
+    auto sink = [](void* context, void* data, int size) {
+        static_cast<std::ostream*>(context)->write(static_cast<const char*>(data), size);
+    };
+    const bool ok = format == ImageFormat::Png
+                        ? stbi_write_png_to_func(sink, &out, image.width, image.height, 4, image.rgba.data(), image.width * 4)
+                        : stbi_write_jpg_to_func(sink, &out, image.width, image.height, 4, image.rgba.data(), 92);
+    if (!ok) throw OutputError(format == ImageFormat::Png ? "PNG" : "JPEG", "encoding failed");
+}
+
+void write_image(const Image& image, const std::string& path) {
+    const ImageFormat format = image_format_for(path);
+    write_file_atomically(path, [&](std::ostream& out) { encode_image(image, format, out); });
 }
 
 Image read_png(const std::string& path) {

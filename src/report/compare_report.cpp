@@ -2,8 +2,6 @@
 
 #include <cstdio>
 
-#include "util/atomic_file.h"
-
 namespace ccbn::report {
 namespace {
 
@@ -42,24 +40,23 @@ void write_sweep(std::ostream& out, const CompareSummary& s) {
 
 }  // namespace
 
-void write_compare_markdown(const CompareSummary& s, const std::string& path) {
-    write_file_atomically(path, [&](std::ostream& out) {
-        out << "# Sampling comparison: `" << s.mesh << "`, n = " << s.n << "\n\n"
-            << "Seed " << s.seed << ", " << s.threads << " threads. Capacities are those of the points' restricted "
-            << "power cells (Voronoi cells for the weightless baselines) against the uniform target M / n; "
-            << "spacings are relative to d_hex, the nearest-neighbour distance of a hexagonal packing of n points "
-            << "on the area; frequencies are in units of 1 / d_hex (DDA, Wei and Wang 2011).\n\n";
-        write_table(out, s);
-        out << "\nData: `summary.csv`; points: `<method>.ply`.\n\n## Spectra\n\n"
-            << "![radial power](radial_power.png)\n\n![anisotropy](anisotropy.png)\n\n"
-            << "Data: `radial_power.csv`, `anisotropy.csv`.\n\n| method | DDA spectrum | cells coloured by capacity error |\n"
-            << "|---|---|---|\n";
-        for (const MethodSummary& m : s.methods)
-            out << "| " << m.name << " | ![" << m.name << " spectrum](" << m.name << "_spectrum.png) | ![" << m.name
-                << " cells](" << m.name << "_cells.png) |\n";
-        out << "\nThe cell pictures share one colour range (blue: too small, red: too large, white: on target).\n";
-        write_sweep(out, s);
-    });
+void write_compare_markdown(const CompareSummary& s, std::ostream& out) {
+    out << "# Sampling comparison: `" << s.mesh << "`, n = " << s.n << "\n\n"
+        << "Seed " << s.seed << ", " << s.threads << " threads. Capacities are those of the points' restricted "
+        << "power cells (Voronoi cells for the weightless baselines) against the uniform target M / n; "
+        << "spacings are relative to d_hex, the nearest-neighbour distance of a hexagonal packing of n points "
+        << "on the area; frequencies are in units of 1 / d_hex (DDA, Wei and Wang 2011).\n\n";
+    write_table(out, s);
+    out << "\nData: `summary.csv`; points: `<method>.ply`.\n\n## Spectra\n\n"
+        << "![radial power](radial_power.png)\n\n![anisotropy](anisotropy.png)\n\n"
+        << "Data: `radial_power.csv`, `anisotropy.csv`.\n\n| method | DDA spectrum | cells coloured by capacity error "
+           "|\n"
+        << "|---|---|---|\n";
+    for (const MethodSummary& m : s.methods)
+        out << "| " << m.name << " | ![" << m.name << " spectrum](" << m.name << "_spectrum.png) | ![" << m.name
+            << " cells](" << m.name << "_cells.png) |\n";
+    out << "\nThe cell pictures share one colour range (blue: too small, red: too large, white: on target).\n";
+    write_sweep(out, s);
 }
 
 }  // namespace ccbn::report

@@ -2,6 +2,7 @@
 // The Markdown page of `ccbn compare`: the table of measures per method and
 // the figures written beside it.
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,7 @@ struct CompareSummary {
     std::vector<std::vector<double>> sweep_std;   ///< [method][k]: capacity rel std at sweep_n[k]
 };
 
-/// Writes report.md atomically; figure names are those `ccbn compare` writes.
-void write_compare_markdown(const CompareSummary& summary, const std::string& path);
+/// report.md; the figure names are those `ccbn compare` writes.
+void write_compare_markdown(const CompareSummary& summary, std::ostream& out);
 
 }  // namespace ccbn::report

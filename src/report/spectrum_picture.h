@@ -6,7 +6,8 @@
 
 namespace ccbn::report {
 
-/// Each spectrum pixel becomes `scale` x `scale` image pixels; f = 0 at the centre.
+/// Each spectrum pixel becomes `scale` x `scale` image pixels; f = 0 at the
+/// centre. An empty spectrum (fewer than two points) gives a picture that says so.
 render::Image spectrum_picture(const Spectrum& spectrum, int scale = 4);
 
 }  // namespace ccbn::report

@@ -14,6 +14,7 @@
 #include "headless_fallback.h"
 #include "render/image.h"
 #include "render/offscreen_target.h"
+#include "util/interruption.h"
 #include "util/memory_reuse.h"
 #include "viewer_app.h"
 
@@ -78,7 +79,7 @@ bool write_panel_screenshot(ccbn::viewer::ViewerApp& app, const ccbn::viewer::Vi
     try {
         ccbn::render::OffscreenTarget target(shot.width, shot.height);
         draw_frame(app, shot.width, shot.height);
-        ccbn::render::write_png(target.read(), shot.path);
+        ccbn::render::write_image(target.read(), shot.path);
         return true;
     } catch (const std::exception& e) {
         app.show_error(e.what());
@@ -148,6 +149,7 @@ int run_window(GLFWwindow* window, const Arguments& args) {
 
 int main(int argc, char** argv) {
     ccbn::keep_freed_memory_for_reuse();
+    ccbn::install_interrupt_handlers();
     CLI::App cli{"ccbn-viewer: watch, tune and export capacity-constrained blue-noise sampling"};
     Arguments args;
     cli.add_option("mesh", args.mesh, "Mesh file to open");

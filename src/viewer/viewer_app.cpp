@@ -18,7 +18,7 @@
 #include "render/gl.h"
 #include "render/image.h"
 #include "report/color_bar_labels.h"
-#include "util/atomic_file.h"
+#include "util/output_files.h"
 
 namespace ccbn::viewer {
 namespace {
@@ -44,9 +44,8 @@ ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_f
 
 bool ViewerApp::load_mesh(const std::string& path) {
     try {
-        const DensitySpec density = density_spec();
-        LoadedMesh loaded = ccbn::load_mesh(path, density.mode == DensityMode::File ? density.file : "");
-        if (density.mode != DensityMode::File) apply_density(loaded.mesh, density);
+        std::string note;
+        LoadedMesh loaded = load_mesh_with_density(path, density_spec(), note);
         settings_.classes = point_classes();
         auto features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, features_field_));
         settings_.features = features->empty() ? nullptr : features;
@@ -61,7 +60,7 @@ bool ViewerApp::load_mesh(const std::string& path) {
         std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
         shown_.reset();
         picked_ = -1;
-        error_.clear();
+        error_ = note.empty() ? "" : "note: " + note;
         const render::Scene& scene = *live_->latest()->scene;
         camera_.fit(scene.bounds_min, scene.bounds_max);
         return true;
@@ -337,7 +336,7 @@ void ViewerApp::export_panel() {
             PointColumns columns;
             columns.doubles.push_back({"capacity", &shown_->diagram.capacity});
             columns.doubles.push_back({"target", &shown_->targets});
-            write_point_set(points_field_, point_format_for(points_field_, false), shown_->points, shown_->weights, columns);
+            save_point_set(points_field_, shown_->points, shown_->weights, columns);
         });
     ImGui::InputText("report", report_field_, sizeof report_field_);
     if (ImGui::Button("Save report"))
@@ -368,7 +367,7 @@ void ViewerApp::save_screenshot(const std::string& path, bool with_panels) {
     // The 3D view alone, at the chosen size, in an offscreen framebuffer.
     render::Image image = renderer_.draw_offscreen(camera_, w, h, draw_);
     if (draw_.show_color_bar && shown_) report::label_color_bar(image, shown_->scene->color_bar);
-    render::write_png(image, path);
+    render::write_image(image, path);
 }
 
 std::optional<ViewerApp::PanelScreenshot> ViewerApp::take_panel_screenshot() {

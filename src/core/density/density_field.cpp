@@ -47,7 +47,9 @@ DensitySpec parse_density_spec(const std::string& text) {
     if (text.empty()) return spec;
     const size_t colon = text.find(':');
     const std::string mode = text.substr(0, colon);
-    if (mode == "uniform" && colon == std::string::npos) spec.mode = DensityMode::Uniform;
+    if (mode == "uniform" && colon != std::string::npos)
+        throw InputError("--density", "'" + text + "': uniform takes no ratio");
+    if (mode == "uniform") spec.mode = DensityMode::Uniform;
     else if (mode == "lfs") spec.mode = DensityMode::Lfs;
     else if (mode == "curvature") spec.mode = DensityMode::Curvature;
     else {
@@ -117,21 +119,34 @@ std::vector<double> bounded_density(const SurfaceMesh& mesh, std::vector<double>
     return rho;
 }
 
-void apply_density(SurfaceMesh& mesh, const DensitySpec& spec) {
+LoadedMesh load_mesh_with_density(const std::string& path, const DensitySpec& spec, std::string& note) {
+    LoadedMesh loaded = load_mesh(path, spec.mode == DensityMode::File ? spec.file : "");
+    note = spec.mode == DensityMode::File ? "" : apply_density(loaded.mesh, spec);
+    return loaded;
+}
+
+std::string apply_density(SurfaceMesh& mesh, const DensitySpec& spec) {
     switch (spec.mode) {
-        case DensityMode::AsLoaded: return;
-        case DensityMode::Uniform: mesh.density.assign(mesh.vertex_count(), 1.0); return;
-        case DensityMode::File: mesh.density = load_density_file(spec.file, mesh.vertex_count()); return;
+        case DensityMode::AsLoaded: return "";
+        case DensityMode::Uniform: mesh.density.assign(mesh.vertex_count(), 1.0); return "";
+        case DensityMode::File: mesh.density = load_density_file(spec.file, mesh.vertex_count()); return "";
         case DensityMode::Lfs: {
+            const std::vector<double> lfs = local_feature_size(mesh);
+            if (std::all_of(lfs.begin(), lfs.end(), [&](double l) { return l == lfs[0]; })) {
+                mesh.density.assign(mesh.vertex_count(), 1.0);
+                return "the mesh lies in one plane: its local feature size is infinite everywhere, so the lfs "
+                       "density is uniform";
+            }
             std::vector<double> rho;
-            for (double l : local_feature_size(mesh)) rho.push_back(1 / (l * l));
+            for (double l : lfs) rho.push_back(1 / (l * l));
             mesh.density = bounded_density(mesh, rho, spec.ratio, spec.smoothing_passes);
-            return;
+            return "";
         }
         case DensityMode::Curvature:
             mesh.density = bounded_density(mesh, squared_curvature(mesh), spec.ratio, spec.smoothing_passes);
-            return;
+            return "";
     }
+    return "";
 }
 
 }  // namespace ccbn

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/mesh_loader.h"
 #include "mesh/surface_mesh.h"
 
 namespace ccbn {
@@ -26,8 +27,16 @@ struct DensitySpec {
 /// (with a ratio), or a file path. \throw InputError("--density", ...).
 DensitySpec parse_density_spec(const std::string& text);
 
-/// Replaces mesh.density according to spec. \throw InputError for a bad file.
-void apply_density(SurfaceMesh& mesh, const DensitySpec& spec);
+/// Replaces mesh.density according to spec. Returns a note for the user
+/// when the mode could not adapt ("" otherwise): a mesh in one plane has no
+/// medial axis, an infinite lfs, and gets the uniform density.
+/// \throw InputError for a bad file.
+std::string apply_density(SurfaceMesh& mesh, const DensitySpec& spec);
+
+/// The mesh at `path` with the density `spec` names (a file read with the
+/// mesh, or computed on it); `note` gets apply_density's note.
+/// \throw InputError naming the file and the reason.
+LoadedMesh load_mesh_with_density(const std::string& path, const DensitySpec& spec, std::string& note);
 
 /// (k1^2 + k2^2) / 2 = 2 H^2 - K per vertex, from the cotangent Laplacian
 /// (H) and the angle defect (K); boundary vertices take their neighbours' mean.

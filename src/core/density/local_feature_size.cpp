@@ -63,6 +63,7 @@ std::vector<Vec3> voronoi_poles(const SurfaceMesh& mesh) {
         hint = handle[v] = dt.insert(Kernel::Point_3(p.x(), p.y(), p.z()), hint == Delaunay::Vertex_handle() ? dt.infinite_vertex() : hint);
     }
     std::vector<Vec3> poles;
+    if (dt.dimension() < 3) return poles;  // all vertices in one plane: no cells, no medial axis
     std::vector<Delaunay::Cell_handle> cells;
     std::vector<Vec3> corners;
     for (int v = 0; v < mesh.vertex_count(); ++v) {

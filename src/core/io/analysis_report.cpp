@@ -2,17 +2,13 @@
 
 #include <iomanip>
 
-#include "util/atomic_file.h"
 
 namespace ccbn {
 namespace {
 
-void write_curve_csv(const std::string& path, const char* header, const std::vector<double>& x,
-                     const std::vector<double>& y) {
-    write_file_atomically(path, [&](std::ostream& out) {
-        out << header << '\n' << std::setprecision(10);
-        for (size_t k = 0; k < x.size(); ++k) out << x[k] << ',' << y[k] << '\n';
-    });
+void write_curve_csv(std::ostream& out, const char* header, const std::vector<double>& x, const std::vector<double>& y) {
+    out << header << '\n' << std::setprecision(10);
+    for (size_t k = 0; k < x.size(); ++k) out << x[k] << ',' << y[k] << '\n';
 }
 
 }  // namespace
@@ -45,12 +41,12 @@ nlohmann::json analysis_json(const PointSetAnalysis& a) {
     return j;
 }
 
-void write_radial_power_csv(const Spectrum& s, const std::string& path) {
-    write_curve_csv(path, "frequency,radial_power", s.radial_frequency, s.radial_power);
+void write_radial_power_csv(const Spectrum& s, std::ostream& out) {
+    write_curve_csv(out, "frequency,radial_power", s.radial_frequency, s.radial_power);
 }
 
-void write_anisotropy_csv(const Spectrum& s, const std::string& path) {
-    write_curve_csv(path, "frequency,anisotropy_db", s.anisotropy_frequency, s.anisotropy_db);
+void write_anisotropy_csv(const Spectrum& s, std::ostream& out) {
+    write_curve_csv(out, "frequency,anisotropy_db", s.anisotropy_frequency, s.anisotropy_db);
 }
 
 }  // namespace ccbn

@@ -11,7 +11,7 @@
 #include "io/text_lines.h"
 #include "util/parse_number.h"
 #include "io/binary_writing.h"
-#include "util/atomic_file.h"
+#include "util/output_files.h"
 #include "util/errors.h"
 
 namespace ccbn {
@@ -145,20 +145,20 @@ PointFileFormat point_format_for(const std::string& path, bool ascii) {
     throw InputError(path, "unknown point file extension (expected .ply, .xyz or .csv)");
 }
 
-void write_point_set(const std::string& path, PointFileFormat format, const std::vector<Vec3>& points,
+void write_point_set(std::ostream& out, PointFileFormat format, const std::vector<Vec3>& points,
                      const std::vector<double>& weights, const PointColumns& columns) {
-    const bool binary = format == PointFileFormat::BinaryPly;
-    write_file_atomically(
-        path,
-        [&](std::ostream& out) {
-            if (format == PointFileFormat::BinaryPly || format == PointFileFormat::AsciiPly)
-                write_ply(out, binary, points, weights, columns);
-            else if (format == PointFileFormat::Csv)
-                write_text(out, ',', true, points, weights, columns);
-            else  // .xyz stays "x y z w", the form read_point_set reads back
-                write_text(out, ' ', false, points, weights, PointColumns{});
-        },
-        binary);
+    if (format == PointFileFormat::BinaryPly || format == PointFileFormat::AsciiPly)
+        write_ply(out, format == PointFileFormat::BinaryPly, points, weights, columns);
+    else if (format == PointFileFormat::Csv)
+        write_text(out, ',', true, points, weights, columns);
+    else  // .xyz stays "x y z w", the form read_point_set reads back
+        write_text(out, ' ', false, points, weights, PointColumns{});
+}
+
+void save_point_set(const std::string& path, const std::vector<Vec3>& points, const std::vector<double>& weights,
+                    const PointColumns& columns) {
+    const PointFileFormat format = point_format_for(path, false);
+    write_file_atomically(path, [&](std::ostream& out) { write_point_set(out, format, points, weights, columns); });
 }
 
 }  // namespace ccbn

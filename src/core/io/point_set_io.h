@@ -1,6 +1,7 @@
 #pragma once
 // Weighted point sets on disk: PLY (vertex x, y, z and optional weight, any
 // scalar type, ascii or binary) or text lines "x y z [w]".
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -33,9 +34,13 @@ enum class PointFileFormat { BinaryPly, AsciiPly, Xyz, Csv };
 /// \throw InputError for another extension.
 PointFileFormat point_format_for(const std::string& path, bool ascii);
 
-/// Writes atomically, 17 significant digits in text formats.
-/// \throw OutputError naming the path.
-void write_point_set(const std::string& path, PointFileFormat format, const std::vector<Vec3>& points,
+/// The file's bytes, 17 significant digits in text formats (a double read
+/// back is the double written).
+void write_point_set(std::ostream& out, PointFileFormat format, const std::vector<Vec3>& points,
                      const std::vector<double>& weights, const PointColumns& columns = {});
+/// The same into a file, atomically, in the format its name says.
+/// \throw OutputError naming the path.
+void save_point_set(const std::string& path, const std::vector<Vec3>& points, const std::vector<double>& weights,
+                    const PointColumns& columns = {});
 
 }  // namespace ccbn

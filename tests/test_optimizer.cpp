@@ -218,3 +218,103 @@ TEST(CapacityOptimizer, BadArgumentsAreRefused) {
 
 }  // namespace
 }  // namespace ccbn
+
+namespace ccbn {
+namespace {
+
+int run_to_end(CapacityOptimizer& optimizer) {
+    int steps = 0;
+    while (optimizer.step() && ++steps < 1000) {
+    }
+    return steps;
+}
+
+TEST(CapacityOptimizerRecovery, AnUnreachableToleranceEndsWithTheBestStateNotAFailure) {
+    OptimizerSetup setup = setup_for(200, 3);
+    setup.params.capacity_tolerance = 1e-16;  // below what sums of double areas can hold
+    setup.params.noise_sigma = 0;
+    CapacityOptimizer optimizer(test::icosphere(3), setup);
+    EXPECT_LT(run_to_end(optimizer), 1000);
+    const OptimizerState& s = optimizer.state();
+    EXPECT_EQ(s.phase, Phase::Done);
+    EXPECT_FALSE(s.converged);
+    EXPECT_NE(s.message.find("double precision"), std::string::npos) << s.message;
+    // The state handed out is the best the run saw, and a fresh diagram agrees.
+    double best = INFINITY;
+    for (const HistoryRow& row : s.history) best = std::min(best, row.capacity_rel_std);
+    const RestrictedPowerDiagram check = compute_restricted_power_diagram(optimizer.mesh(), optimizer.points(), optimizer.weights());
+    const double measured = capacity_statistics(check.capacity, optimizer.targets()).relative_std;
+    EXPECT_LT(measured, 1e-12);
+    EXPECT_LE(s.capacity_rel_std, best * (1 + 1e-9));
+}
+
+TEST(CapacityOptimizerRecovery, StopKeepsTheBestStateAndSaysWhy) {
+    CapacityOptimizer optimizer(test::icosphere(3), setup_for(300, 2));
+    double best = INFINITY;
+    while (optimizer.state().phase != Phase::Vertices || optimizer.state().phase_iteration < 2) {
+        ASSERT_TRUE(optimizer.step());
+        if (optimizer.state().empty_cells == 0) best = std::min(best, optimizer.state().capacity_rel_std);
+    }
+    ASSERT_GT(optimizer.state().capacity_rel_std, 2 * best);  // mid vertex phase: the capacities drifted
+    optimizer.stop("interrupted by the test");
+    const OptimizerState& s = optimizer.state();
+    EXPECT_EQ(s.phase, Phase::Done);
+    EXPECT_NE(s.message.find("interrupted by the test"), std::string::npos);
+    EXPECT_NEAR(s.capacity_rel_std, best, 1e-12);
+    const RestrictedPowerDiagram check = compute_restricted_power_diagram(optimizer.mesh(), optimizer.points(), optimizer.weights());
+    EXPECT_NEAR(capacity_statistics(check.capacity, optimizer.targets()).relative_std, best, 1e-12);
+    EXPECT_FALSE(optimizer.step());
+}
+
+// A weight phase that cannot step (here: no step may be halved, and the
+// vertex phase may drift far, so the next weight phase starts where no full
+// step is accepted) goes back to the best state, the end of the previous
+// weight phase, and converges from there in the final phase.
+TEST(CapacityOptimizerRecovery, AWeightPhaseThatCannotStepRecoversFromTheBestState) {
+    OptimizerSetup setup = setup_for(300, 1);
+    setup.params.noise_sigma = 0;
+    setup.params.max_vertex_drift = 1;
+    SurfaceMesh sphere = test::icosphere(3);
+    test::randomize_density(sphere, 5);
+    CapacityOptimizer optimizer(sphere, setup);
+    while (optimizer.state().phase != Phase::Vertices) ASSERT_TRUE(optimizer.step());
+    OptimizerParams strict = optimizer.params();
+    strict.max_step_halvings = 0;
+    optimizer.set_params(strict);
+    run_to_end(optimizer);
+    const OptimizerState& s = optimizer.state();
+    EXPECT_GE(s.recoveries.stuck_weight_phases, 1);
+    EXPECT_GE(s.recoveries.restored_best, 1);
+    EXPECT_EQ(s.phase, Phase::Done) << s.message;
+    EXPECT_TRUE(s.converged) << s.message;
+    const RestrictedPowerDiagram check = compute_restricted_power_diagram(optimizer.mesh(), optimizer.points(), optimizer.weights());
+    EXPECT_LE(capacity_statistics(check.capacity, optimizer.targets()).relative_std, setup.params.capacity_tolerance);
+}
+
+// Lloyd steps with fixed weights spread the cells; a step that would leave a
+// cell more than four times its target is shortened or undone. Mushroom,
+// 200 points, seed 2 has such a step (relative error 4.1 without the rule).
+TEST(CapacityOptimizerRecovery, VertexStepsThatBlowUpACellAreDampedOrUndone) {
+    const LoadedMesh mushroom = load_mesh(CCBN_ASSETS_DIR "/mushroom.off");
+    CapacityOptimizer optimizer(mushroom.mesh, setup_for(200, 2));
+    int vertex_steps = 0;
+    while (!optimizer.finished()) {
+        const OptimizerState before = optimizer.state();
+        optimizer.step();
+        const OptimizerState& after = optimizer.state();
+        if (before.phase != Phase::Vertices || after.vertex_iterations == before.vertex_iterations) continue;
+        ++vertex_steps;
+        // The one exception: a phase's first step, if even an eighth of it
+        // blows up, goes that eighth (so that the phase moves at all).
+        const bool first_step_shortened = before.phase_iteration == 0 &&
+                                          after.recoveries.damped_vertex_steps > before.recoveries.damped_vertex_steps;
+        if (!first_step_shortened)
+            EXPECT_LE(after.capacity_max_rel_err, std::max(3.0, 2 * before.capacity_max_rel_err)) << "step " << after.step;
+    }
+    EXPECT_GT(vertex_steps, 2);
+    EXPECT_GT(optimizer.state().recoveries.damped_vertex_steps + optimizer.state().recoveries.rejected_vertex_steps, 0);
+    EXPECT_TRUE(optimizer.state().converged) << optimizer.state().message;
+}
+
+}  // namespace
+}  // namespace ccbn

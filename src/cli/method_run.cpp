@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "util/errors.h"
+#include "util/interruption.h"
 #include "util/stopwatch.h"
 
 namespace ccbn::cli {
@@ -25,8 +26,10 @@ MethodRun run_method(const SurfaceMesh& mesh, SamplingMethod method, const Optim
     auto start = Clock::now();
     if (method == SamplingMethod::Ccbn) {
         CapacityOptimizer optimizer(mesh, setup);
-        while (optimizer.step())
+        while (optimizer.step()) {
             if (progress) progress(progress_line(optimizer.state(), seconds_since(start)));
+            if (stop_requested()) optimizer.stop(std::string("interrupted by ") + stop_signal_name());
+        }
         run.seconds = seconds_since(start);
         if (progress) progress(progress_line(optimizer.state(), run.seconds));
         if (optimizer.state().phase == Phase::Failed)

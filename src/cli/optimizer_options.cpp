@@ -32,8 +32,9 @@ void add_optimizer_options(CLI::App* cmd, const std::shared_ptr<OptimizerOptions
     cmd->add_option("--capacity-max-tol", p.capacity_max_tolerance, "... and the largest relative error of one cell");
     cmd->add_option("--max-weight-iterations", p.max_weight_iterations, "Newton iterations per weight phase");
     cmd->add_option("--max-vertex-iterations", p.max_vertex_iterations, "Iterations per vertex phase");
-    cmd->add_option("--max-final-weight-iterations", p.max_final_weight_iterations, "Newton iterations of the final phase");
+    cmd->add_option("--max-final-weight-iterations", p.max_final_weight_iterations, "Newton iterations of the final phase at most (it also stops when 10 gain less than 1%)");
     cmd->add_option("--max-outer-iterations", p.max_outer_iterations, "Weight + vertex rounds at most");
+    cmd->add_option("--max-step-halvings", p.max_step_halvings, "Halvings of a weight step before the phase counts as stuck");
     cmd->add_option("--init-lloyd", p.init_lloyd_iterations, "Lloyd iterations of the initialization");
     cmd->add_option("--max-vertex-drift", p.max_vertex_drift, "End a vertex phase once the capacity rel std exceeds this");
     cmd->add_option("--noise", p.noise_sigma, "Randomness improvement: noise in mean neighbour distances (0: off)");

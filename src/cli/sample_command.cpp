@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "analysis/point_set_analysis.h"
 #include "cli_common.h"
@@ -13,6 +15,7 @@
 #include "optimizer_options.h"
 #include "sampling/point_classes.h"
 #include "util/errors.h"
+#include "util/interruption.h"
 #include "util/output_files.h"
 
 namespace ccbn::cli {
@@ -88,7 +91,11 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     auto print = [&](const std::string& line) {
         if (!args.quiet) std::cerr << line << '\n';
     };
+    // The first Ctrl-C ends the optimization with its best state, which is written.
+    std::optional<GracefulStop> graceful;
+    graceful.emplace();
     MethodRun run = run_method(loaded.mesh, method, setup, BaselineParams{}, args.mesh, print);
+    graceful.reset();  // from here on, a signal ends the process (and removes the temporaries)
     RestrictedPowerDiagram rpd = compute_restricted_power_diagram(loaded.mesh, run.points, run.weights);
     PointColumns columns;
     columns.doubles.push_back({"capacity", &rpd.capacity});
@@ -104,10 +111,12 @@ int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
         outputs.write(args.report, [&](std::ostream& out) { out << std::setprecision(17) << report.dump(1) << '\n'; });
     }
     outputs.commit();
-    print("ccbn: " + std::to_string(run.points.size()) + " " + to_string(method) + " points in " +
-          std::to_string(run.seconds) + " s, capacity rel std " + std::to_string(analysis.capacity.relative_std) +
-          ", max rel err " + std::to_string(analysis.capacity.max_relative_error) + ", valence-6 share " +
-          std::to_string(analysis.valence.share(6)) + " -> " + args.output);
+    std::ostringstream summary;
+    summary << std::setprecision(3) << "ccbn: " << run.points.size() << " " << to_string(method) << " points in "
+            << run.seconds << " s, capacity rel std " << analysis.capacity.relative_std << ", max rel err "
+            << analysis.capacity.max_relative_error << ", valence-6 share " << analysis.valence.share(6) << " -> "
+            << args.output;
+    print(summary.str());
     if (run.state && !run.state->converged) {
         std::cerr << "ccbn: warning: " << run.state->message << '\n';
         return 2;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "analysis/capacity_statistics.h"
 #include "sampling/random_surface_points.h"
@@ -14,6 +15,12 @@ namespace {
 // More points than this per triangle vertex is no longer sampling a surface.
 constexpr int kMaxPointsPerVertex = 64;
 constexpr int kMaxPoints = 20'000'000;
+
+std::string scientific(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value);
+    return text;
+}
 
 }  // namespace
 
@@ -73,6 +80,8 @@ void CapacityOptimizer::reset(std::uint64_t seed) {
 void CapacityOptimizer::start() {
     const int n = setup_.n;
     state_ = OptimizerState{};
+    best_ = BestState{};
+    vertex_phase_blocked_ = false;
     set_params(setup_.params);
     std::vector<SurfacePoint> initial =
         setup_.initial_points.empty() ? initial_points() : projector().closest_all(setup_.initial_points);
@@ -142,7 +151,7 @@ bool CapacityOptimizer::step() {
             default: state_.phase = Phase::Done;
         }
     } catch (const SolverError& e) {
-        fail(e.what());
+        finish_short(e.what());
     }
     ++state_.step;
     state_.last_step_seconds = seconds_since(start_time);
@@ -156,8 +165,14 @@ void CapacityOptimizer::manual_weight_step() {
     try {
         if (newton_iteration()) ++state_.step;
     } catch (const SolverError& e) {
-        fail(e.what());
+        finish_short(e.what());
     }
+    record_history();
+}
+
+void CapacityOptimizer::stop(const std::string& why) {
+    if (finished()) return;
+    finish_short(why);
     record_history();
 }
 
@@ -176,18 +191,23 @@ void CapacityOptimizer::step_initializing() {
 
 void CapacityOptimizer::start_weight_phase(Phase phase) {
     // Algorithm 1, line 6. The final phase keeps the weights unless a
-    // vertex step has hidden a cell: the damped Newton step cannot start
-    // from an empty cell, while the Voronoi cells of distinct points are not empty.
+    // vertex step has hidden a cell or blown one up: the damped Newton step
+    // cannot start from an empty cell, and may not get back from a cell many
+    // times its target, while the Voronoi cells of distinct points are
+    // neither.
     // (rpd_ always belongs to the current points and weights: when they are
     // zero already, as after the initial Lloyd steps, there is nothing to redo.)
     const bool zero = std::all_of(weights_.begin(), weights_.end(), [](double w) { return w == 0; });
-    if ((phase == Phase::Weights || rpd_.empty_cells() > 0) && !zero) {
+    const bool blown_up = rpd_.empty_cells() > 0 || state_.capacity_max_rel_err > blow_up_error();
+    if ((phase == Phase::Weights || blown_up) && !zero) {
         std::fill(weights_.begin(), weights_.end(), 0.0);
         update_diagram();
     }
     if (phase == Phase::Weights) state_.newton_per_weight_phase.push_back(0);
     state_.phase = phase;
     state_.phase_iteration = 0;
+    stall_window_std_ = state_.capacity_rel_std;
+    weight_halving_hint_ = 0;
     // KMT: the damped step keeps every cell at least half the smallest cell
     // (or target) of the phase's start, so no cell empties.
     double smallest_cell = *std::min_element(rpd_.capacity.begin(), rpd_.capacity.end());
@@ -195,15 +215,29 @@ void CapacityOptimizer::start_weight_phase(Phase phase) {
     eps0_ = 0.5 * std::min(smallest_cell > 0 ? smallest_cell : smallest_target, smallest_target);
 }
 
+bool CapacityOptimizer::final_phase_stalled() {
+    // KMT's damped Newton converges, but on thin parts (cells across a tube)
+    // its damped stage can take tens of iterations: the phase is cut off by
+    // lack of progress, not by a count that such meshes exceed.
+    if (state_.phase_iteration % kStallWindow != 0) return false;
+    const bool stalled = state_.phase_iteration > 0 && state_.capacity_rel_std > 0.99 * stall_window_std_;
+    stall_window_std_ = state_.capacity_rel_std;
+    return stalled;
+}
+
+bool CapacityOptimizer::at_tolerance() const {
+    return state_.capacity_rel_std <= setup_.params.capacity_tolerance &&
+           state_.capacity_max_rel_err <= setup_.params.capacity_max_tolerance && state_.empty_cells == 0;
+}
+
 void CapacityOptimizer::step_weights() {
     const bool final_phase = state_.phase == Phase::FinalWeights;
-    auto at_tolerance = [&] {
-        return state_.capacity_rel_std <= setup_.params.capacity_tolerance &&
-               state_.capacity_max_rel_err <= setup_.params.capacity_max_tolerance;
-    };
     bool reached = state_.weight_gradient_norm <= state_.delta_w && (!final_phase || at_tolerance());
     if (!reached) {
-        if (!newton_iteration()) return;
+        if (!newton_iteration()) {
+            weights_stuck();
+            return;
+        }
         ++state_.phase_iteration;
         if (final_phase) ++state_.final_weight_iterations;
         else ++state_.weight_iterations, ++state_.newton_per_weight_phase.back();
@@ -216,11 +250,11 @@ void CapacityOptimizer::step_weights() {
             state_.converged = true;
             state_.phase = Phase::Done;
         } else if (state_.phase_iteration >= setup_.params.max_final_weight_iterations) {
-            state_.message = "the final weight phase stopped at relative capacity std " +
-                             std::to_string(state_.capacity_rel_std) + " (max " +
-                             std::to_string(state_.capacity_max_rel_err) + ") after " +
-                             std::to_string(state_.phase_iteration) + " Newton iterations";
-            state_.phase = Phase::Done;
+            finish_short("the final weight phase reached no tolerance in " + std::to_string(state_.phase_iteration) +
+                         " Newton iterations");
+        } else if (final_phase_stalled()) {
+            finish_short("the final weight phase stalled (less than 1% gained in " + std::to_string(kStallWindow) +
+                         " Newton iterations)");
         }
         return;
     }
@@ -242,7 +276,8 @@ void CapacityOptimizer::step_vertices() {
     const int max_iterations = after_noise ? p.noise_vertex_iterations : p.max_vertex_iterations;
     const bool reached = state_.position_gradient_norm <= state_.delta_x;
     const bool drifted = state_.phase_iteration > 0 && state_.capacity_rel_std > p.max_vertex_drift;
-    if (reached || drifted || state_.phase_iteration >= max_iterations) {
+    if (reached || drifted || vertex_phase_blocked_ || state_.phase_iteration >= max_iterations) {
+        vertex_phase_blocked_ = false;
         ++state_.outer_iteration;
         // Algorithm 1, line 10: the loop ends once the vertex threshold holds.
         const bool loop_done = reached || state_.outer_iteration >= (after_noise ? 1 : p.max_outer_iterations);
@@ -256,9 +291,38 @@ void CapacityOptimizer::step_vertices() {
     ++state_.phase_iteration;
 }
 
-void CapacityOptimizer::fail(const std::string& why) {
-    state_.phase = Phase::Failed;
-    state_.message = why;
+void CapacityOptimizer::remember_if_best() {
+    if (state_.empty_cells > 0 || !(state_.capacity_rel_std < best_.capacity_rel_std)) return;
+    best_.points = points_;
+    best_.point_triangle = point_triangle_;
+    best_.weights = weights_;
+    best_.capacity_rel_std = state_.capacity_rel_std;
+    best_.step = state_.step;
+}
+
+void CapacityOptimizer::restore_best() {
+    if (best_.points.empty()) return;
+    points_ = best_.points;
+    point_triangle_ = best_.point_triangle;
+    weights_ = best_.weights;
+    lbfgs_.clear();
+    update_diagram();
+    ++state_.recoveries.restored_best;
+}
+
+void CapacityOptimizer::finish_short(const std::string& why) {
+    if (best_.points.empty()) {
+        state_.phase = Phase::Failed;
+        state_.message = why;
+        return;
+    }
+    const bool restored = best_.capacity_rel_std < state_.capacity_rel_std || state_.empty_cells > 0;
+    if (restored) restore_best();
+    state_.phase = Phase::Done;
+    state_.converged = at_tolerance();
+    state_.message = why + "; " + (restored ? "kept the best state (step " + std::to_string(best_.step) + ")" : "kept the last state") +
+                     ": relative capacity std " + scientific(state_.capacity_rel_std) + ", max " +
+                     scientific(state_.capacity_max_rel_err);
 }
 
 RestrictedPowerDiagram CapacityOptimizer::diagram_of(const std::vector<Vec3>& x, const std::vector<double>& w) {
@@ -288,6 +352,7 @@ void CapacityOptimizer::update_measures() {
 }
 
 void CapacityOptimizer::record_history() {
+    remember_if_best();
     state_.history.push_back({state_.step, state_.phase, state_.functional, state_.weight_gradient_norm,
                               state_.position_gradient_norm, state_.capacity_rel_std, state_.capacity_max_rel_err});
 }

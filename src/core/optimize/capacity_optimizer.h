@@ -7,6 +7,7 @@
 //
 // Not thread-safe: one thread owns it; others talk to that thread.
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -53,6 +54,10 @@ public:
     void manual_weight_step();
     void manual_vertex_step();
 
+    /// Ends the run now with the best state it reached (the smallest
+    /// capacity error with no empty cell); `why` becomes the state's message.
+    void stop(const std::string& why);
+
     /// Takes effect at the next step. \throw InputError for bad values.
     void set_params(const OptimizerParams& params);
     const OptimizerParams& params() const { return setup_.params; }
@@ -82,12 +87,29 @@ private:
     void finish_vertex_iteration();
 
     // weight_phase.cpp
+    /// One damped Newton iteration, or a scaled gradient step where the
+    /// Newton direction finds no acceptable step; false if neither does.
     bool newton_iteration();
+    /// Moves the weights along tau * dw for the first tau = 1, 1/2, ... that
+    /// `rule` accepts (and no cell falls below eps0_); false if none does.
+    bool weight_line_search(const Eigen::VectorXd& dw, StepRule rule, int max_halvings);
     bool bridge_separated_cells(const std::vector<int>& piece_of_site, int pieces);
+    /// A weight phase that cannot step: back to the best state and on to the
+    /// final weights, or (in the final phase) the end of the run.
+    void weights_stuck();
     // randomness_phase.cpp
     void randomize_regular_points();
     // vertex_phase.cpp
     void lloyd_iteration();
+    /// The relative error of a blown-up cell: 3 (4 times its target) with the
+    /// default drift bound, 60 times max_vertex_drift in general. Ordinary
+    /// Lloyd steps with fixed weights spread the cells by tens of percent,
+    /// and a weight phase of the loop starts from zero weights anyway; a
+    /// blown-up cell is what a warm-started final phase may not undo.
+    double blow_up_error() const;
+    /// In a vertex phase: a step may not blow a cell up, or double the
+    /// largest error beyond that.
+    bool capacities_acceptable(const RestrictedPowerDiagram& rpd, double max_error_before) const;
     void lbfgs_iteration();
     Eigen::VectorXd tangent_gradient() const;
     /// F(X, W) from a diagram of X with weights w.
@@ -100,7 +122,15 @@ private:
     RestrictedPowerDiagram diagram_of(const std::vector<Vec3>& x, const std::vector<double>& w);
     void update_measures();
     void record_history();
-    void fail(const std::string& why);
+    bool at_tolerance() const;
+    /// Checked every kStallWindow iterations of the final phase.
+    bool final_phase_stalled();
+    /// The best state so far: the smallest capacity error, no empty cell.
+    void remember_if_best();
+    void restore_best();
+    /// Ends the run with the best state and `why` (Failed only if there is none).
+    void finish_short(const std::string& why);
+
 
     std::shared_ptr<const SurfaceMesh> mesh_ptr_;
     const SurfaceMesh& mesh_;  ///< *mesh_ptr_
@@ -116,6 +146,17 @@ private:
     double eps0_ = 0;  ///< KMT: the smallest cell the damped Newton step may leave
     LbfgsMemory lbfgs_;
     std::vector<char> on_feature_;
+    bool vertex_phase_blocked_ = false;  ///< a vertex step was undone: the phase ends
+    int weight_halving_hint_ = 0;  ///< where the next weight line search starts, in halvings
+    static constexpr int kStallWindow = 10;
+    double stall_window_std_ = INFINITY;  ///< capacity rel std at the start of the stall window
+    struct BestState {
+        std::vector<Vec3> points;
+        std::vector<int> point_triangle;
+        std::vector<double> weights;
+        double capacity_rel_std = INFINITY;
+        int step = 0;
+    } best_;
     OptimizerState state_;
 };
 

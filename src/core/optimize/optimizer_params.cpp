@@ -34,6 +34,8 @@ void validate(const OptimizerParams& p) {
     require_count(p.max_final_weight_iterations, 1, "--max-final-weight-iterations");
     require_count(p.max_outer_iterations, 1, "--max-outer-iterations");
     require_count(p.init_lloyd_iterations, 0, "--init-lloyd");
+    require_count(p.max_step_halvings, 0, "--max-step-halvings");
+    if (p.max_step_halvings > 60) throw InputError("--max-step-halvings", "must be at most 60");
 }
 
 const char* to_string(VertexStep step) { return step == VertexStep::Lloyd ? "lloyd" : "lbfgs"; }

@@ -14,8 +14,13 @@ struct OptimizerParams {
     double alpha2 = 0.1, theta2 = 1.2;  ///< delta_x = alpha2 / n * m_gamma^theta2
     int max_weight_iterations = 10;     ///< per weight phase of the loop
     int max_vertex_iterations = 20;     ///< per vertex phase
-    int max_final_weight_iterations = 30;
+    /// The final phase runs until the tolerance while it makes progress: it
+    /// stops short once 10 iterations gain less than 1% (a stall), or here.
+    int max_final_weight_iterations = 200;
     int max_outer_iterations = 8;       ///< weight + vertex rounds before giving up on delta_x
+    /// A weight step is halved at most this often (each halving costs a
+    /// diagram) before the phase counts as stuck and recovers.
+    int max_step_halvings = 31;
     /// A vertex phase moves points with the weights fixed, which lets the
     /// capacities drift; it also ends once their relative std exceeds this.
     double max_vertex_drift = 0.05;

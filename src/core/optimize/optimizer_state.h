@@ -28,6 +28,19 @@ struct OptimizerTimings {
     double total() const { return rpd + linear_solve + projection + other; }
 };
 
+/// What the optimizer did to keep going where the plain algorithm would
+/// have stopped or made things worse.
+struct OptimizerRecoveries {
+    int gradient_steps = 0;          ///< weight iterations that fell back to a scaled gradient step
+    int stuck_weight_phases = 0;     ///< weight phases that could not step and went back to the best state
+    int damped_vertex_steps = 0;     ///< vertex steps shortened because they spread the capacities
+    int rejected_vertex_steps = 0;   ///< ... and undone because even a short step did
+    int restored_best = 0;           ///< times the best state so far was taken up again
+    int total() const {
+        return gradient_steps + stuck_weight_phases + damped_vertex_steps + rejected_vertex_steps + restored_best;
+    }
+};
+
 struct OptimizerState {
     Phase phase = Phase::Initializing;
     int step = 0;
@@ -38,14 +51,15 @@ struct OptimizerState {
     int vertex_iterations = 0;
     int final_weight_iterations = 0;
     int randomize_rounds = 0;
-    int noise_perturbed_points = 0;
+    int noise_perturbed_points = 0;         ///< points the randomness improvement moved
     int feature_points = 0;                 ///< points on feature curves (with --features)
-    int corner_points = 0;                  ///< of which hold a corner         ///< points the randomness improvement moved
+    int corner_points = 0;                  ///< of which hold a corner
     std::vector<int> valence_before_noise;  ///< per point, just before the randomness improvement
     std::vector<int> newton_per_weight_phase;  ///< Newton iterations of each weight phase
     int line_search_halvings = 0;
     int rpd_evaluations = 0;        ///< restricted power diagrams computed
     int bridges = 0;                ///< weight raises that reconnected separated cells
+    OptimizerRecoveries recoveries;
 
     double functional = 0;
     double weight_gradient_norm = 0;
@@ -56,7 +70,9 @@ struct OptimizerState {
     double delta_w = 0, delta_x = 0;  ///< the paper's thresholds for this mesh and n
 
     bool converged = false;   ///< the final weight phase reached the capacity tolerance
-    std::string message;      ///< why the run stopped short, when it did
+    /// Why the run stopped short, when it did; the points and weights are
+    /// then the best state the run reached (the smallest capacity error).
+    std::string message;
     OptimizerTimings timings;
     double last_step_seconds = 0;
     std::vector<HistoryRow> history;

@@ -5,6 +5,9 @@
 #include "optimize/capacity_optimizer.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "analysis/capacity_statistics.h"
 
 #include "features/feature_snapping.h"
 #include "util/stopwatch.h"
@@ -13,6 +16,8 @@ namespace ccbn {
 namespace {
 
 constexpr int kMaxBacktracks = 8;
+constexpr int kMaxVertexHalvings = 3;  // a Lloyd step shortened to 1/8 at most
+
 constexpr double kArmijo = 1e-4;
 
 
@@ -44,12 +49,51 @@ void CapacityOptimizer::move_points(const std::vector<Vec3>& proposed) {
     state_.timings.projection += seconds_since(start);
 }
 
+double CapacityOptimizer::blow_up_error() const { return std::max(3.0, 60 * setup_.params.max_vertex_drift); }
+
+bool CapacityOptimizer::capacities_acceptable(const RestrictedPowerDiagram& rpd, double max_error_before) const {
+    const CapacityStatistics stats = capacity_statistics(rpd.capacity, targets_);
+    return stats.max_relative_error <= std::max(blow_up_error(), 2 * max_error_before);
+}
+
 void CapacityOptimizer::lloyd_iteration() {
     std::vector<Vec3> barycenters(points_.size());
     for (size_t i = 0; i < points_.size(); ++i) barycenters[i] = rpd_.barycenter(i, points_[i]);
     snap_to_features(barycenters);
-    move_points(barycenters);
-    update_diagram();
+    if (state_.phase != Phase::Vertices) {  // zero weights: Voronoi cells, none empty
+        move_points(barycenters);
+        update_diagram();
+        return;
+    }
+    // With the weights fixed, a step can blow a cell up to many times its
+    // target (a point moving into a thin part, say). Such steps are
+    // shortened; if even an eighth of the step blows up, it is undone and the
+    // phase ends, unless it is the phase's first step, which then goes an
+    // eighth of the way (the phase must move the points, or the next round
+    // would repeat this one).
+    const std::vector<Vec3> start = points_;
+    const std::vector<int> start_triangles = point_triangle_;
+    const double error_before = state_.capacity_max_rel_err;
+    RestrictedPowerDiagram rpd;
+    for (int halving = 0; halving <= kMaxVertexHalvings; ++halving) {
+        const double tau = std::ldexp(1.0, -halving);
+        std::vector<Vec3> proposed(start.size());
+        for (size_t i = 0; i < start.size(); ++i) proposed[i] = start[i] + tau * (barycenters[i] - start[i]);
+        move_points(proposed);
+        rpd = diagram_of(points_, weights_);
+        const bool acceptable = capacities_acceptable(rpd, error_before);
+        if (halving == 1) ++state_.recoveries.damped_vertex_steps;
+        if (acceptable) break;
+        if (halving == kMaxVertexHalvings && state_.phase_iteration > 0) {
+            points_ = start;
+            point_triangle_ = start_triangles;
+            ++state_.recoveries.rejected_vertex_steps;
+            vertex_phase_blocked_ = true;
+            return;
+        }
+    }
+    rpd_ = std::move(rpd);
+    update_measures();
 }
 
 void CapacityOptimizer::snap_to_features(std::vector<Vec3>& proposed) {
@@ -83,7 +127,8 @@ void CapacityOptimizer::lbfgs_iteration() {
         for (size_t i = 0; i < points_.size(); ++i) proposed[i] = saved_points[i] + tau * d.segment<3>(3 * i);
         move_points(proposed);
         RestrictedPowerDiagram rpd = diagram_of(points_, weights_);
-        if (functional(rpd, weights_) <= f0 + kArmijo * tau * g.dot(d)) {
+        if (functional(rpd, weights_) <= f0 + kArmijo * tau * g.dot(d) &&
+            (state_.phase != Phase::Vertices || capacities_acceptable(rpd, state_.capacity_max_rel_err))) {
             rpd_ = std::move(rpd);
             update_measures();
             lbfgs_.push(flatten(points_) - x, tangent_gradient() - g);

@@ -12,7 +12,9 @@
 namespace ccbn {
 namespace {
 
-constexpr int kMaxHalvings = 31;  // tau down to 2^-31
+// Far below the tolerances anyone asks for, near where sums of thousands of
+// triangle areas stop being exact in double precision.
+constexpr double kPrecisionLimit = 1e-12;
 constexpr double kArmijo = 1e-4;
 
 Eigen::VectorXd capacity_residual(const std::vector<double>& targets, const std::vector<double>& capacity) {
@@ -32,22 +34,46 @@ bool CapacityOptimizer::newton_iteration() {
     const double negligible =
         std::max(1e-3 * residual.norm(), 0.1 * setup_.params.capacity_tolerance * total_mass_ / setup_.n);
     if (direction.unsolvable_norm > negligible && bridge_separated_cells(direction.piece_of_site, direction.pieces)) return true;
+    if (weight_line_search(direction.dw, setup_.params.step_rule, setup_.params.max_step_halvings)) return true;
+    if (state_.capacity_rel_std < kPrecisionLimit) return false;  // rounding noise: nothing left to gain
 
+    // The Newton direction found no step: where the Hessian is nearly
+    // singular (cells that barely touch), it can be far off. The Jacobi-
+    // scaled gradient r_i / L_ii is an ascent direction of the concave F
+    // whatever the conditioning, so an Armijo step along it exists.
+    Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(setup_.n);
+    for (const NeighbourPair& p : rpd_.neighbours) diagonal[p.i] += p.hessian, diagonal[p.j] += p.hessian;
+    Eigen::VectorXd gradient_step = Eigen::VectorXd::Zero(setup_.n);
+    for (int i = 0; i < setup_.n; ++i)
+        if (diagonal[i] > 0) gradient_step[i] = residual[i] / diagonal[i];
+    if (!weight_line_search(gradient_step, StepRule::Armijo, setup_.params.max_step_halvings)) return false;
+    ++state_.recoveries.gradient_steps;
+    return true;
+}
+
+bool CapacityOptimizer::weight_line_search(const Eigen::VectorXd& dw, StepRule rule, int max_halvings) {
+    const Eigen::VectorXd residual = capacity_residual(targets_, rpd_.capacity);
     const double norm = residual.norm();
-    const double ascent = residual.dot(direction.dw);  // dF/dw = m^c - m
-    for (int halving = 0; halving <= kMaxHalvings; ++halving) {
+    const double ascent = residual.dot(dw);  // dF/dw = m^c - m
+    if (!(ascent > 0)) return false;
+    // Damped stages accept about the same step several iterations running:
+    // start at twice the last accepted one instead of at 1, which saves a
+    // diagram per halving; when that first try was accepted, the next
+    // search starts at 1 again, so the step can grow at once.
+    const int first = rule == setup_.params.step_rule ? weight_halving_hint_ : 0;
+    for (int halving = first; halving <= std::max(first, max_halvings); ++halving) {
         const double tau = std::ldexp(1.0, -halving);
         std::vector<double> trial = weights_;
-        for (size_t i = 0; i < trial.size(); ++i) trial[i] += tau * direction.dw[i];
+        for (size_t i = 0; i < trial.size(); ++i) trial[i] += tau * dw[i];
         RestrictedPowerDiagram rpd = diagram_of(points_, trial);
-        bool accept = false;
-        if (setup_.params.step_rule == StepRule::DampedNewton) {
-            double smallest = *std::min_element(rpd.capacity.begin(), rpd.capacity.end());
-            accept = smallest >= eps0_ && capacity_residual(targets_, rpd.capacity).norm() <= (1 - tau / 2) * norm;
-        } else {
+        const double smallest = *std::min_element(rpd.capacity.begin(), rpd.capacity.end());
+        bool accept = smallest >= eps0_;
+        if (accept && rule == StepRule::DampedNewton)
+            accept = capacity_residual(targets_, rpd.capacity).norm() <= (1 - tau / 2) * norm;
+        else if (accept)
             accept = functional(rpd, trial) >= state_.functional + kArmijo * tau * ascent;
-        }
         if (accept) {
+            if (rule == setup_.params.step_rule) weight_halving_hint_ = halving == first ? 0 : std::max(0, halving - 1);
             weights_ = std::move(trial);
             rpd_ = std::move(rpd);
             update_measures();
@@ -55,9 +81,20 @@ bool CapacityOptimizer::newton_iteration() {
         }
         ++state_.line_search_halvings;
     }
-    fail("the weight line search found no acceptable step (relative capacity std " +
-         std::to_string(state_.capacity_rel_std) + ")");
     return false;
+}
+
+void CapacityOptimizer::weights_stuck() {
+    ++state_.recoveries.stuck_weight_phases;
+    if (state_.phase == Phase::Weights) {
+        // The last vertex phase took the points where the weights cannot
+        // follow. Take up the best state again and finish from there.
+        restore_best();
+        start_weight_phase(Phase::FinalWeights);
+        return;
+    }
+    const std::string where = "no weight step improves the capacities";
+    finish_short(where + (state_.capacity_rel_std < kPrecisionLimit ? ", the limit of double precision" : ""));
 }
 
 bool CapacityOptimizer::bridge_separated_cells(const std::vector<int>& piece_of_site, int pieces) {

@@ -29,13 +29,15 @@ int run_cli(std::vector<std::string> args) {
 
 }  // namespace
 
-int run_headless_fallback(const std::string& mesh_path, const std::string& reason) {
-    const std::string snapshot = "ccbn-snapshot.png", points = "ccbn-points.ply";
-    std::cerr << "ccbn-viewer: no display (" << reason << "); sampling 2000 points headless and writing "
-              << points << " and " << snapshot << " instead\n";
-    int code = run_cli({"sample", mesh_path, "-n", "2000", "-o", points, "--quiet"});
-    if (code != 0 && code != 2) return code;  // 2: written, short of the tolerance
-    return run_cli({"snapshot", mesh_path, "--points", points, "--color", "cells", "-o", snapshot});
+int run_headless_fallback(const HeadlessRequest& r, const std::string& reason) {
+    std::cerr << "ccbn-viewer: no display (" << reason << "); sampling " << r.n << " points headless and writing "
+              << r.points << " and " << r.snapshot << " instead\n";
+    const int sampled = run_cli({"sample", r.mesh, "-n", std::to_string(r.n), "--seed", std::to_string(r.seed),
+                                 "--features", r.features, "-o", r.points, "--quiet"});
+    if (sampled != 0 && sampled != 2) return sampled;  // 2: written, short of the tolerance
+    const int drawn =
+        run_cli({"snapshot", r.mesh, "--points", r.points, "--color", "cells", "--size", r.size, "-o", r.snapshot});
+    return drawn != 0 ? drawn : sampled;
 }
 
 }  // namespace ccbn::viewer

@@ -14,6 +14,7 @@
 #include "headless_fallback.h"
 #include "render/image.h"
 #include "render/offscreen_target.h"
+#include "util/errors.h"
 #include "util/interruption.h"
 #include "util/memory_reuse.h"
 #include "viewer_app.h"
@@ -97,6 +98,26 @@ void print_frame_times(const ccbn::viewer::ViewerApp& app) {
               << '\n';
 }
 
+/// The window's options for the no-display fallback, which draws the 3D view
+/// alone and runs the optimizer to its end; the options it cannot honour
+/// are refused rather than ignored.
+ccbn::viewer::HeadlessRequest headless_request(const Arguments& args) {
+    if (!args.screenshot_size.empty())
+        throw ccbn::InputError("--screenshot-size", "the panels need a display; without one use --view-size for the 3D view");
+    if (args.paused) throw ccbn::InputError("--paused", "without a display there is no window to pause in");
+    if (args.frames > 0 && args.screenshot.empty())
+        throw ccbn::InputError("--frames", "without a display the run goes to its end; add --screenshot FILE for its picture");
+    ccbn::viewer::HeadlessRequest request;
+    request.mesh = args.mesh;
+    request.n = args.n;
+    request.seed = args.seed;
+    request.features = args.features;
+    if (!args.screenshot.empty()) request.snapshot = args.screenshot;
+    request.size = !args.view_size.empty() ? args.view_size
+                                           : std::to_string(args.width) + "x" + std::to_string(args.height);
+    return request;
+}
+
 int run_window(GLFWwindow* window, const Arguments& args) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -176,7 +197,7 @@ int main(int argc, char** argv) {
                 std::cerr << "ccbn-viewer: no display (" << glfw_error_text << ") and no mesh given\n";
                 return 1;
             }
-            return ccbn::viewer::run_headless_fallback(args.mesh, glfw_error_text);
+            return ccbn::viewer::run_headless_fallback(headless_request(args), glfw_error_text);
         }
         return run_window(window, args);
     } catch (const std::exception& e) {

@@ -34,6 +34,15 @@ target_link_libraries(ccbn_render_tests PRIVATE ccbn_core ccbn_scene ccbn_headle
 ccbn_warnings(ccbn_render_tests)
 gtest_discover_tests(ccbn_render_tests DISCOVERY_TIMEOUT 60)
 
+# The command line binary fed broken files, awkward outputs and signals.
+add_executable(ccbn_cli_tests test_cli_hostile_inputs.cpp)
+target_link_libraries(ccbn_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(ccbn_cli_tests PRIVATE CCBN_BINARY="$<TARGET_FILE:ccbn>"
+  CCBN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+add_dependencies(ccbn_cli_tests ccbn)
+ccbn_warnings(ccbn_cli_tests)
+gtest_discover_tests(ccbn_cli_tests DISCOVERY_TIMEOUT 60)
+
 # The window under a virtual X display.
 if(TARGET ccbn-viewer)
   add_test(NAME viewer_window_under_xvfb

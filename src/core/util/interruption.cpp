@@ -19,9 +19,10 @@ std::atomic<int> received{0};  // the signal number that asked for a stop
 
 void remove_temporaries() {
     for (auto& slot : temporaries)
-        if (char* path = slot.load()) {
-            if (::unlink(path) != 0) ::rmdir(path);  // a folder ccbn created, if empty
-        }
+        if (char* path = slot.load()) ::unlink(path);
+    for (int depth = 0; depth < 8; ++depth)  // then the folders ccbn made, inner ones first
+        for (auto& slot : temporaries)
+            if (char* path = slot.load()) ::rmdir(path);
 }
 
 void on_signal(int signal) {

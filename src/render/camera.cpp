@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/output_files.h"
+#include "io/input_file.h"
 #include "util/errors.h"
 
 namespace ccbn::render {
@@ -45,10 +46,9 @@ void Camera::fit(const Float3& lo, const Float3& hi) {
 }
 
 Camera load_camera(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, "cannot open the view file");
+    const std::string text = read_input_file(path);
     try {
-        nlohmann::json j = nlohmann::json::parse(in);
+        nlohmann::json j = nlohmann::json::parse(text);
         Camera c;
         auto vec = [](const nlohmann::json& v) { return glm::vec3(v.at(0).get<float>(), v.at(1).get<float>(), v.at(2).get<float>()); };
         c.target = vec(j.at("target"));

@@ -3,11 +3,12 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "mesh/mesh_edges.h"
+#include "io/input_file.h"
+#include "io/text_lines.h"
 #include "util/errors.h"
 #include "util/parse_number.h"
 
@@ -89,24 +90,22 @@ FeatureCurves detect_feature_curves(const SurfaceMesh& mesh, double angle_degree
 }
 
 FeatureCurves read_feature_curves(const SurfaceMesh& mesh, const std::string& path, double corner_angle) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, "cannot open the feature file (missing or unreadable)");
+    const std::string text = read_input_file(path);
     const auto triangles_of = edge_triangles(mesh);
     std::vector<MeshEdge> feature;
-    std::string line;
-    for (int number = 1; std::getline(in, line); ++number) {
-        if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t\r")] == '#') continue;
-        std::istringstream words(line);
-        long a = -1, b = -1;
-        std::string rest;
-        if (!(words >> a >> b) || (words >> rest))
-            throw InputError(path, "line " + std::to_string(number) + ": expected two vertex indices");
-        if (a < 0 || b < 0 || a >= mesh.vertex_count() || b >= mesh.vertex_count())
-            throw InputError(path, "line " + std::to_string(number) + ": vertex index out of range");
-        if (!triangles_of.count(mesh_edge(int(a), int(b))))
-            throw InputError(path, "line " + std::to_string(number) + ": " + std::to_string(a) + " " +
-                                       std::to_string(b) + " is not an edge of the mesh");
-        feature.push_back(mesh_edge(int(a), int(b)));
+    TextLines lines(without_byte_order_mark(text), '#');
+    std::string_view line;
+    while (lines.next(line)) {
+        const std::string where = line_prefix(lines.line_number());
+        LineTokens words(line);
+        const std::optional<int> a = parse_int(words.next()), b = parse_int(words.next());
+        if (!a || !b || !words.at_end()) throw InputError(path, where + "expected two vertex indices");
+        if (*a < 0 || *b < 0 || *a >= mesh.vertex_count() || *b >= mesh.vertex_count())
+            throw InputError(path, where + "vertex index out of range (the mesh has " +
+                                       std::to_string(mesh.vertex_count()) + " vertices)");
+        if (!triangles_of.count(mesh_edge(*a, *b)))
+            throw InputError(path, where + std::to_string(*a) + " " + std::to_string(*b) + " is not an edge of the mesh");
+        feature.push_back(mesh_edge(*a, *b));
     }
     std::sort(feature.begin(), feature.end());
     feature.erase(std::unique(feature.begin(), feature.end()), feature.end());

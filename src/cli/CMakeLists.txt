@@ -6,7 +6,7 @@ add_executable(ccbn
   compare_command.cpp
   density_command.cpp
   main.cpp
-  method_run.cpp
+  run_messages.cpp
   optimizer_options.cpp
   rpd_command.cpp
   sample_command.cpp

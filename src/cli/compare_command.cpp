@@ -12,7 +12,7 @@
 #include "cli_common.h"
 #include "headless/headless_snapshot.h"
 #include "io/analysis_report.h"
-#include "method_run.h"
+#include "sampling/surface_sampling.h"
 #include "render/image.h"
 #include "report/color_bar_labels.h"
 #include "report/compare_report.h"
@@ -35,7 +35,7 @@ struct CompareArguments {
 };
 
 struct MethodResult {
-    MethodRun run;
+    SampleResult run;
     PointSetAnalysis analysis;
 };
 
@@ -110,7 +110,7 @@ report::MethodSummary summarize(const MethodResult& r) {
 }
 
 /// The cells coloured by capacity error, one colour range for all methods.
-render::Image cells_picture(const SurfaceMesh& mesh, const MethodRun& run, double error_range,
+render::Image cells_picture(const SurfaceMesh& mesh, const SampleResult& run, double error_range,
                             const std::string& size) {
     RpdOptions options;
     options.keep_geometry = true;
@@ -191,17 +191,18 @@ void run_compare(const CompareArguments& args) {
         if (!args.quiet) std::cerr << "ccbn compare: [" << stage << "/" << stages << "] " << what << std::endl;
     };
     auto run_at = [&](SamplingMethod method, int n) {
-        OptimizerSetup setup;
-        setup.n = n;
-        setup.seed = args.seed;
+        SampleRequest request;
+        request.n = n;
+        request.seed = args.seed;
+        request.method = method;
         progress(std::string(to_string(method)) + ", n = " + std::to_string(n));
-        return run_method(mesh, method, setup, BaselineParams{}, args.mesh, {});
+        return sample_surface(mesh, request);
     };
 
     std::vector<MethodResult> results;
     for (SamplingMethod method : methods) {
         MethodResult r{run_at(method, args.n), {}};
-        r.analysis = analyze_point_set(mesh, r.run.points, r.run.weights, r.run.targets);
+        r.analysis = analyze_point_set(mesh, r.run.points, r.run.diagram, r.run.targets);
         files.write(std::string(to_string(method)) + ".ply", [&](std::ostream& out) {
             write_point_set(out, PointFileFormat::BinaryPly, r.run.points, r.run.weights);
         });
@@ -236,9 +237,8 @@ void run_compare(const CompareArguments& args) {
                 y.push_back(results[m].analysis.capacity.relative_std);
                 continue;
             }
-            MethodRun run = run_at(methods[m], n);
-            RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, run.points, run.weights);
-            y.push_back(capacity_statistics(rpd.capacity, run.targets).relative_std);
+            const SampleResult run = run_at(methods[m], n);
+            y.push_back(capacity_statistics(run.diagram.capacity, run.targets).relative_std);
         }
         summary.sweep_std.push_back(y);
         sweep_plot.series.push_back({to_string(methods[m]), x, y, report::series_color(int(m)), true});

@@ -1,18 +1,14 @@
 #include "sample_command.h"
 
-#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <optional>
-#include <sstream>
 
 #include "analysis/point_set_analysis.h"
 #include "cli_common.h"
-#include "features/feature_snapping.h"
-#include "io/analysis_report.h"
-#include "io/optimizer_report.h"
-#include "method_run.h"
+#include "io/sample_output.h"
 #include "optimizer_options.h"
+#include "run_messages.h"
 #include "sampling/point_classes.h"
 #include "util/errors.h"
 #include "util/interruption.h"
@@ -29,96 +25,60 @@ struct SampleArguments {
     bool ascii = false, quiet = false;
 };
 
-/// The targets of --classes / --class-shares, or none.
-PointClasses classes_from(const SampleArguments& args, OptimizerSetup& setup) {
+/// The classes of --classes / --class-shares, or none.
+PointClasses classes_from(const SampleArguments& args) {
     PointClasses classes;
     if (!args.classes.empty()) {
-        if (args.n < 1) throw InputError("-n", "the number of points must be at least 1");
         classes.ratios = parse_ratio_list(args.classes, "--classes");
         classes.shares = args.class_shares.empty() ? std::vector<double>(classes.ratios.size(), 1.0)
                                                    : parse_ratio_list(args.class_shares, "--class-shares");
-        if (classes.shares.size() != classes.ratios.size())
-            throw InputError("--class-shares", "needs one share per class of --classes");
-        setup.point_class = assign_classes(args.n, classes.shares);
-        for (int c : setup.point_class) setup.target_ratio.push_back(classes.ratios[c]);
     } else if (!args.class_shares.empty()) {
         throw InputError("--class-shares", "goes with --classes");
     }
     return classes;
 }
 
-nlohmann::json run_report(const MethodRun& run, const SampleArguments& args, const PointSetAnalysis& analysis,
-                          const SurfaceMesh& mesh, const FeatureCurves& features) {
-    nlohmann::json report =
-        run.state ? optimizer_report(*run.state, run.params, args.n, args.mesh, args.seed, run.seconds)
-                  : nlohmann::json{
-                        {"mesh", args.mesh}, {"n", args.n}, {"seed", args.seed}, {"timings", {{"total", run.seconds}}}};
-    report["method"] = to_string(run.method);
-    auto [lo, hi] = std::minmax_element(mesh.density.begin(), mesh.density.end());
-    report["density"] = {{"mode", args.density.empty() ? "as loaded" : args.density}, {"min", *lo}, {"max", *hi}};
-    if (run.state && run.state->feature_points > 0) {
-        const double spacing = hexagonal_spacing(surface_area(mesh), static_cast<int>(run.points.size()));
-        report["features"] = {{"curves", features.curves.size()},
-                              {"corners", features.corners.size()},
-                              {"feature_points", run.state->feature_points},
-                              {"corner_points", run.state->corner_points},
-                              {"largest_gap_over_spacing", largest_feature_gap(mesh, features, run.points, spacing)}};
-    }
-    report["analysis"] = analysis_json(analysis);
-    return report;
+/// The progress lines, and the first Ctrl-C as a stop with the best state.
+SampleProgress cli_progress(bool quiet) {
+    return [quiet](const SampleStep& step) -> std::optional<std::string> {
+        if (!quiet) std::cerr << progress_line(step) << '\n';
+        if (stop_requested()) return std::string("interrupted by ") + stop_signal_name();
+        return std::nullopt;
+    };
 }
 
 int run_sample(const SampleArguments& args, const OptimizerOptions& options) {
     auto threads = limit_threads(args.threads);
-    const SamplingMethod method = parse_sampling_method(args.method);
-    OptimizerSetup setup;
-    setup.params = options.resolved();
-    setup.n = args.n;
-    setup.seed = args.seed;
-    PointClasses classes = classes_from(args, setup);
+    SampleRequest request;
+    request.method = parse_sampling_method(args.method);
+    request.params = options.resolved();
+    request.n = args.n;
+    request.seed = args.seed;
+    request.classes = classes_from(args);
     const PointFileFormat format = point_format_for(args.output, args.ascii);
     OutputFiles outputs;
     add_inputs(outputs, args.mesh, args.density, args.features);
     outputs.add(args.output, "-o");
     if (!args.report.empty()) outputs.add(args.report, "--report");
     LoadedMesh loaded = load_mesh_with_density(args.mesh, args.density);
-    auto features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, args.features));
-    if (!features->empty()) {
-        if (method != SamplingMethod::Ccbn) throw InputError("--features", "needs --method ccbn");
-        setup.features = features;
-    }
+    request.features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, args.features));
 
-    auto print = [&](const std::string& line) {
-        if (!args.quiet) std::cerr << line << '\n';
-    };
     // The first Ctrl-C ends the optimization with its best state, which is written.
     std::optional<GracefulStop> graceful;
     graceful.emplace();
-    MethodRun run = run_method(loaded.mesh, method, setup, BaselineParams{}, args.mesh, print);
+    const SampleResult result = sample_surface(loaded.mesh, request, cli_progress(args.quiet));
     graceful.reset();  // from here on, a signal ends the process (and removes the temporaries)
-    RestrictedPowerDiagram rpd = compute_restricted_power_diagram(loaded.mesh, run.points, run.weights);
-    PointColumns columns;
-    columns.doubles.push_back({"capacity", &rpd.capacity});
-    columns.doubles.push_back({"target", &run.targets});
-    if (!run.point_class.empty()) columns.ints.push_back({"class", &run.point_class});
-    outputs.write(args.output,
-                  [&](std::ostream& out) { write_point_set(out, format, run.points, run.weights, columns); });
 
-    const PointSetAnalysis analysis = analyze_point_set(loaded.mesh, run.points, rpd, run.targets);
+    outputs.write(args.output, [&](std::ostream& out) { write_sample_points(out, format, sample_table(result)); });
+    const PointSetAnalysis analysis = analyze_point_set(loaded.mesh, result.points, result.diagram, result.targets);
     if (!args.report.empty()) {
-        nlohmann::json report = run_report(run, args, analysis, loaded.mesh, *features);
-        if (!run.point_class.empty()) report["classes"] = {{"ratios", classes.ratios}, {"shares", classes.shares}};
+        const nlohmann::json report = sample_report(request, result, loaded.mesh, analysis, args.mesh, args.density);
         outputs.write(args.report, [&](std::ostream& out) { out << std::setprecision(17) << report.dump(1) << '\n'; });
     }
     outputs.commit();
-    std::ostringstream summary;
-    summary << std::setprecision(3) << "ccbn: " << run.points.size() << " " << to_string(method) << " points in "
-            << run.seconds << " s, capacity rel std " << analysis.capacity.relative_std << ", max rel err "
-            << analysis.capacity.max_relative_error << ", valence-6 share " << analysis.valence.share(6) << " -> "
-            << args.output;
-    print(summary.str());
-    if (run.state && !run.state->converged) {
-        std::cerr << "ccbn: warning: " << run.state->message << '\n';
+    if (!args.quiet) std::cerr << summary_line(result, analysis, args.output) << '\n';
+    if (!result.converged) {
+        std::cerr << "ccbn: warning: " << result.message << '\n';
         return 2;
     }
     return 0;

@@ -22,6 +22,7 @@ add_library(ccbn_core STATIC
   io/stl_format.cpp
   io/text_lines.cpp
   io/point_set_io.cpp
+  io/sample_output.cpp
   mesh/mesh_edges.cpp
   mesh/mesh_loader.cpp
   mesh/mesh_topology.cpp
@@ -47,6 +48,8 @@ add_library(ccbn_core STATIC
   sampling/random_surface_points.cpp
   sampling/sample_elimination.cpp
   sampling/sampling_method.cpp
+  sampling/surface_location.cpp
+  sampling/surface_sampling.cpp
   spatial/morton_order.cpp
   spatial/point_tree.cpp
   spatial/surface_projector.cpp

@@ -13,10 +13,10 @@ namespace ccbn {
 std::string read_input_file(const std::string& path) {
     struct stat info {};
     if (::stat(path.c_str(), &info) != 0)
-        throw InputError(path, errno == ENOENT ? "no such file" : std::string("cannot open: ") + std::strerror(errno));
-    if (S_ISDIR(info.st_mode)) throw InputError(path, "is a directory, not a file");
+        throw FileAccessError(path, errno == ENOENT ? "no such file" : std::string("cannot open: ") + std::strerror(errno));
+    if (S_ISDIR(info.st_mode)) throw FileAccessError(path, "is a directory, not a file");
     std::FILE* file = std::fopen(path.c_str(), "rb");
-    if (!file) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+    if (!file) throw FileAccessError(path, std::string("cannot open: ") + std::strerror(errno));
     std::string bytes;
     if (S_ISREG(info.st_mode)) bytes.reserve(static_cast<size_t>(info.st_size));
     char chunk[1 << 16];

@@ -66,6 +66,8 @@ public:
 
     const OptimizerState& state() const { return state_; }
     const std::vector<Vec3>& points() const { return points_; }
+    /// The mesh triangle each point lies on.
+    const std::vector<int>& point_triangles() const { return point_triangle_; }
     const std::vector<double>& weights() const { return weights_; }
     const std::vector<double>& targets() const { return targets_; }
     const std::vector<int>& point_class() const { return setup_.point_class; }

@@ -15,6 +15,19 @@ public:
         : std::runtime_error(source + ": " + reason) {}
 };
 
+/// The input file cannot be opened: missing, unreadable or a directory
+/// (the Python module raises OSError for it, ValueError for other input errors).
+class FileAccessError : public InputError {
+public:
+    using InputError::InputError;
+};
+
+/// The caller stopped a run that has no usable state to hand back.
+class CancelledError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 /// Writing an output file failed; nothing partial is left behind.
 class OutputError : public std::runtime_error {
 public:

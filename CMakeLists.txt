@@ -11,6 +11,9 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The core also goes into the Python module, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
 # All executables side by side: the viewer finds the command line next to it.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -20,6 +23,7 @@ endif()
 
 option(CCBN_BUILD_TESTS "Build the test suite" ON)
 option(CCBN_BUILD_VIEWER "Build the GLFW/ImGui viewer" ON)
+option(CCBN_BUILD_PYTHON "Build the Python module when pybind11 and the Python headers are found" ON)
 set(CCBN_SANITIZE "" CACHE STRING "Sanitizers for every target: '', 'address,undefined' or 'thread'")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/third_party/cmake)
@@ -36,6 +40,9 @@ add_subdirectory(src/live)
 add_subdirectory(src/cli)
 if(CCBN_BUILD_VIEWER)
   add_subdirectory(src/viewer)
+endif()
+if(CCBN_BUILD_PYTHON AND TARGET pybind11::module)
+  add_subdirectory(src/python)
 endif()
 
 if(CCBN_BUILD_TESTS)

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -89,27 +90,41 @@ FeatureCurves detect_feature_curves(const SurfaceMesh& mesh, double angle_degree
     return chain(mesh, feature, triangles_of, angle_degrees);
 }
 
-FeatureCurves read_feature_curves(const SurfaceMesh& mesh, const std::string& path, double corner_angle) {
-    const std::string text = read_input_file(path);
+FeatureCurves feature_curves_from_edges(const SurfaceMesh& mesh, const std::vector<std::pair<int, int>>& pairs,
+                                       const std::string& source, const std::function<std::string(size_t)>& where,
+                                       double corner_angle) {
     const auto triangles_of = edge_triangles(mesh);
     std::vector<MeshEdge> feature;
-    TextLines lines(without_byte_order_mark(text), '#');
-    std::string_view line;
-    while (lines.next(line)) {
-        const std::string where = line_prefix(lines.line_number());
-        LineTokens words(line);
-        const std::optional<int> a = parse_int(words.next()), b = parse_int(words.next());
-        if (!a || !b || !words.at_end()) throw InputError(path, where + "expected two vertex indices");
-        if (*a < 0 || *b < 0 || *a >= mesh.vertex_count() || *b >= mesh.vertex_count())
-            throw InputError(path, where + "vertex index out of range (the mesh has " +
-                                       std::to_string(mesh.vertex_count()) + " vertices)");
-        if (!triangles_of.count(mesh_edge(*a, *b)))
-            throw InputError(path, where + std::to_string(*a) + " " + std::to_string(*b) + " is not an edge of the mesh");
-        feature.push_back(mesh_edge(*a, *b));
+    for (size_t k = 0; k < pairs.size(); ++k) {
+        const auto [a, b] = pairs[k];
+        if (a < 0 || b < 0 || a >= mesh.vertex_count() || b >= mesh.vertex_count())
+            throw InputError(source, where(k) + "vertex index out of range (the mesh has " +
+                                         std::to_string(mesh.vertex_count()) + " vertices)");
+        if (!triangles_of.count(mesh_edge(a, b)))
+            throw InputError(source, where(k) + std::to_string(a) + " " + std::to_string(b) + " is not an edge of the mesh");
+        feature.push_back(mesh_edge(a, b));
     }
     std::sort(feature.begin(), feature.end());
     feature.erase(std::unique(feature.begin(), feature.end()), feature.end());
     return chain(mesh, feature, triangles_of, corner_angle);
+}
+
+FeatureCurves read_feature_curves(const SurfaceMesh& mesh, const std::string& path, double corner_angle) {
+    const std::string text = read_input_file(path);
+    std::vector<std::pair<int, int>> pairs;
+    std::vector<int> line_of;
+    TextLines lines(without_byte_order_mark(text), '#');
+    std::string_view line;
+    while (lines.next(line)) {
+        LineTokens words(line);
+        const std::optional<int> a = parse_int(words.next()), b = parse_int(words.next());
+        if (!a || !b || !words.at_end())
+            throw InputError(path, line_prefix(lines.line_number()) + "expected two vertex indices");
+        pairs.emplace_back(*a, *b);
+        line_of.push_back(lines.line_number());
+    }
+    return feature_curves_from_edges(
+        mesh, pairs, path, [&](size_t k) { return line_prefix(line_of[k]); }, corner_angle);
 }
 
 FeatureCurves feature_curves_for(const SurfaceMesh& mesh, const std::string& spec) {

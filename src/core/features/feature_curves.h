@@ -3,6 +3,8 @@
 // feature edges found by dihedral angle or read from a file, chained into
 // curves that run between corners (vertices where curves meet, end, or turn
 // sharply) or close on themselves.
+#include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,12 @@ FeatureCurves detect_feature_curves(const SurfaceMesh& mesh, double angle_degree
 /// Edges from a text file of vertex index pairs "i j" per line.
 /// \throw InputError naming the file (unreadable, malformed, out of range, not a mesh edge).
 FeatureCurves read_feature_curves(const SurfaceMesh& mesh, const std::string& path, double corner_angle = 60);
+
+/// Edges given as vertex index pairs; `where(k)` starts the message about
+/// pair k ("line 3: "). \throw InputError naming `source` (out of range, not a mesh edge).
+FeatureCurves feature_curves_from_edges(const SurfaceMesh& mesh, const std::vector<std::pair<int, int>>& pairs,
+                                       const std::string& source, const std::function<std::string(size_t)>& where,
+                                       double corner_angle = 60);
 
 /// "none" / "" (no features), "auto", "auto:ANGLE", or a file path.
 /// \throw InputError("--features", ...).

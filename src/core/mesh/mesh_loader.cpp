@@ -128,6 +128,7 @@ LoadedMesh load_mesh(const std::string& path, const std::string& density_path) {
     LoadedMesh loaded = to_surface_mesh(soup, path);
     if (!density.empty()) check_density(density, path + " (property density)");
     if (!density_path.empty()) density = load_density_file(density_path, loaded.mesh.vertex_count());
+    loaded.density_from_file = !density.empty();
     if (density.empty()) density.assign(loaded.mesh.positions.size(), 1.0);
     loaded.mesh.density = std::move(density);
 

@@ -13,6 +13,7 @@ struct LoadedMesh {
     SurfaceMesh mesh;
     MeshTopology topology;
     int polygons_triangulated = 0;  ///< input faces with more than three corners
+    bool density_from_file = false; ///< the PLY property or a density file, not the default 1
 };
 
 /// Loads a mesh file; the density is 1 per vertex unless the PLY file carries a

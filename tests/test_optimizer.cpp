@@ -292,11 +292,11 @@ TEST(CapacityOptimizerRecovery, AWeightPhaseThatCannotStepRecoversFromTheBestSta
 }
 
 // Lloyd steps with fixed weights spread the cells; a step that would leave a
-// cell more than four times its target is shortened or undone. Mushroom,
-// 200 points, seed 2 has such a step (relative error 4.1 without the rule).
+// cell more than ten times its target is shortened or undone. Fandisk, 1000
+// points, seed 3 has such a step (relative error 10.9 without the rule).
 TEST(CapacityOptimizerRecovery, VertexStepsThatBlowUpACellAreDampedOrUndone) {
-    const LoadedMesh mushroom = load_mesh(CCBN_ASSETS_DIR "/mushroom.off");
-    CapacityOptimizer optimizer(mushroom.mesh, setup_for(200, 2));
+    const LoadedMesh fandisk = load_mesh(CCBN_ASSETS_DIR "/fandisk.off");
+    CapacityOptimizer optimizer(fandisk.mesh, setup_for(1000, 3));
     int vertex_steps = 0;
     while (!optimizer.finished()) {
         const OptimizerState before = optimizer.state();
@@ -309,7 +309,7 @@ TEST(CapacityOptimizerRecovery, VertexStepsThatBlowUpACellAreDampedOrUndone) {
         const bool first_step_shortened = before.phase_iteration == 0 &&
                                           after.recoveries.damped_vertex_steps > before.recoveries.damped_vertex_steps;
         if (!first_step_shortened)
-            EXPECT_LE(after.capacity_max_rel_err, std::max(3.0, 2 * before.capacity_max_rel_err)) << "step " << after.step;
+            EXPECT_LE(after.capacity_max_rel_err, std::max(9.0, 2 * before.capacity_max_rel_err)) << "step " << after.step;
     }
     EXPECT_GT(vertex_steps, 2);
     EXPECT_GT(optimizer.state().recoveries.damped_vertex_steps + optimizer.state().recoveries.rejected_vertex_steps, 0);

@@ -103,11 +103,12 @@ private:
     void randomize_regular_points();
     // vertex_phase.cpp
     void lloyd_iteration();
-    /// The relative error of a blown-up cell: 3 (4 times its target) with the
-    /// default drift bound, 60 times max_vertex_drift in general. Ordinary
-    /// Lloyd steps with fixed weights spread the cells by tens of percent,
-    /// and a weight phase of the loop starts from zero weights anyway; a
-    /// blown-up cell is what a warm-started final phase may not undo.
+    /// The relative error of a blown-up cell: 9 (10 times its target) with
+    /// the default drift bound, 180 times max_vertex_drift in general.
+    /// Ordinary Lloyd steps with fixed weights spread the cells by tens of
+    /// percent and now and then leave one at 3 or 4 times its target, which
+    /// the next weight phase (from zero weights) undoes at once; a cell blown
+    /// up far beyond that is what a warm-started final phase may not undo.
     double blow_up_error() const;
     /// In a vertex phase: a step may not blow a cell up, or double the
     /// largest error beyond that.

@@ -49,7 +49,7 @@ void CapacityOptimizer::move_points(const std::vector<Vec3>& proposed) {
     state_.timings.projection += seconds_since(start);
 }
 
-double CapacityOptimizer::blow_up_error() const { return std::max(3.0, 60 * setup_.params.max_vertex_drift); }
+double CapacityOptimizer::blow_up_error() const { return std::max(9.0, 180 * setup_.params.max_vertex_drift); }
 
 bool CapacityOptimizer::capacities_acceptable(const RestrictedPowerDiagram& rpd, double max_error_before) const {
     const CapacityStatistics stats = capacity_statistics(rpd.capacity, targets_);

@@ -53,6 +53,18 @@ if(TARGET ccbn-viewer)
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fallback_work -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_headless_fallback.cmake)
 endif()
 
+# The Python module with Debian's pytest, from the build tree; the Dask test
+# starts a LocalCluster of two worker processes.
+if(TARGET ccbn_python)
+  foreach(suite module dask)
+    add_test(NAME python_${suite}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python_${suite} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CCBN_BINARY=$<TARGET_FILE:ccbn>;CCBN_ASSETS=${PROJECT_SOURCE_DIR}/assets"
+      TIMEOUT 600)
+  endforeach()
+endif()
+
 # The command line, run as a user would (exit codes, one-line errors, JSON).
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -DCCBN=$<TARGET_FILE:ccbn> -DASSETS=${PROJECT_SOURCE_DIR}/assets

@@ -9,16 +9,17 @@
 namespace ccbn::python {
 namespace {
 
-/// `object` as a numpy array of `kind` ('f' float, 'i' integer), ndim 2 with
-/// `columns` columns (or ndim 1 if columns is 0).
+/// `object` as a numpy array of `kind` ('f' float, 'i' integer, 'n' either),
+/// ndim 2 with `columns` columns (or ndim 1 if columns is 0).
 py::array checked_array(const py::handle& object, char kind, int columns, const char* name) {
     py::array array = py::array::ensure(object);
     if (!array) throw InputError(name, "must be a numpy array (or a nested list)");
     const char actual = array.dtype().kind();
-    const bool ok = kind == 'f' ? actual == 'f' : (actual == 'i' || actual == 'u');
+    const bool integer = actual == 'i' || actual == 'u';
+    const bool ok = kind == 'f' ? actual == 'f' : kind == 'i' ? integer : (integer || actual == 'f');
     if (!ok)
-        throw InputError(name, std::string("must hold ") + (kind == 'f' ? "floats" : "integers") + ", not dtype " +
-                                   std::string(py::str(array.dtype())));
+        throw InputError(name, std::string("must hold ") + (kind == 'f' ? "floats" : kind == 'i' ? "integers" : "numbers") +
+                                   ", not dtype " + std::string(py::str(array.dtype())));
     const std::string shape = columns > 0 ? "(k, " + std::to_string(columns) + ")" : "(k,)";
     if (columns > 0 ? (array.ndim() != 2 || array.shape(1) != columns) : array.ndim() != 1)
         throw InputError(name, "must have shape " + shape + ", not " + std::string(py::str(py::tuple(array.attr("shape")))));
@@ -66,7 +67,7 @@ std::vector<Vec3> points_from_array(const py::handle& object, const char* name) 
 }
 
 std::vector<double> values_from_array(const py::handle& object, size_t count, const char* name) {
-    py::array array = checked_array(object, 'f', 0, name);
+    py::array array = checked_array(object, 'n', 0, name);
     if (count > 0 && static_cast<size_t>(array.shape(0)) != count)
         throw InputError(name, "has " + std::to_string(array.shape(0)) + " values, expected " + std::to_string(count));
     const auto converted = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);

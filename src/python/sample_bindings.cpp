@@ -109,6 +109,7 @@ std::unique_ptr<tbb::global_control> thread_limit(const py::object& threads) {
 SampleProgress python_progress(const py::object& progress) {
     return [progress](const SampleStep& step) -> std::optional<std::string> {
         py::gil_scoped_acquire acquire;
+        if (PyErr_Occurred()) return std::string("stopped by a Python exception");  // raised when the run returns
         if (PyErr_CheckSignals() != 0) return std::string("interrupted (KeyboardInterrupt)");
         if (progress.is_none()) return std::nullopt;
         try {

@@ -27,8 +27,7 @@ bool only_whitespace(std::string_view bytes) {
     return std::all_of(bytes.begin(), bytes.end(), [](unsigned char c) { return std::isspace(c); });
 }
 
-PolygonSoup read_soup(const std::string& path, const std::string& ext) {
-    const std::string bytes = read_input_file(path);
+PolygonSoup read_soup(const std::string& path, const std::string& ext, const std::string& bytes) {
     if (only_whitespace(without_byte_order_mark(bytes))) throw InputError(path, "the file is empty");
     if (ext == "off") return read_off(bytes, path);
     if (ext == "obj") return read_obj(bytes, path);
@@ -119,11 +118,12 @@ void validate_mesh(const SurfaceMesh& mesh, const std::string& source) {
 }
 
 LoadedMesh load_mesh(const std::string& path, const std::string& density_path) {
+    const std::string bytes = read_input_file(path);  // first: "missing" and "a directory" come before the format
     const std::string ext = lowercase_extension(path);
     if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
         throw InputError(path, "unknown mesh format '" + ext + "' (expected .off, .obj, .ply or .stl)");
 
-    PolygonSoup soup = read_soup(path, ext);
+    PolygonSoup soup = read_soup(path, ext, bytes);
     std::vector<double> density = std::move(soup.density);
     LoadedMesh loaded = to_surface_mesh(soup, path);
     if (!density.empty()) check_density(density, path + " (property density)");

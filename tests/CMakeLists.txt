@@ -65,6 +65,16 @@ if(TARGET ccbn_python)
   endforeach()
 endif()
 
+# The installed C++ package, as a user's project finds and links it (not
+# under sanitizers, whose flags an outside project does not get).
+if(NOT CCBN_SANITIZE)
+  add_test(NAME cpp_package_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_work -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer.cmake)
+  set_tests_properties(cpp_package_consumer PROPERTIES TIMEOUT 600)
+endif()
+
 # The command line, run as a user would (exit codes, one-line errors, JSON).
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -DCCBN=$<TARGET_FILE:ccbn> -DASSETS=${PROJECT_SOURCE_DIR}/assets

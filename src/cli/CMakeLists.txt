@@ -13,3 +13,4 @@ add_executable(ccbn
   snapshot_command.cpp)
 target_link_libraries(ccbn PRIVATE ccbn_core ccbn_scene ccbn_report ccbn_headless CLI11::CLI11 nlohmann_json::nlohmann_json)
 ccbn_warnings(ccbn)
+install(TARGETS ccbn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

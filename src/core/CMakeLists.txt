@@ -58,6 +58,22 @@ add_library(ccbn_core STATIC
   util/output_files.cpp
   util/memory_reuse.cpp
   util/parse_number.cpp)
-target_include_directories(ccbn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(ccbn::core ALIAS ccbn_core)
+set_target_properties(ccbn_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ccbn_core)
+target_include_directories(ccbn_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ccbn>)
 target_link_libraries(ccbn_core PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json PRIVATE nanoflann::nanoflann CGAL::CGAL CGAL::TBB_support ccbn::cholmod)
 ccbn_warnings(ccbn_core)
+
+# The installed package: find_package(ccbn) gives ccbn::core (no GL in it).
+install(TARGETS ccbn_core EXPORT ccbnTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ccbn FILES_MATCHING PATTERN "*.h")
+install(EXPORT ccbnTargets NAMESPACE ccbn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ccbn)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/third_party/cmake/ccbnConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/ccbnConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ccbn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ccbnConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ccbnConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ccbnConfigVersion.cmake
+        ${PROJECT_SOURCE_DIR}/third_party/cmake/CcbnCholmod.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ccbn)

@@ -6,3 +6,4 @@ add_executable(ccbn-viewer
 target_link_libraries(ccbn-viewer PRIVATE ccbn_core ccbn_render ccbn_scene ccbn_report ccbn_live ccbn_imgui_backends glfw OpenGL::GL CLI11::CLI11)
 ccbn_warnings(ccbn-viewer)
 add_dependencies(ccbn-viewer ccbn)  # the headless fallback runs the command line beside it
+install(TARGETS ccbn-viewer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

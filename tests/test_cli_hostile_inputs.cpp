@@ -247,3 +247,35 @@ TEST(CliHostileInputs, InterruptsWriteTheBestStateOrLeaveNothing) {
 
 }  // namespace
 }  // namespace ccbn
+
+namespace ccbn {
+namespace {
+
+TEST(CliBatch, SamplesAFolderReportsAFailureGoesOnAndResumes) {
+    test::TempDir dir;
+    fs::create_directory(dir.path("in"));
+    fs::copy_file(CCBN_ASSETS_DIR "/sphere966.off", dir.path("in/sphere.off"));
+    fs::copy_file(CCBN_ASSETS_DIR "/eight.off", dir.path("in/eight.off"));
+    std::ofstream(dir.path("in/broken.off")) << "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n";
+    std::ofstream(dir.path("in/notes.txt")) << "not a mesh\n";
+    CliRun first = run_ccbn({"batch", dir.path("in"), "--out", dir.path("out"), "-n", "200", "--jobs", "2"}, dir.path(""));
+    EXPECT_EQ(first.exit_code, 1) << first.err;  // one mesh failed
+    for (const char* name : {"sphere.ply", "sphere.json", "eight.ply", "eight.json", "batch.jsonl"})
+        EXPECT_TRUE(fs::exists(dir.path(std::string("out/") + name))) << name;
+    EXPECT_FALSE(fs::exists(dir.path("out/broken.ply")));
+    const std::string summary = read_bytes(dir.path("out/batch.jsonl"));
+    EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 3);
+    EXPECT_NE(summary.find("\"status\":\"failed\""), std::string::npos);
+    EXPECT_NE(summary.find("not a finite number"), std::string::npos);
+    EXPECT_NE(first.err.find("[3/3]"), std::string::npos) << first.err;
+    // A rerun skips what is written.
+    fs::remove(dir.path("in/broken.off"));
+    const std::string sphere_points = read_bytes(dir.path("out/sphere.ply"));
+    CliRun second = run_ccbn({"batch", dir.path("in"), "--out", dir.path("out"), "-n", "200"}, dir.path(""));
+    EXPECT_EQ(second.exit_code, 0) << second.err;
+    EXPECT_NE(second.err.find("2 done before"), std::string::npos) << second.err;
+    EXPECT_EQ(read_bytes(dir.path("out/sphere.ply")), sphere_points);
+}
+
+}  // namespace
+}  // namespace ccbn

@@ -1,12 +1,14 @@
 # The command line tool: core + render (headless OSMesa snapshots), never ImGui.
 add_executable(ccbn
   analyze_command.cpp
+  batch_command.cpp
   bench_command.cpp
   cli_common.cpp
   compare_command.cpp
   density_command.cpp
   main.cpp
   run_messages.cpp
+  sample_job.cpp
   optimizer_options.cpp
   rpd_command.cpp
   sample_command.cpp

@@ -189,7 +189,7 @@ void add_bench_command(CLI::App& app) {
     sample->add_option("--threads", sample_args->threads, "Worker threads (0: all cores)");
     sample->add_option("--runs", sample_args->runs, "Number of timed runs");
     sample->add_flag("--json", sample_args->json, "Print one JSON object");
-    add_optimizer_options(sample, options);
+    add_optimizer_options(sample, *options);
     sample->callback([sample_args, options] { run_bench_sample(*sample_args, *options); });
 }
 

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "analyze_command.h"
+#include "batch_command.h"
 #include "bench_command.h"
 #include "compare_command.h"
 #include "density_command.h"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
     ccbn::cli::add_analyze_command(app);
     ccbn::cli::add_compare_command(app);
     ccbn::cli::add_density_command(app);
+    ccbn::cli::add_batch_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {

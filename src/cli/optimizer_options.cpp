@@ -13,14 +13,14 @@ OptimizerParams OptimizerOptions::resolved() const {
     return p;
 }
 
-void add_optimizer_options(CLI::App* cmd, const std::shared_ptr<OptimizerOptions>& o) {
-    cmd->add_option("--vertex-step", o->vertex_step, "Vertex optimization: lloyd or lbfgs");
-    cmd->add_option("--step-rule", o->step_rule, "Newton step control: kmt (damped Newton) or armijo");
-    cmd->add_option("--solver", o->solver, "Newton systems: cholesky (CHOLMOD) or cg");
+void add_optimizer_options(CLI::App* cmd, OptimizerOptions& o) {
+    cmd->add_option("--vertex-step", o.vertex_step, "Vertex optimization: lloyd or lbfgs");
+    cmd->add_option("--step-rule", o.step_rule, "Newton step control: kmt (damped Newton) or armijo");
+    cmd->add_option("--solver", o.solver, "Newton systems: cholesky (CHOLMOD) or cg");
     for (const OptimizerParamField& field : optimizer_param_fields()) {
         const std::string option = std::string("--") + field.name;
-        if (field.real) cmd->add_option(option, o->params.*field.real, field.help);
-        else cmd->add_option(option, o->params.*field.count, field.help);
+        if (field.real) cmd->add_option(option, o.params.*field.real, field.help);
+        else cmd->add_option(option, o.params.*field.count, field.help);
     }
 }
 

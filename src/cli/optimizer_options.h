@@ -16,6 +16,7 @@ struct OptimizerOptions {
     OptimizerParams resolved() const;
 };
 
-void add_optimizer_options(CLI::App* cmd, const std::shared_ptr<OptimizerOptions>& options);
+/// `options` must outlive the parse (it is bound to the options).
+void add_optimizer_options(CLI::App* cmd, OptimizerOptions& options);
 
 }  // namespace ccbn::cli

@@ -1,0 +1,93 @@
+#include "sample_job.h"
+
+#include <iomanip>
+#include <iostream>
+#include <optional>
+
+#include "cli_common.h"
+#include "io/sample_output.h"
+#include "run_messages.h"
+#include "sampling/point_classes.h"
+#include "util/errors.h"
+#include "util/interruption.h"
+#include "util/output_files.h"
+
+namespace ccbn::cli {
+namespace {
+
+PointClasses classes_from(const SampleOptions& o) {
+    PointClasses classes;
+    if (!o.classes.empty()) {
+        classes.ratios = parse_ratio_list(o.classes, "--classes");
+        classes.shares = o.class_shares.empty() ? std::vector<double>(classes.ratios.size(), 1.0)
+                                                : parse_ratio_list(o.class_shares, "--class-shares");
+    } else if (!o.class_shares.empty()) {
+        throw InputError("--class-shares", "goes with --classes");
+    }
+    return classes;
+}
+
+/// The progress lines, and the first Ctrl-C as a stop with the best state.
+SampleProgress cli_progress(bool quiet) {
+    return [quiet](const SampleStep& step) -> std::optional<std::string> {
+        if (!quiet) std::cerr << progress_line(step) << '\n';
+        if (stop_requested()) return std::string("interrupted by ") + stop_signal_name();
+        return std::nullopt;
+    };
+}
+
+}  // namespace
+
+void add_sample_options(CLI::App* cmd, SampleOptions& o) {
+    cmd->add_option("-n", o.n, "Number of points")->required();
+    cmd->add_option("--seed", o.seed, "Random seed (same seed, same points)");
+    cmd->add_option("--method", o.method, "ccbn (the paper's), cvt, capcvt, poisson or random");
+    cmd->add_option(
+        "--features", o.features,
+        "Sharp features: auto[:ANGLE] (dihedral angle, default 60 degrees), a file of vertex index pairs, or none");
+    cmd->add_option("--density", o.density, kDensityHelp);
+    cmd->add_option("--classes", o.classes, "Multi-capacity: capacity ratios of the classes, e.g. 1:2");
+    cmd->add_option("--class-shares", o.class_shares, "Share of the points per class, e.g. 3:1 (default equal)");
+    cmd->add_flag("--ascii", o.ascii, "ASCII PLY output");
+    cmd->add_flag("--quiet", o.quiet, "No progress on stderr");
+    add_optimizer_options(cmd, o.optimizer);
+}
+
+SampleRequest sample_request(const SampleOptions& o) {
+    SampleRequest request;
+    request.method = parse_sampling_method(o.method);
+    request.params = o.optimizer.resolved();
+    request.n = o.n;
+    request.seed = o.seed;
+    request.classes = classes_from(o);
+    return request;
+}
+
+SampleJobOutcome run_sample_job(const SampleJob& job, const SampleOptions& options) {
+    SampleRequest request = sample_request(options);
+    const PointFileFormat format = point_format_for(job.output, options.ascii);
+    OutputFiles outputs;
+    add_inputs(outputs, job.mesh, options.density, options.features);
+    outputs.add(job.output, "-o");
+    if (!job.report.empty()) outputs.add(job.report, "--report");
+    LoadedMesh loaded = load_mesh_with_density(job.mesh, options.density);
+    request.features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, options.features));
+
+    SampleJobOutcome outcome;
+    {
+        std::optional<GracefulStop> graceful;  // a signal after this block ends the process (and removes temporaries)
+        if (job.graceful_stop) graceful.emplace();
+        outcome.result = sample_surface(loaded.mesh, request, cli_progress(options.quiet));
+    }
+    const SampleResult& result = outcome.result;
+    outputs.write(job.output, [&](std::ostream& out) { write_sample_points(out, format, sample_table(result)); });
+    outcome.analysis = analyze_point_set(loaded.mesh, result.points, result.diagram, result.targets);
+    if (!job.report.empty()) {
+        const nlohmann::json report = sample_report(request, result, loaded.mesh, outcome.analysis, job.mesh, options.density);
+        outputs.write(job.report, [&](std::ostream& out) { out << std::setprecision(17) << report.dump(1) << '\n'; });
+    }
+    outputs.commit();
+    return outcome;
+}
+
+}  // namespace ccbn::cli

@@ -174,6 +174,7 @@ void LiveOptimization::publish(const std::string& error) {
     snapshot->version = ++version_;
     snapshot->settings = settings_;
     snapshot->points = optimizer_->points();
+    snapshot->faces = optimizer_->point_triangles();
     snapshot->weights = optimizer_->weights();
     snapshot->targets = optimizer_->targets();
     snapshot->point_class = optimizer_->point_class();

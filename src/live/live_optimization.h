@@ -36,6 +36,7 @@ struct Snapshot {
     std::uint64_t version = 0;
     RunSettings settings;
     std::vector<Vec3> points;
+    std::vector<int> faces;          ///< the mesh triangle of each point
     std::vector<double> weights;
     std::vector<double> targets;
     std::vector<int> point_class;    ///< empty with one class

@@ -15,6 +15,8 @@
 #include "util/errors.h"
 #include "io/optimizer_report.h"
 #include "io/point_set_io.h"
+#include "io/sample_output.h"
+#include "sampling/surface_location.h"
 #include "render/gl.h"
 #include "render/image.h"
 #include "report/color_bar_labels.h"
@@ -333,10 +335,12 @@ void ViewerApp::export_panel() {
     ImGui::InputText("points", points_field_, sizeof points_field_);
     if (ImGui::Button("Save points"))
         report_errors(message_, [&] {
-            PointColumns columns;
-            columns.doubles.push_back({"capacity", &shown_->diagram.capacity});
-            columns.doubles.push_back({"target", &shown_->targets});
-            save_point_set(points_field_, shown_->points, shown_->weights, columns);
+            // The columns of ccbn sample's output: faces and barycentric coordinates too.
+            const std::vector<Vec3> barycentric = barycentric_coordinates(*mesh_, shown_->faces, shown_->points);
+            const SampleTable table{shown_->points, shown_->weights, shown_->diagram.capacity, shown_->targets,
+                                    shown_->faces,  barycentric,     shown_->point_class};
+            const PointFileFormat format = point_format_for(points_field_, false);
+            write_file_atomically(points_field_, [&](std::ostream& out) { write_sample_points(out, format, table); });
         });
     ImGui::InputText("report", report_field_, sizeof report_field_);
     if (ImGui::Button("Save report"))

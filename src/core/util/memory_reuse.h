@@ -6,7 +6,8 @@
 // in afresh. On the virtual machines this project is measured on a page
 // fault costs microseconds: at 100K sites the faults took a third of an RPD
 // (bunny, 2 threads: 510 ms with the default policy, 325 ms with reuse).
-// Call once at the start of main; the library itself never changes it.
+// Called at the start of the binaries' main and when the Python module is
+// imported; the library itself never changes it.
 
 namespace ccbn {
 

@@ -79,7 +79,10 @@ void OutputFiles::add_input(const std::string& path) {
 
 void OutputFiles::add(const std::string& path, const std::string& option) {
     if (path.empty()) throw OutputError(option, "an empty file name");
-    Output out{path, option, identify(path)};
+    Output out;
+    out.path = path;
+    out.option = option;
+    out.target = identify(path);
     for (const Identity& input : inputs_)
         if (input == out.target) throw OutputError(path, option + " names an input of this command; it would be overwritten");
     for (const Output& other : outputs_)

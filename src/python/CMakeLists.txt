@@ -1,7 +1,7 @@
 # The `ccbn` Python module (pybind11, numpy), built when Debian's
 # pybind11-dev and python3-dev are present: importable from build/python,
 # installed into CCBN_PYTHON_INSTALL_DIR by cmake --install.
-pybind11_add_module(ccbn_python
+pybind11_add_module(ccbn_python NO_EXTRAS
   error_bindings.cpp
   measure_bindings.cpp
   mesh_bindings.cpp

@@ -45,6 +45,8 @@ add_library(ccbn_core STATIC
   rpd/restricted_power_diagram.cpp
   rpd/site_neighbourhoods.cpp
   rpd/triangle_clipper.cpp
+  sampling/farthest_point_optimization.cpp
+  sampling/maximal_poisson_disk.cpp
   sampling/point_classes.cpp
   sampling/random_surface_points.cpp
   sampling/sample_elimination.cpp

@@ -10,7 +10,7 @@
 
 namespace ccbn {
 
-enum class SamplingMethod { Ccbn, Cvt, CapCvt, Poisson, Random };
+enum class SamplingMethod { Ccbn, Cvt, CapCvt, Poisson, Mps, Fpo, Random };
 
 /// \throw InputError("--method", ...) for an unknown name.
 SamplingMethod parse_sampling_method(const std::string& name);
@@ -22,10 +22,15 @@ struct BaselineParams {
     double capcvt_lambda = 50;         ///< CapCVT's capacity weight
 };
 
+struct BaselineRun {
+    std::vector<Vec3> points;
+    std::string note;  ///< what the method wants said (MPS: the count it reached, and r0)
+};
+
 /// Points of a baseline method (not Ccbn: that is CapacityOptimizer), with
-/// zero weights. progress(iteration, energy) during CVT and CapCVT.
-std::vector<Vec3> baseline_points(const SurfaceMesh& mesh, SamplingMethod method, int n, std::uint64_t seed,
-                                  const BaselineParams& params = {},
-                                  const std::function<void(int, double)>& progress = {});
+/// zero weights. progress(iteration, value): CVT and CapCVT's energy, FPO's
+/// smallest distance per sweep.
+BaselineRun baseline_points(const SurfaceMesh& mesh, SamplingMethod method, int n, std::uint64_t seed,
+                            const BaselineParams& params = {}, const std::function<void(int, double)>& progress = {});
 
 }  // namespace ccbn

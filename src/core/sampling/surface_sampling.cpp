@@ -58,13 +58,15 @@ void run_baseline(const SurfaceMesh& mesh, const SampleRequest& request, const S
         throw InputError("--classes", std::string("needs --method ccbn, not ") + to_string(request.method));
     if (request.features && !request.features->empty()) throw InputError("--features", "needs --method ccbn");
     const auto start = Clock::now();
-    result.points = baseline_points(mesh, request.method, request.n, request.seed, request.baseline,
-                                    [&](int iteration, double) {
-                                        if (!progress) return;
-                                        if (auto stop = progress({to_string(request.method), iteration, NAN,
-                                                                  seconds_since(start), nullptr}))
-                                            throw CancelledError(*stop);
-                                    });
+    BaselineRun run = baseline_points(mesh, request.method, request.n, request.seed, request.baseline,
+                                      [&](int iteration, double) {
+                                          if (!progress) return;
+                                          if (auto stop = progress({to_string(request.method), iteration, NAN,
+                                                                    seconds_since(start), nullptr}))
+                                              throw CancelledError(*stop);
+                                      });
+    result.points = std::move(run.points);
+    result.message = run.note;
     result.seconds = seconds_since(start);
     const std::vector<SurfacePoint> located = SurfaceProjector(mesh).closest_all(result.points);
     for (const SurfacePoint& p : located) result.face.push_back(p.triangle);

@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "analysis/dda_spectrum.h"
+#include "analysis/pair_correlation.h"
 #include "analysis/point_set_analysis.h"
+#include "analysis/spacing_statistics.h"
 #include "rpd/restricted_power_diagram.h"
 #include "sampling/random_surface_points.h"
 #include "test_meshes.h"
@@ -102,6 +104,61 @@ TEST(Analysis, RandomPointsHaveAFlatSpectrum) {
         }
     EXPECT_NEAR(sum / count, 1.0, 0.03);
     EXPECT_LT(a.spacing.min_relative, 0.1);  // random points come close
+}
+
+}  // namespace
+}  // namespace ccbn
+
+namespace ccbn {
+namespace {
+
+double pcf_at(const PairCorrelation& g, double r) {
+    size_t best = 0;
+    for (size_t k = 0; k < g.radius.size(); ++k)
+        if (std::abs(g.radius[k] - r) < std::abs(g.radius[best] - r)) best = k;
+    return g.value[best];
+}
+
+TEST(PairCorrelation, RandomPointsOnASphereGiveOne) {
+    const SurfaceMesh sphere = test::icosphere(4);
+    const int n = 20000;
+    const std::vector<Vec3> points = random_surface_points(sphere, n, 12);
+    const std::vector<double> spacing(n, hexagonal_spacing(surface_area(sphere), n));
+    const PairCorrelation g = pair_correlation(points, spacing);
+    double sum = 0;
+    int count = 0;
+    for (size_t k = 0; k < g.radius.size(); ++k) {
+        if (g.radius[k] < 0.5 || g.radius[k] > 2.9) continue;
+        EXPECT_NEAR(g.value[k], 1.0, 0.06) << "r = " << g.radius[k];
+        sum += g.value[k], ++count;
+    }
+    EXPECT_NEAR(sum / count, 1.0, 0.01);
+}
+
+TEST(PairCorrelation, AHexagonalLatticeHasPeaksAtItsDistances) {
+    HexLattice h = hex_lattice(60, 60, 0.1);
+    const std::vector<double> spacing(h.points.size(), 0.1);
+    const PairCorrelation g = pair_correlation(h.points, spacing);
+    // Lattice distances 1, sqrt(3), 2 (6 neighbours each): a shell of 6 at r
+    // under a kernel of width 0.05 reads 6.6 / r (less at the sides, where
+    // points miss neighbours); nothing in between or below.
+    EXPECT_GT(pcf_at(g, 1.0), 5.0);
+    for (double peak : {std::sqrt(3.0), 2.0}) EXPECT_GT(pcf_at(g, peak), 2.5) << "r = " << peak;
+    for (double gap : {0.5, 0.8, 1.4, 2.3}) EXPECT_LT(pcf_at(g, gap), 0.05) << "r = " << gap;
+}
+
+TEST(RadialPowerMeasures, WhiteNoiseHasNoBandAndALatticeOscillatesStrongly) {
+    const SurfaceMesh sphere = test::icosphere(4);
+    AnalysisOptions options;
+    const std::vector<Vec3> random = random_surface_points(sphere, 4000, 3);
+    const PointSetAnalysis white = analyze_point_set(sphere, random, std::vector<double>(4000, 0.0), {}, options);
+    EXPECT_LT(white.effective_nyquist, 0.1);
+    EXPECT_LT(white.oscillation, 0.6);
+    HexLattice h = hex_lattice(60, 60, 0.1);
+    const PointSetAnalysis lattice =
+        analyze_point_set(h.mesh, h.points, std::vector<double>(h.points.size(), 0.0), {}, options);
+    EXPECT_GT(lattice.effective_nyquist, 0.8);  // nothing below the first lattice frequency, 2/sqrt(3)
+    EXPECT_GT(lattice.oscillation, 2);
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 add_library(ccbn_core STATIC
   analysis/capacity_statistics.cpp
   analysis/dda_spectrum.cpp
+  analysis/pair_correlation.cpp
   analysis/point_set_analysis.cpp
+  analysis/radial_power_measures.cpp
   analysis/spacing_statistics.cpp
   analysis/valence_histogram.cpp
   features/feature_curves.cpp

@@ -2,23 +2,29 @@
 
 #include <cmath>
 
+#include "analysis/radial_power_measures.h"
 #include "rpd/restricted_power_diagram.h"
 #include "spatial/surface_projector.h"
 
 namespace ccbn {
 namespace {
 
-Spectrum surface_spectrum(const SurfaceMesh& mesh, const std::vector<Vec3>& points, const SpectrumParams& params) {
+/// Each point's normal and local spacing d_hex sqrt(rho_mean / rho), the frame the DDA and the PCF read in.
+struct LocalFrames {
+    std::vector<Vec3> normals;
+    std::vector<double> spacing;
+};
+
+LocalFrames local_frames(const SurfaceMesh& mesh, const std::vector<Vec3>& points) {
     const double area = surface_area(mesh), rho_mean = density_integral(mesh) / area;
     const double spacing = hexagonal_spacing(area, static_cast<int>(points.size()));
     SurfaceProjector projector(mesh);
-    std::vector<Vec3> normals;
-    std::vector<double> local_spacing;
+    LocalFrames frames;
     for (const SurfacePoint& p : projector.closest_all(points)) {
-        normals.push_back(triangle_normal(mesh, p.triangle));
-        local_spacing.push_back(spacing * std::sqrt(rho_mean / density_at(mesh, p.triangle, p.position)));
+        frames.normals.push_back(triangle_normal(mesh, p.triangle));
+        frames.spacing.push_back(spacing * std::sqrt(rho_mean / density_at(mesh, p.triangle, p.position)));
     }
-    return dda_spectrum(points, normals, local_spacing, params);
+    return frames;
 }
 
 }  // namespace
@@ -38,7 +44,13 @@ PointSetAnalysis analyze_point_set(const SurfaceMesh& mesh, const std::vector<Ve
                                  : capacity_statistics(rpd.capacity, targets);
     a.valence = valence_histogram(rpd.valence);
     a.spacing = spacing_statistics(points, surface_area(mesh));
-    if (options.spectrum) a.spectrum = surface_spectrum(mesh, points, options.spectrum_params);
+    const LocalFrames frames = local_frames(mesh, points);
+    a.pair_correlation = pair_correlation(points, frames.spacing);
+    if (options.spectrum) {
+        a.spectrum = dda_spectrum(points, frames.normals, frames.spacing, options.spectrum_params);
+        a.effective_nyquist = effective_nyquist_frequency(a.spectrum);
+        a.oscillation = power_oscillation(a.spectrum);
+    }
     return a;
 }
 

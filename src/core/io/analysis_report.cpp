@@ -31,13 +31,20 @@ nlohmann::json analysis_json(const PointSetAnalysis& a) {
         {"hexagonal_spacing", a.spacing.hexagonal_spacing},
         {"min_spacing_rel", a.spacing.min_relative},
         {"mean_spacing_rel", a.spacing.mean_relative},
+        // Schloemer's names for the last two: the smallest and the mean nearest-neighbour distance over d_hex.
+        {"normalized_min_distance", a.spacing.min_relative},
+        {"normalized_mean_min_distance", a.spacing.mean_relative},
+        {"pair_correlation", {{"radius_unit", "local spacing"}, {"radius", a.pair_correlation.radius},
+                              {"value", a.pair_correlation.value}}},
     };
     if (!a.spectrum.radial_power.empty())
         j["spectrum"] = {{"frequency_unit", "1 / hexagonal_spacing"},
                          {"radial_frequency", a.spectrum.radial_frequency},
                          {"radial_power", a.spectrum.radial_power},
                          {"anisotropy_frequency", a.spectrum.anisotropy_frequency},
-                         {"anisotropy_db", a.spectrum.anisotropy_db}};
+                         {"anisotropy_db", a.spectrum.anisotropy_db},
+                         {"effective_nyquist", a.effective_nyquist},
+                         {"oscillation", a.oscillation}};
     return j;
 }
 

@@ -66,7 +66,8 @@ foreach(row "| ccbn |" "| cvt |" "| random |" "radial_power.png" "capacity_vs_n.
   expect_contains("${md}" "${row}" "report.md")
 endforeach()
 foreach(file radial_power.png anisotropy.png capacity_vs_n.png ccbn_spectrum.png cvt_cells.png random.ply
-             radial_power.csv anisotropy.csv capacity_vs_n.csv summary.csv)
+             radial_power.csv anisotropy.csv capacity_vs_n.csv summary.csv pair_correlation.png pair_correlation.csv
+             time_vs_n.png time_vs_n.csv ccbn_points.png)
   if(NOT EXISTS ${WORK}/compare/${file})
     message(FATAL_ERROR "compare did not write ${file}")
   endif()
@@ -76,12 +77,34 @@ list(GET summary 1 ccbn_row)
 list(GET summary 2 cvt_row)
 string(REPLACE "," ";" ccbn_row "${ccbn_row}")
 string(REPLACE "," ";" cvt_row "${cvt_row}")
-list(GET ccbn_row 2 ccbn_std)
-list(GET cvt_row 2 cvt_std)
+list(GET ccbn_row 3 ccbn_std)  # method, points, seconds, capacity_rel_std, ...
+list(GET cvt_row 3 cvt_std)
 # if(LESS) compares as floating point, exponents included.
 if(NOT ccbn_std LESS 1e-6 OR NOT cvt_std GREATER 1e-3)
   message(FATAL_ERROR "capacity std: ccbn ${ccbn_std}, cvt ${cvt_std} (expected < 1e-6 and > 1e-3)")
 endif()
+
+# compare --paper: uniform and adaptive sections, every method, a point set
+# from a file as one more column, and the paper's claims.
+execute_process(COMMAND ${CCBN} sample ${SPHERE} -n 200 --method poisson -o ${WORK}/other.ply --quiet)
+execute_process(COMMAND ${CCBN} compare ${SPHERE} -n 200 --paper --sweep 100,200 --points other=${WORK}/other.ply
+                        --out ${WORK}/paper --size 160x120 --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "compare --paper failed (${rc}): ${err}")
+endif()
+file(READ ${WORK}/paper/report.md md)
+foreach(text "## uniform density" "## lfs density" "| mps |" "| fpo |" "| other |" "time_vs_n.png" "## Claims"
+             "FPO has the best spacing" "adaptive/mps_points.png")
+  expect_contains("${md}" "${text}" "compare --paper report.md")
+endforeach()
+foreach(file uniform/fpo_cells.png adaptive/mps.ply adaptive/other_spectrum.png uniform/time_vs_n.csv adaptive/summary.csv)
+  if(NOT EXISTS ${WORK}/paper/${file})
+    message(FATAL_ERROR "compare --paper did not write ${file}")
+  endif()
+endforeach()
+expect_one_line_failure("bad --points" compare ${SPHERE} -n 10 --sweep none --points "no name" --out ${WORK}/never)
+expect_one_line_failure("--points name taken" compare ${SPHERE} -n 10 --sweep none --points ccbn=${WORK}/other.ply --out ${WORK}/never)
 
 # ccbn density writes a mesh whose density the other commands read back.
 execute_process(COMMAND ${CCBN} density ${ASSETS}/bunny00.off --mode lfs:50 -o ${WORK}/bunny_lfs.ply

@@ -5,6 +5,8 @@ add_executable(ccbn
   bench_command.cpp
   cli_common.cpp
   compare_command.cpp
+  compare_files.cpp
+  compare_section.cpp
   density_command.cpp
   main.cpp
   run_messages.cpp

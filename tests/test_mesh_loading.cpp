@@ -164,6 +164,12 @@ TEST(MeshLoading, ReadsObjPlyAndStlVariants) {
     EXPECT_EQ(b.mesh.vertex_count(), 4);
     EXPECT_NEAR(surface_area(b.mesh), 4.0, 1e-12);
 
+    // A coordinate beyond float range is still a double: no vertex dropped, no index shifted.
+    LoadedMesh big = load_mesh(dir.file("big.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 4\nf 1 2 3\n"));
+    ASSERT_EQ(big.mesh.vertex_count(), 4);
+    EXPECT_EQ(big.mesh.positions[1].x(), 1e39);
+    EXPECT_EQ(big.mesh.triangles[0], (Triangle{0, 2, 3}));
+
     LoadedMesh bom = load_mesh(dir.file("bom.off", "\xEF\xBB\xBF" + kTetra));
     EXPECT_EQ(bom.mesh.triangle_count(), 4);
     LoadedMesh coff = load_mesh(dir.file("c.off", "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2\n"));

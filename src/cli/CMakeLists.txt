@@ -14,7 +14,8 @@ add_executable(ccbn
   optimizer_options.cpp
   rpd_command.cpp
   sample_command.cpp
-  snapshot_command.cpp)
+  snapshot_command.cpp
+  subdivide_command.cpp)
 target_link_libraries(ccbn PRIVATE ccbn_core ccbn_scene ccbn_report ccbn_headless CLI11::CLI11 nlohmann_json::nlohmann_json)
 ccbn_warnings(ccbn)
 install(TARGETS ccbn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

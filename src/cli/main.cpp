@@ -10,6 +10,7 @@
 #include "rpd_command.h"
 #include "sample_command.h"
 #include "snapshot_command.h"
+#include "subdivide_command.h"
 #include "util/errors.h"
 #include "util/interruption.h"
 #include "util/memory_reuse.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
     ccbn::cli::add_compare_command(app);
     ccbn::cli::add_density_command(app);
     ccbn::cli::add_batch_command(app);
+    ccbn::cli::add_subdivide_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {

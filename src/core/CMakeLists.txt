@@ -27,6 +27,7 @@ add_library(ccbn_core STATIC
   io/sample_output.cpp
   mesh/mesh_edges.cpp
   mesh/mesh_loader.cpp
+  mesh/mesh_subdivision.cpp
   mesh/mesh_topology.cpp
   mesh/polygon_triangulation.cpp
   mesh/surface_mesh.cpp

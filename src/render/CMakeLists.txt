@@ -17,7 +17,11 @@ add_library(ccbn_render STATIC
   offscreen_target.cpp
   renderer.cpp
   shader_program.cpp
+  stb_image_implementation.cpp
   ${CCBN_EMBEDDED_SHADERS})
+if(CCBN_SANITIZE MATCHES "undefined")
+  set_source_files_properties(stb_image_implementation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=shift)
+endif()
 target_include_directories(ccbn_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ccbn_render PUBLIC ccbn_core glm::glm PRIVATE ccbn::stb nlohmann_json::nlohmann_json)
 ccbn_warnings(ccbn_render)

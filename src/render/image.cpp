@@ -8,9 +8,6 @@
 #include "util/output_files.h"
 #include "util/errors.h"
 
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
 #include <stb_image.h>
 #include <stb_image_write.h>
 

@@ -17,8 +17,13 @@ std::string read_input_file(const std::string& path) {
     if (S_ISDIR(info.st_mode)) throw FileAccessError(path, "is a directory, not a file");
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (!file) throw FileAccessError(path, std::string("cannot open: ") + std::strerror(errno));
+    // A regular file in one read into a buffer of its size; other files
+    // (pipes, devices) in chunks until their end.
     std::string bytes;
-    if (S_ISREG(info.st_mode)) bytes.reserve(static_cast<size_t>(info.st_size));
+    if (S_ISREG(info.st_mode)) {
+        bytes.resize(static_cast<size_t>(info.st_size));
+        bytes.resize(std::fread(bytes.data(), 1, bytes.size(), file));
+    }
     char chunk[1 << 16];
     size_t got = 0;
     while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.append(chunk, got);

@@ -10,4 +10,7 @@ namespace ccbn {
 /// The file's bytes.
 void write_mesh_with_density(const SurfaceMesh& mesh, std::ostream& out);
 
+/// The mesh as OFF text, 17 significant digits (the doubles read back exactly).
+void write_mesh_off(const SurfaceMesh& mesh, std::ostream& out);
+
 }  // namespace ccbn

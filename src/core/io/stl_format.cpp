@@ -5,12 +5,12 @@
 // soup has the surface's topology.
 #include <cstdint>
 #include <cstring>
-#include <unordered_map>
 
 #include "io/input_file.h"
 #include "io/mesh_formats.h"
 #include "io/soup_checks.h"
 #include "io/text_lines.h"
+#include "mesh/mesh_topology.h"
 #include "util/errors.h"
 
 namespace ccbn {
@@ -19,28 +19,26 @@ namespace {
 constexpr size_t kBinaryHeader = 84;
 constexpr size_t kBinaryTriangle = 50;
 
-struct CornerHash {
-    size_t operator()(const Vec3& p) const {
-        std::hash<double> h;
-        return h(p.x()) ^ (h(p.y()) * 31) ^ (h(p.z()) * 1000003);
-    }
-};
-
 /// Corners in, one vertex per distinct position out (first occurrence order).
 class CornerMerger {
 public:
     explicit CornerMerger(PolygonSoup& soup) : soup_(soup) {}
     void add(const Vec3& p) {
-        // +0.0 and -0.0 are one point.
-        const Vec3 key(p.x() + 0.0, p.y() + 0.0, p.z() + 0.0);
-        auto [it, inserted] = index_.emplace(key, static_cast<int>(soup_.positions.size()));
-        if (inserted) soup_.positions.push_back(p);
-        soup_.corners.push_back(it->second);
+        corners_.push_back(p);
+        soup_.corners.push_back(static_cast<int>(soup_.corners.size()));
+    }
+    /// Replaces the corner list by indices of the distinct positions.
+    void merge() {
+        int distinct = 0;
+        const std::vector<int> id = equal_position_classes(corners_, distinct);
+        soup_.positions.resize(distinct);
+        for (size_t k = 0; k < corners_.size(); ++k) soup_.positions[id[k]] = corners_[k];
+        soup_.corners = id;
     }
 
 private:
     PolygonSoup& soup_;
-    std::unordered_map<Vec3, int, CornerHash> index_;
+    std::vector<Vec3> corners_;
 };
 
 bool looks_binary(std::string_view bytes) {
@@ -68,6 +66,7 @@ PolygonSoup read_binary_stl(std::string_view bytes, const std::string& path) {
         }
         soup.end_face();
     }
+    merger.merge();
     return soup;
 }
 
@@ -103,6 +102,7 @@ public:
             if (LineTokens(line).next() == "solid") fail("several solids in one file are not supported");
             fail("content after 'endsolid'");
         }
+        merger.merge();
         return soup;
     }
 

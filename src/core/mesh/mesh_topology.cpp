@@ -1,33 +1,14 @@
 #include "mesh/mesh_topology.h"
 
 #include <algorithm>
-#include <map>
-#include <set>
+#include <array>
+#include <cstdint>
 #include <numeric>
 #include <sstream>
-#include <unordered_map>
+#include <tbb/parallel_sort.h>
 
 namespace ccbn {
 namespace {
-
-struct PositionHash {
-    size_t operator()(const Vec3& p) const {
-        std::hash<double> h;
-        return h(p.x()) ^ (h(p.y()) * 31) ^ (h(p.z()) * 1000003);
-    }
-};
-struct PositionEqual {
-    bool operator()(const Vec3& a, const Vec3& b) const { return a == b; }
-};
-
-std::vector<int> merge_equal_positions(const SurfaceMesh& mesh, int& distinct) {
-    std::unordered_map<Vec3, int, PositionHash, PositionEqual> first;
-    std::vector<int> id(mesh.positions.size());
-    for (size_t v = 0; v < mesh.positions.size(); ++v)
-        id[v] = first.emplace(mesh.positions[v], static_cast<int>(first.size())).first->second;
-    distinct = static_cast<int>(first.size());
-    return id;
-}
 
 int find_root(std::vector<int>& parent, int x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -36,34 +17,70 @@ int find_root(std::vector<int>& parent, int x) {
 
 }  // namespace
 
+std::vector<int> equal_position_classes(const std::vector<Vec3>& points, int& classes) {
+    const int n = static_cast<int>(points.size());
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    auto less = [&](int a, int b) {
+        const Vec3 &p = points[a], &q = points[b];
+        if (p.x() != q.x()) return p.x() < q.x();
+        if (p.y() != q.y()) return p.y() < q.y();
+        if (p.z() != q.z()) return p.z() < q.z();
+        return a < b;
+    };
+    tbb::parallel_sort(order.begin(), order.end(), less);
+    // Each run of equal positions is represented by its first (smallest) index.
+    std::vector<int> representative(n);
+    for (int k = 0; k < n;) {
+        int end = k;
+        while (end < n && points[order[end]] == points[order[k]]) representative[order[end++]] = order[k];
+        k = end;
+    }
+    std::vector<int> id(n);
+    classes = 0;
+    for (int v = 0; v < n; ++v) id[v] = representative[v] == v ? classes++ : id[representative[v]];
+    return id;
+}
+
 MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     MeshTopology topo;
     topo.vertices = mesh.vertex_count();
     topo.triangles = mesh.triangle_count();
-    std::vector<int> id = merge_equal_positions(mesh, topo.distinct_positions);
+    const std::vector<int> id = equal_position_classes(mesh.positions, topo.distinct_positions);
 
-    std::map<std::pair<int, int>, int> edge_faces;
+    // Edges and triangles as sorted index tuples, counted by sorting: a
+    // million-face mesh takes a fraction of a second (a std::map took seconds).
+    std::vector<std::uint64_t> edges;
+    std::vector<std::array<int, 3>> corners;
+    edges.reserve(3 * static_cast<size_t>(mesh.triangle_count()));
+    corners.reserve(mesh.triangle_count());
     std::vector<int> parent(topo.distinct_positions);
     std::iota(parent.begin(), parent.end(), 0);
     std::vector<char> used(topo.distinct_positions, 0);
-    std::set<std::array<int, 3>> seen;
     for (int t = 0; t < mesh.triangle_count(); ++t) {
         if (triangle_area(mesh, t) <= 0) ++topo.degenerate_triangles;
-        std::array<int, 3> corners = {id[mesh.triangles[t][0]], id[mesh.triangles[t][1]], id[mesh.triangles[t][2]]};
-        std::sort(corners.begin(), corners.end());
-        if (!seen.insert(corners).second) ++topo.duplicate_triangles;
+        std::array<int, 3> c = {id[mesh.triangles[t][0]], id[mesh.triangles[t][1]], id[mesh.triangles[t][2]]};
         for (int k = 0; k < 3; ++k) {
-            int a = id[mesh.triangles[t][k]], b = id[mesh.triangles[t][(k + 1) % 3]];
+            const int a = c[k], b = c[(k + 1) % 3];
             used[a] = 1;
             if (a == b) continue;
-            ++edge_faces[{std::min(a, b), std::max(a, b)}];
+            edges.push_back((std::uint64_t(std::min(a, b)) << 32) | std::uint32_t(std::max(a, b)));
             parent[find_root(parent, a)] = find_root(parent, b);
         }
+        std::sort(c.begin(), c.end());
+        corners.push_back(c);
     }
-    for (const auto& [edge, faces] : edge_faces) {
-        if (faces == 1) ++topo.boundary_edges;
-        if (faces > 2) ++topo.non_manifold_edges;
+    tbb::parallel_sort(edges.begin(), edges.end());
+    for (size_t k = 0; k < edges.size();) {
+        size_t end = k;
+        while (end < edges.size() && edges[end] == edges[k]) ++end;
+        if (end - k == 1) ++topo.boundary_edges;
+        if (end - k > 2) ++topo.non_manifold_edges;
+        k = end;
     }
+    tbb::parallel_sort(corners.begin(), corners.end());
+    for (size_t k = 1; k < corners.size(); ++k)
+        if (corners[k] == corners[k - 1]) ++topo.duplicate_triangles;
     for (int v = 0; v < topo.distinct_positions; ++v)
         if (used[v] && find_root(parent, v) == v) ++topo.components;
     return topo;

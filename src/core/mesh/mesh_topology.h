@@ -18,6 +18,10 @@ struct MeshTopology {
     int components = 0;          ///< connected through shared positions
 };
 
+/// For each point, the number of its class of exactly equal positions
+/// (+0.0 and -0.0 equal), classes numbered in order of first occurrence.
+std::vector<int> equal_position_classes(const std::vector<Vec3>& points, int& classes);
+
 /// Computes the counts on vertices merged by exact position, so that a reader
 /// that split non-manifold vertices does not hide them.
 MeshTopology analyze_topology(const SurfaceMesh& mesh);

@@ -41,8 +41,8 @@ TEST(MeshLoading, ReadsSphereWithCommentsBeforeTheHeader) {
     LoadedMesh m = load_mesh(CCBN_ASSETS_DIR "/sphere966.off");
     EXPECT_EQ(m.mesh.vertex_count(), 926);
     EXPECT_EQ(m.mesh.triangle_count(), 1848);
-    EXPECT_EQ(m.topology.boundary_edges, 0);
-    EXPECT_EQ(m.topology.components, 1);
+    EXPECT_EQ(analyze_topology(m.mesh).boundary_edges, 0);
+    EXPECT_EQ(analyze_topology(m.mesh).components, 1);
     for (double rho : m.mesh.density) EXPECT_EQ(rho, 1.0);
 }
 
@@ -51,9 +51,9 @@ TEST(MeshLoading, ReadsAndCountsTheSharedMeshes) {
     if (!std::filesystem::exists(dir + "/mushroom.off")) GTEST_SKIP() << "shared meshes not present";
     LoadedMesh mushroom = load_mesh(dir + "/mushroom.off");
     EXPECT_EQ(mushroom.mesh.triangle_count(), 4608);
-    EXPECT_EQ(mushroom.topology.boundary_edges, 64);
+    EXPECT_EQ(analyze_topology(mushroom.mesh).boundary_edges, 64);
     LoadedMesh eight = load_mesh(dir + "/eight.off");
-    EXPECT_EQ(eight.topology.boundary_edges, 0);
+    EXPECT_EQ(analyze_topology(eight.mesh).boundary_edges, 0);
     // Closed triangle mesh: V - E + F = V - F/2 = 2 - 2 genus, genus 2.
     EXPECT_EQ(eight.mesh.vertex_count() - eight.mesh.triangle_count() / 2, -2);
 }
@@ -154,7 +154,7 @@ TEST(MeshLoading, ReadsObjPlyAndStlVariants) {
                                                      "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\n"
                                                      "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n"));
     EXPECT_EQ(s.mesh.vertex_count(), 4);
-    EXPECT_EQ(s.topology.boundary_edges, 4);
+    EXPECT_EQ(analyze_topology(s.mesh).boundary_edges, 4);
     EXPECT_NEAR(surface_area(s.mesh), 1.0, 1e-12);
 
     // Binary STL, even one whose header starts with "solid".
@@ -203,8 +203,8 @@ TEST(MeshLoading, NonManifoldAndDuplicateFacesKeepTheFilesVertices) {
     EXPECT_EQ(m.mesh.vertex_count(), 5);
     EXPECT_EQ(m.mesh.triangle_count(), 4);
     EXPECT_EQ(m.mesh.density[4], 5.0);
-    EXPECT_EQ(m.topology.non_manifold_edges, 1);
-    EXPECT_EQ(m.topology.duplicate_triangles, 1);
+    EXPECT_EQ(analyze_topology(m.mesh).non_manifold_edges, 1);
+    EXPECT_EQ(analyze_topology(m.mesh).duplicate_triangles, 1);
 }
 
 TEST(MeshLoading, DensityFromATextFile) {
@@ -243,10 +243,10 @@ TEST(MeshLoading, ReportsDegenerateNonManifoldBoundaryAndComponents) {
                                "OFF\n9 5 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n5 5 5\n6 5 5\n5 6 5\n7 5 5\n"
                                "3 0 1 2\n3 1 0 3\n3 0 1 4\n3 5 6 7\n3 5 6 8\n");
     LoadedMesh m = load_mesh(off);
-    EXPECT_EQ(m.topology.non_manifold_edges, 1);
-    EXPECT_EQ(m.topology.degenerate_triangles, 1);
-    EXPECT_EQ(m.topology.components, 2);
-    EXPECT_GT(m.topology.boundary_edges, 0);
+    EXPECT_EQ(analyze_topology(m.mesh).non_manifold_edges, 1);
+    EXPECT_EQ(analyze_topology(m.mesh).degenerate_triangles, 1);
+    EXPECT_EQ(analyze_topology(m.mesh).components, 2);
+    EXPECT_GT(analyze_topology(m.mesh).boundary_edges, 0);
     EXPECT_EQ(m.mesh.triangle_count(), 5);
 }
 

@@ -48,7 +48,7 @@ TEST(CapacityOptimizer, ConvergesOnASphere) { expect_converges(test::icosphere(3
 
 TEST(CapacityOptimizer, ConvergesOnAGenusTwoSurface) {
     LoadedMesh eight = load_mesh(CCBN_ASSETS_DIR "/eight.off");
-    ASSERT_EQ(eight.topology.boundary_edges, 0);
+    ASSERT_EQ(analyze_topology(eight.mesh).boundary_edges, 0);
     expect_converges(eight.mesh, setup_for(400));
 }
 

@@ -54,7 +54,7 @@ void run_rpd(const RpdArguments& args) {
         return;
     }
     std::cout << std::setprecision(12) << "sites:            " << rpd.site_count() << '\n'
-              << "mesh:             " << describe(loaded.topology) << '\n'
+              << "mesh:             " << describe(analyze_topology(loaded.mesh)) << '\n'
               << "density integral: " << mass << '\n'
               << "sum of capacities:" << ' ' << rpd.total_capacity() << '\n'
               << std::setprecision(6) << "capacity rel std: " << stats.relative_std << '\n'

@@ -11,6 +11,7 @@ namespace {
 /// A mesh file as loaded: its arrays are views of the loaded data.
 struct PyMesh {
     LoadedMesh loaded;
+    MeshTopology topology;
     std::string path;
 };
 
@@ -39,9 +40,9 @@ void bind_mesh(py::module_& m) {
             },
             "float64 (nv,): the file's PLY property `density`, or None")
         .def_property_readonly("path", [](const PyMesh& mesh) { return mesh.path; })
-        .def_property_readonly("topology_summary", [](const PyMesh& mesh) { return describe(mesh.loaded.topology); })
+        .def_property_readonly("topology_summary", [](const PyMesh& mesh) { return describe(mesh.topology); })
         .def("__repr__", [](const PyMesh& mesh) {
-            return "<ccbn.Mesh " + mesh.path + ": " + describe(mesh.loaded.topology) + ">";
+            return "<ccbn.Mesh " + mesh.path + ": " + describe(mesh.topology) + ">";
         });
 
     m.def(
@@ -51,6 +52,7 @@ void bind_mesh(py::module_& m) {
             {
                 py::gil_scoped_release release;
                 mesh.loaded = ccbn::load_mesh(path);
+                mesh.topology = analyze_topology(mesh.loaded.mesh);
             }
             mesh.path = path;
             return mesh;

@@ -57,7 +57,7 @@ bool ViewerApp::load_mesh(const std::string& path) {
         auto live = std::make_unique<live::LiveOptimization>(mesh, settings_, style_);
         live_ = std::move(live);  // the previous run (if any) stops and joins here
         mesh_ = mesh;
-        topology_ = loaded.topology;
+        topology_ = analyze_topology(loaded.mesh);
         mesh_path_ = path;
         std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
         shown_.reset();

@@ -3,35 +3,49 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <string_view>
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "util/errors.h"
 
 namespace ccbn {
 
-std::string read_input_file(const std::string& path) {
-    struct stat info {};
-    if (::stat(path.c_str(), &info) != 0)
+InputBytes::InputBytes(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0)
         throw FileAccessError(path, errno == ENOENT ? "no such file" : std::string("cannot open: ") + std::strerror(errno));
-    if (S_ISDIR(info.st_mode)) throw FileAccessError(path, "is a directory, not a file");
-    std::FILE* file = std::fopen(path.c_str(), "rb");
-    if (!file) throw FileAccessError(path, std::string("cannot open: ") + std::strerror(errno));
-    // A regular file in one read into a buffer of its size; other files
-    // (pipes, devices) in chunks until their end.
-    std::string bytes;
-    if (S_ISREG(info.st_mode)) {
-        bytes.resize(static_cast<size_t>(info.st_size));
-        bytes.resize(std::fread(bytes.data(), 1, bytes.size(), file));
+    struct stat info {};
+    if (::fstat(fd, &info) != 0 || S_ISDIR(info.st_mode)) {
+        ::close(fd);
+        throw FileAccessError(path, "is a directory, not a file");
+    }
+    if (S_ISREG(info.st_mode) && info.st_size > 0) {
+        void* mapped = ::mmap(nullptr, static_cast<size_t>(info.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+        if (mapped != MAP_FAILED) {
+            mapped_ = mapped;
+            mapped_size_ = static_cast<size_t>(info.st_size);
+            ::madvise(mapped_, mapped_size_, MADV_SEQUENTIAL);
+            view_ = std::string_view(static_cast<const char*>(mapped_), mapped_size_);
+            ::close(fd);
+            return;
+        }
     }
     char chunk[1 << 16];
-    size_t got = 0;
-    while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.append(chunk, got);
-    const bool failed = std::ferror(file);
-    std::fclose(file);
-    if (failed) throw InputError(path, "reading failed");
-    return bytes;
+    ssize_t got = 0;
+    while ((got = ::read(fd, chunk, sizeof chunk)) > 0) read_.append(chunk, static_cast<size_t>(got));
+    const int error = errno;
+    ::close(fd);
+    if (got < 0) throw InputError(path, std::string("reading failed: ") + std::strerror(error));
+    view_ = read_;
 }
+
+InputBytes::~InputBytes() {
+    if (mapped_) ::munmap(mapped_, mapped_size_);
+}
+
+std::string read_input_file(const std::string& path) { return std::string(InputBytes(path).view()); }
 
 std::string_view without_byte_order_mark(std::string_view text) {
     if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.remove_prefix(3);

@@ -7,7 +7,25 @@
 
 namespace ccbn {
 
-/// \throw InputError naming `path`: missing, unreadable, a directory.
+/// A regular file mapped into memory (its pages come from the page cache,
+/// nothing is copied); a pipe or device read to its end.
+class InputBytes {
+public:
+    /// \throw FileAccessError naming `path`: missing, unreadable, a directory.
+    explicit InputBytes(const std::string& path);
+    ~InputBytes();
+    InputBytes(const InputBytes&) = delete;
+    InputBytes& operator=(const InputBytes&) = delete;
+    std::string_view view() const { return view_; }
+
+private:
+    void* mapped_ = nullptr;
+    size_t mapped_size_ = 0;
+    std::string read_;  ///< when not mapped
+    std::string_view view_;
+};
+
+/// The same as a string (small files: density values, views, lists).
 std::string read_input_file(const std::string& path);
 
 /// `text` without a leading UTF-8 byte order mark (some editors write one).

@@ -253,44 +253,54 @@ void read_ascii(std::string_view data, const Header& header, const std::string& 
 
 // --- binary ----------------------------------------------------------------
 
+/// How to read one value of a type: its size and a decoder picked once per
+/// property, so the per-value path has no switch on the type.
+struct Decoder {
+    size_t size;
+    double (*decode)(const unsigned char*);
+};
+
+template <class T>
+double decode_as(const unsigned char* bytes) {
+    T v;
+    std::memcpy(&v, bytes, sizeof(T));
+    return static_cast<double>(v);
+}
+
+Decoder decoder_for(PlyType type) {
+    switch (type) {
+        case PlyType::Int8: return {1, decode_as<std::int8_t>};
+        case PlyType::UInt8: return {1, decode_as<std::uint8_t>};
+        case PlyType::Int16: return {2, decode_as<std::int16_t>};
+        case PlyType::UInt16: return {2, decode_as<std::uint16_t>};
+        case PlyType::Int32: return {4, decode_as<std::int32_t>};
+        case PlyType::UInt32: return {4, decode_as<std::uint32_t>};
+        case PlyType::Float32: return {4, decode_as<float>};
+        case PlyType::Float64: return {8, decode_as<double>};
+    }
+    return {8, decode_as<double>};
+}
+
 class BinaryCursor {
 public:
     BinaryCursor(std::string_view data, bool swap) : data_(data), swap_(swap) {}
     size_t left() const { return data_.size() - offset_; }
 
-    bool read(PlyType type, double& value) {
-        const size_t size = type_size(type);
-        if (left() < size) return false;
+    bool read(const Decoder& d, double& value) {
+        if (left() < d.size) return false;
+        const unsigned char* at = reinterpret_cast<const unsigned char*>(data_.data()) + offset_;
+        offset_ += d.size;
+        if (!swap_) {
+            value = d.decode(at);
+            return true;
+        }
         unsigned char bytes[8];
-        std::memcpy(bytes, data_.data() + offset_, size);
-        offset_ += size;
-        if (swap_)
-            for (size_t k = 0; k < size / 2; ++k) std::swap(bytes[k], bytes[size - 1 - k]);
-        value = decode(bytes, type);
+        for (size_t k = 0; k < d.size; ++k) bytes[k] = at[d.size - 1 - k];
+        value = d.decode(bytes);
         return true;
     }
 
 private:
-    template <class T>
-    static double as(const unsigned char* bytes) {
-        T v;
-        std::memcpy(&v, bytes, sizeof(T));
-        return static_cast<double>(v);
-    }
-    static double decode(const unsigned char* b, PlyType type) {
-        switch (type) {
-            case PlyType::Int8: return as<std::int8_t>(b);
-            case PlyType::UInt8: return as<std::uint8_t>(b);
-            case PlyType::Int16: return as<std::int16_t>(b);
-            case PlyType::UInt16: return as<std::uint16_t>(b);
-            case PlyType::Int32: return as<std::int32_t>(b);
-            case PlyType::UInt32: return as<std::uint32_t>(b);
-            case PlyType::Float32: return as<float>(b);
-            case PlyType::Float64: return as<double>(b);
-        }
-        return 0;
-    }
-
     std::string_view data_;
     size_t offset_ = 0;
     bool swap_;
@@ -301,25 +311,32 @@ void read_binary(std::string_view data, const Header& header, const std::string&
     BinaryCursor cursor(data, swap);
     for (const ElementSpec& e : header.elements) {
         PlyElementData columns = empty_columns(e);
+        std::vector<Decoder> value_decoder, count_decoder;
+        for (const PropertySpec& p : e.properties) {
+            value_decoder.push_back(decoder_for(p.type));
+            count_decoder.push_back(decoder_for(p.count_type));
+        }
+        for (PlyListColumn& list : columns.lists) list.values.reserve(3 * e.count);  // triangles, mostly
         for (size_t row = 0; row < e.count; ++row) {
             size_t scalar = 0, list = 0;
-            for (const PropertySpec& p : e.properties) {
+            for (size_t k = 0; k < e.properties.size(); ++k) {
+                const PropertySpec& p = e.properties[k];
                 double value = 0;
                 if (!p.is_list) {
-                    if (!cursor.read(p.type, value))
+                    if (!cursor.read(value_decoder[k], value))
                         throw InputError(row_where(path, e, row) + "the file ends in property " + p.name);
                     columns.scalars[scalar++].values.push_back(value);
                     continue;
                 }
                 PlyListColumn& column = columns.lists[list++];
                 double items = 0;
-                if (!cursor.read(p.count_type, items))
+                if (!cursor.read(count_decoder[k], items))
                     throw InputError(row_where(path, e, row) + "the file ends in property " + p.name);
                 if (items < 0) throw InputError(row_where(path, e, row) + "property " + p.name + " has a negative count");
-                if (items * type_size(p.type) > cursor.left())
+                if (items * value_decoder[k].size > cursor.left())
                     throw InputError(row_where(path, e, row) + "the file ends in property " + p.name);
-                for (double k = 0; k < items; ++k) {
-                    cursor.read(p.type, value);
+                for (double i = 0; i < items; ++i) {
+                    cursor.read(value_decoder[k], value);
                     column.values.push_back(value);
                 }
                 column.start.push_back(column.values.size());

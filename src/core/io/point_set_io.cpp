@@ -22,7 +22,7 @@ bool has_ply_extension(const std::string& path) {
 }
 
 PointSet read_ply_points(const std::string& path) {
-    const PlyData ply = read_ply(read_input_file(path), path);
+    const PlyData ply = read_ply(InputBytes(path).view(), path);
     const PlyElementData* vertices = ply.element("vertex");
     if (!vertices) throw InputError(path, "the PLY file has no vertex element");
     const PlyScalarColumn* axes[3] = {vertices->scalar("x"), vertices->scalar("y"), vertices->scalar("z")};
@@ -50,8 +50,8 @@ PointSet read_ply_points(const std::string& path) {
 }
 
 PointSet read_text_points(const std::string& path) {
-    const std::string text = read_input_file(path);
-    TextLines lines(without_byte_order_mark(text), '#');
+    const InputBytes file(path);
+    TextLines lines(without_byte_order_mark(file.view()), '#');
     PointSet set;
     std::string_view line;
     while (lines.next(line)) {

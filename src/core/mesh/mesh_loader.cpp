@@ -27,7 +27,7 @@ bool only_whitespace(std::string_view bytes) {
     return std::all_of(bytes.begin(), bytes.end(), [](unsigned char c) { return std::isspace(c); });
 }
 
-PolygonSoup read_soup(const std::string& path, const std::string& ext, const std::string& bytes) {
+PolygonSoup read_soup(const std::string& path, const std::string& ext, std::string_view bytes) {
     if (only_whitespace(without_byte_order_mark(bytes))) throw InputError(path, "the file is empty");
     if (ext == "off") return read_off(bytes, path);
     if (ext == "obj") return read_obj(bytes, path);
@@ -79,8 +79,8 @@ void check_coordinates(const SurfaceMesh& mesh, const std::string& source) {
 }  // namespace
 
 std::vector<double> load_density_file(const std::string& path, int vertex_count) {
-    const std::string text = read_input_file(path);
-    TextLines lines(without_byte_order_mark(text), '#');
+    const InputBytes file(path);
+    TextLines lines(without_byte_order_mark(file.view()), '#');
     std::vector<double> density;
     std::string_view line;
     while (lines.next(line)) {
@@ -118,12 +118,12 @@ void validate_mesh(const SurfaceMesh& mesh, const std::string& source) {
 }
 
 LoadedMesh load_mesh(const std::string& path, const std::string& density_path) {
-    const std::string bytes = read_input_file(path);  // first: "missing" and "a directory" come before the format
+    const InputBytes file(path);  // first: "missing" and "a directory" come before the format
     const std::string ext = lowercase_extension(path);
     if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
         throw InputError(path, "unknown mesh format '" + ext + "' (expected .off, .obj, .ply or .stl)");
 
-    PolygonSoup soup = read_soup(path, ext, bytes);
+    PolygonSoup soup = read_soup(path, ext, file.view());
     std::vector<double> density = std::move(soup.density);
     LoadedMesh loaded = to_surface_mesh(soup, path);
     if (!density.empty()) check_density(density, path + " (property density)");
@@ -133,7 +133,6 @@ LoadedMesh load_mesh(const std::string& path, const std::string& density_path) {
     loaded.mesh.density = std::move(density);
 
     validate_mesh(loaded.mesh, path);
-    loaded.topology = analyze_topology(loaded.mesh);
     order_spatially(loaded.mesh);
     return loaded;
 }

@@ -9,9 +9,10 @@
 
 namespace ccbn {
 
+/// (The topology counts are analyze_topology(mesh), for those who show them:
+/// at a million faces they take a third of a load.)
 struct LoadedMesh {
     SurfaceMesh mesh;
-    MeshTopology topology;
     int polygons_triangulated = 0;  ///< input faces with more than three corners
     bool density_from_file = false; ///< the PLY property or a density file, not the default 1
 };

@@ -16,15 +16,9 @@ namespace ccbn::cli {
 namespace {
 
 PointClasses classes_from(const SampleOptions& o) {
-    PointClasses classes;
-    if (!o.classes.empty()) {
-        classes.ratios = parse_ratio_list(o.classes, "--classes");
-        classes.shares = o.class_shares.empty() ? std::vector<double>(classes.ratios.size(), 1.0)
-                                                : parse_ratio_list(o.class_shares, "--class-shares");
-    } else if (!o.class_shares.empty()) {
-        throw InputError("--class-shares", "goes with --classes");
-    }
-    return classes;
+    return point_classes(o.classes.empty() ? std::vector<double>() : parse_ratio_list(o.classes, "--classes"),
+                         o.class_shares.empty() ? std::vector<double>() : parse_ratio_list(o.class_shares, "--class-shares"),
+                         "--class-shares");
 }
 
 /// The progress lines, and the first Ctrl-C as a stop with the best state.

@@ -10,6 +10,7 @@
 #include "io/sample_output.h"
 #include "numpy_arrays.h"
 #include "optimize/optimizer_param_table.h"
+#include "sampling/point_classes.h"
 #include "sampling/surface_sampling.h"
 #include "util/errors.h"
 
@@ -135,12 +136,8 @@ py::object sample(py::handle V, py::handle F, int n, std::uint64_t seed, const p
     request.seed = seed;
     request.method = parse_sampling_method(method);
     request.params = optimizer_params(noise, capacity_tol, options);
-    request.classes.ratios = ratios_argument(classes, "classes");
-    request.classes.shares = ratios_argument(class_shares, "class_shares");
-    if (request.classes.ratios.empty() && !request.classes.shares.empty())
-        throw InputError("class_shares", "goes with classes");
-    if (!request.classes.ratios.empty() && request.classes.shares.empty())
-        request.classes.shares.assign(request.classes.ratios.size(), 1.0);
+    request.classes = point_classes(ratios_argument(classes, "classes"), ratios_argument(class_shares, "class_shares"),
+                                    "class_shares");
     request.features = features_argument(mesh, features);
     owned->mesh = std::make_shared<const SurfaceMesh>(std::move(mesh));
     const auto limit = thread_limit(threads);

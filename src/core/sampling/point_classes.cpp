@@ -6,19 +6,26 @@
 #include <sstream>
 
 #include "util/errors.h"
+#include "util/parse_number.h"
 
 namespace ccbn {
+
+PointClasses point_classes(std::vector<double> ratios, std::vector<double> shares, const std::string& shares_option) {
+    if (ratios.empty() && !shares.empty()) throw InputError(shares_option, "goes with the class ratios");
+    if (shares.empty()) shares.assign(ratios.size(), 1.0);
+    if (shares.size() != ratios.size()) throw InputError(shares_option, "needs one share per class");
+    return {std::move(ratios), std::move(shares)};
+}
 
 std::vector<double> parse_ratio_list(const std::string& text, const std::string& option) {
     std::vector<double> values;
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ':')) {
-        char* end = nullptr;
-        double v = std::strtod(item.c_str(), &end);
-        if (item.empty() || *end != '\0' || !std::isfinite(v) || v <= 0)
+        const std::optional<double> v = parse_double(item);
+        if (!v || *v <= 0)
             throw InputError(option, "expected positive numbers separated by ':', got '" + text + "'");
-        values.push_back(v);
+        values.push_back(*v);
     }
     if (values.empty()) throw InputError(option, "expected positive numbers separated by ':'");
     return values;

@@ -12,6 +12,11 @@ struct PointClasses {
     std::vector<double> shares;  ///< share of the points per class (normalized)
 };
 
+/// The classes of ratios and shares as given (either may be empty): shares
+/// default to equal, need ratios, and come one per class.
+/// \throw InputError naming `shares_option`.
+PointClasses point_classes(std::vector<double> ratios, std::vector<double> shares, const std::string& shares_option);
+
 /// Parses "1:2[:...]" into positive numbers. \throw InputError naming `option`.
 std::vector<double> parse_ratio_list(const std::string& text, const std::string& option);
 

@@ -16,11 +16,8 @@ OptimizerSetup optimizer_setup(const SampleRequest& request) {
     setup.seed = request.seed;
     setup.params = request.params;
     if (!request.classes.ratios.empty()) {
-        std::vector<double> shares = request.classes.shares;
-        if (shares.empty()) shares.assign(request.classes.ratios.size(), 1.0);
-        if (shares.size() != request.classes.ratios.size())
-            throw InputError("--class-shares", "needs one share per class of --classes");
-        setup.point_class = assign_classes(request.n, shares);
+        const PointClasses classes = point_classes(request.classes.ratios, request.classes.shares, "--class-shares");
+        setup.point_class = assign_classes(request.n, classes.shares);
         for (int c : setup.point_class) setup.target_ratio.push_back(request.classes.ratios[c]);
     }
     if (request.features && !request.features->empty()) setup.features = request.features;

@@ -152,13 +152,15 @@ TEST(RadialPowerMeasures, WhiteNoiseHasNoBandAndALatticeOscillatesStrongly) {
     AnalysisOptions options;
     const std::vector<Vec3> random = random_surface_points(sphere, 4000, 3);
     const PointSetAnalysis white = analyze_point_set(sphere, random, std::vector<double>(4000, 0.0), {}, options);
-    EXPECT_LT(white.effective_nyquist, 0.1);
-    EXPECT_LT(white.oscillation, 0.6);
+    // White noise has no band: nu_eff is where the estimator's resolution starts.
+    EXPECT_NEAR(white.radial.effective_nyquist, resolved_frequency(options.spectrum_params), 0.04);
+    EXPECT_LT(white.radial.oscillation, 0.6);
     HexLattice h = hex_lattice(60, 60, 0.1);
     const PointSetAnalysis lattice =
         analyze_point_set(h.mesh, h.points, std::vector<double>(h.points.size(), 0.0), {}, options);
-    EXPECT_GT(lattice.effective_nyquist, 0.8);  // nothing below the first lattice frequency, 2/sqrt(3)
-    EXPECT_GT(lattice.oscillation, 2);
+    EXPECT_GT(lattice.radial.effective_nyquist, 0.8);  // nothing below the first lattice frequency, 2/sqrt(3)
+    EXPECT_GT(lattice.radial.oscillation, 2);
+    EXPECT_NEAR(lattice.radial.peak_frequency, 2 / std::sqrt(3.0), 0.05);
 }
 
 }  // namespace

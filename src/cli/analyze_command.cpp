@@ -27,13 +27,11 @@ void print_summary(const PointSetAnalysis& a) {
               << "valence <=4 5 6 7 >=8 " << a.valence.share_at_most(4) << ' ' << a.valence.share(5) << ' '
               << a.valence.share(6) << ' ' << a.valence.share(7) << ' ' << a.valence.share_at_least(8) << '\n'
               << "spacing min / mean  " << a.spacing.min_relative << " / " << a.spacing.mean_relative
-              << " (of d_hex = " << a.spacing.hexagonal_spacing << ")\n";
+              << " (of the local spacing; d_hex = " << a.spacing.hexagonal_spacing << ")\n";
     if (a.spectrum.radial_power.empty()) return;
-    size_t peak = 0;
-    for (size_t k = 0; k < a.spectrum.radial_power.size(); ++k)
-        if (a.spectrum.radial_power[k] > a.spectrum.radial_power[peak]) peak = k;
-    std::cout << "radial power peak   " << a.spectrum.radial_power[peak]
-              << " at f = " << a.spectrum.radial_frequency[peak] << " / d_hex\n";
+    std::cout << "radial power peak   " << a.radial.peak_power << " at f = " << a.radial.peak_frequency << " / d_hex\n"
+              << "effective Nyquist   " << a.radial.effective_nyquist << " / d_hex, oscillation " << a.radial.oscillation
+              << '\n';
 }
 
 void run_analyze(const AnalyzeArguments& args) {

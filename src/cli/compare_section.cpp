@@ -59,15 +59,11 @@ report::MethodSummary summarize(const Entry& e) {
     m.valence6_share = a.valence.share(6);
     m.min_spacing = a.spacing.min_relative;
     m.mean_spacing = a.spacing.mean_relative;
-    m.effective_nyquist = a.effective_nyquist;
-    m.oscillation = a.oscillation;
-    const Spectrum& s = a.spectrum;
-    int low = 0;
-    for (size_t k = 0; k < s.radial_power.size(); ++k) {
-        if (s.radial_power[k] > m.peak_power) m.peak_power = s.radial_power[k], m.peak_frequency = s.radial_frequency[k];
-        if (s.radial_frequency[k] < 0.5) m.low_frequency_power += s.radial_power[k], ++low;
-    }
-    if (low > 0) m.low_frequency_power /= low;
+    m.peak_frequency = a.radial.peak_frequency;
+    m.peak_power = a.radial.peak_power;
+    m.low_frequency_power = a.radial.low_frequency_power;
+    m.effective_nyquist = a.radial.effective_nyquist;
+    m.oscillation = a.radial.oscillation;
     return m;
 }
 

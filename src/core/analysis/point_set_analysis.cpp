@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "analysis/radial_power_measures.h"
 #include "rpd/restricted_power_diagram.h"
 #include "spatial/surface_projector.h"
 
@@ -43,13 +42,12 @@ PointSetAnalysis analyze_point_set(const SurfaceMesh& mesh, const std::vector<Ve
     a.capacity = targets.empty() ? capacity_statistics(rpd.capacity, density_integral(mesh))
                                  : capacity_statistics(rpd.capacity, targets);
     a.valence = valence_histogram(rpd.valence);
-    a.spacing = spacing_statistics(points, surface_area(mesh));
     const LocalFrames frames = local_frames(mesh, points);
+    a.spacing = spacing_statistics(points, frames.spacing, surface_area(mesh));
     a.pair_correlation = pair_correlation(points, frames.spacing);
     if (options.spectrum) {
         a.spectrum = dda_spectrum(points, frames.normals, frames.spacing, options.spectrum_params);
-        a.effective_nyquist = effective_nyquist_frequency(a.spectrum);
-        a.oscillation = power_oscillation(a.spectrum);
+        a.radial = radial_power_measures(a.spectrum);
     }
     return a;
 }

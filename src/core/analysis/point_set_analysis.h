@@ -7,6 +7,7 @@
 #include "analysis/capacity_statistics.h"
 #include "analysis/dda_spectrum.h"
 #include "analysis/pair_correlation.h"
+#include "analysis/radial_power_measures.h"
 #include "analysis/spacing_statistics.h"
 #include "analysis/valence_histogram.h"
 #include "mesh/surface_mesh.h"
@@ -26,8 +27,7 @@ struct PointSetAnalysis {
     SpacingStatistics spacing;
     PairCorrelation pair_correlation;  ///< in local spacings
     Spectrum spectrum;  ///< empty unless options.spectrum
-    double effective_nyquist = 0;  ///< of the radial power (with the spectrum), 1 / d_hex
-    double oscillation = 0;        ///< of the radial power above it
+    RadialPowerMeasures radial;  ///< with the spectrum
 };
 
 /// targets: per-point target capacities, or empty for the uniform M / n.

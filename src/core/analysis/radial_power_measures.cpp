@@ -5,18 +5,31 @@
 
 namespace ccbn {
 
-double effective_nyquist_frequency(const Spectrum& s) {
-    double nyquist = 0;
-    for (size_t k = 0; k < s.radial_power.size() && s.radial_power[k] < 0.1; ++k) nyquist = s.radial_frequency[k];
-    return nyquist;
+double resolved_frequency(const SpectrumParams& params) {
+    return std::sqrt(std::log(100.0) / 2) / (3.14159265358979323846 * params.window_sigma);
 }
 
-double power_oscillation(const Spectrum& s) {
-    const double nyquist = effective_nyquist_frequency(s);
-    double oscillation = 0;
-    for (size_t k = 0; k < s.radial_power.size(); ++k)
-        if (s.radial_frequency[k] > nyquist) oscillation = std::max(oscillation, std::abs(s.radial_power[k] - 1));
-    return oscillation;
+RadialPowerMeasures radial_power_measures(const Spectrum& s) {
+    RadialPowerMeasures m;
+    const double from = resolved_frequency(s.params);
+    const std::vector<double>& f = s.radial_frequency;
+    const std::vector<double>& p = s.radial_power;
+    size_t first = 0;
+    while (first < f.size() && f[first] < from) ++first;
+    if (first == f.size()) return m;
+    int low = 0;
+    bool in_band = true;
+    m.effective_nyquist = f[first];
+    for (size_t k = first; k < f.size(); ++k) {
+        if (p[k] > m.peak_power) m.peak_power = p[k], m.peak_frequency = f[k];
+        if (f[k] < 0.5) m.low_frequency_power += p[k], ++low;
+        in_band = in_band && p[k] < 0.1;
+        if (in_band) m.effective_nyquist = f[k];
+    }
+    if (low > 0) m.low_frequency_power /= low;
+    for (size_t k = first; k < f.size(); ++k)
+        if (f[k] > m.effective_nyquist) m.oscillation = std::max(m.oscillation, std::abs(p[k] - 1));
+    return m;
 }
 
 }  // namespace ccbn

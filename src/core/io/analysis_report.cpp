@@ -43,8 +43,12 @@ nlohmann::json analysis_json(const PointSetAnalysis& a) {
                          {"radial_power", a.spectrum.radial_power},
                          {"anisotropy_frequency", a.spectrum.anisotropy_frequency},
                          {"anisotropy_db", a.spectrum.anisotropy_db},
-                         {"effective_nyquist", a.effective_nyquist},
-                         {"oscillation", a.oscillation}};
+                         {"resolved_from", resolved_frequency(a.spectrum.params)},
+                         {"peak_frequency", a.radial.peak_frequency},
+                         {"peak_power", a.radial.peak_power},
+                         {"low_frequency_power", a.radial.low_frequency_power},
+                         {"effective_nyquist", a.radial.effective_nyquist},
+                         {"oscillation", a.radial.oscillation}};
     return j;
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/spacing_statistics.h"
 #include "rpd/restricted_power_diagram.h"
 #include "spatial/point_tree.h"
 #include "spatial/surface_projector.h"
@@ -78,14 +79,26 @@ public:
             const double radius = std::sqrt(CGAL::squared_distance(centre, a));
             if (radius > best_radius) best_radius = radius, best_centre = centre;
         }
-        if (best_radius <= 0) return false;
-        const SurfacePoint moved = projector_.closest(x[i] + best_centre.x() * e1 + best_centre.y() * e2);
-        const double before = nearest(x[i], scale(triangle[i], x[i]), around, x, i);
-        const double after = nearest(moved.position, scale(moved.triangle, moved.position), around, x, i);
-        if (!(after > before)) return false;
-        x[i] = moved.position;
-        triangle[i] = moved.triangle;
-        return true;
+        // Candidates: the largest empty circle's centre, and the ring's centre
+        // (where the tangent plane bends too much for the circle to land
+        // inside the ring, as on tubes and tips); the move keeps the better.
+        std::vector<Vec3> candidates;
+        if (best_radius > 0) candidates.push_back(x[i] + best_centre.x() * e1 + best_centre.y() * e2);
+        Vec3 centre = Vec3::Zero();
+        for (int j : ring) centre += x[j];
+        candidates.push_back(centre / double(ring.size()));
+        double best = nearest(x[i], scale(triangle[i], x[i]), around, x, i);
+        bool moved_any = false;
+        for (const Vec3& c : candidates) {
+            const SurfacePoint moved = projector_.closest(c);
+            const double after = nearest(moved.position, scale(moved.triangle, moved.position), around, x, i);
+            if (!(after > best)) continue;
+            best = after;
+            x[i] = moved.position;
+            triangle[i] = moved.triangle;
+            moved_any = true;
+        }
+        return moved_any;
     }
 
 private:
@@ -94,19 +107,28 @@ private:
     double rho_mean_;
 };
 
-/// The smallest scaled distance between two points (all pairs, a kd-tree).
-double smallest_distance(const PointMover& mover, const std::vector<Vec3>& x, const std::vector<int>& triangle) {
+/// The smallest and the mean scaled nearest-neighbour distance (a kd-tree).
+std::pair<double, double> nearest_distances(const PointMover& mover, const std::vector<Vec3>& x,
+                                            const std::vector<int>& triangle) {
     const PointTree tree(x);
-    double smallest = INFINITY;
-    for (size_t i = 0; i < x.size(); ++i)
-        smallest = std::min(smallest, tree.nearest_other_distance(int(i)) * mover.scale(triangle[i], x[i]));
-    return smallest;
+    double smallest = INFINITY, sum = 0;
+    for (size_t i = 0; i < x.size(); ++i) {
+        const double d = tree.nearest_other_distance(int(i)) * mover.scale(triangle[i], x[i]);
+        smallest = std::min(smallest, d);
+        sum += d;
+    }
+    return {smallest, sum / x.size()};
 }
 
-/// Ring and ring of the ring: the points whose distance a move can change.
-std::vector<int> two_rings(const std::vector<std::vector<int>>& rings, int i) {
+/// The points whose distance a move of i can change: its ring, the ring of
+/// the ring, and every point near in space (across a thin part, another
+/// sheet's points are close without being neighbours on the surface), from
+/// the sweep's start; a point moves less than a spacing in a sweep.
+std::vector<int> points_around(const std::vector<std::vector<int>>& rings, const PointTree& start,
+                               const std::vector<Vec3>& start_points, double reach, int i) {
     std::vector<int> around = rings[i];
     for (int j : rings[i]) around.insert(around.end(), rings[j].begin(), rings[j].end());
+    for (const auto& [j, squared] : start.within(start_points[i], reach)) around.push_back(j);
     std::sort(around.begin(), around.end());
     around.erase(std::unique(around.begin(), around.end()), around.end());
     return around;
@@ -124,17 +146,27 @@ FpoResult farthest_point_optimization(const SurfaceMesh& mesh, const std::vector
         result.triangle.push_back(p.triangle);
     }
     const std::vector<double> zero(result.points.size(), 0.0);
+    double last_mean = 0;
     for (int sweep = 0;; ++sweep) {
         // The neighbours of this sweep: the restricted Delaunay triangulation of its start.
         const auto rings = neighbour_lists(compute_restricted_power_diagram(mesh, result.points, zero));
-        const double smallest = smallest_distance(mover, result.points, result.triangle);
+        const auto [smallest, mean] = nearest_distances(mover, result.points, result.triangle);
         result.min_distance.push_back(smallest);
         if (progress) progress(sweep, smallest);
+        // A point that cannot move (on an open boundary its ring does not
+        // surround it) can hold the smallest distance for good: the sweeps go
+        // on while either distance grows.
         const size_t k = result.min_distance.size();
-        const bool stalled = k > 1 && smallest <= result.min_distance[k - 2] * (1 + params.min_gain);
+        const bool stalled = k > 1 && smallest <= result.min_distance[k - 2] * (1 + params.min_gain) &&
+                             mean <= last_mean * (1 + params.min_gain);
+        last_mean = mean;
         if (sweep >= params.max_sweeps || stalled) break;
+        const std::vector<Vec3> start_points = result.points;
+        const PointTree start(start_points);
+        const double reach = 3 * hexagonal_spacing(surface_area(mesh), int(start_points.size()));
         for (size_t i = 0; i < result.points.size(); ++i)
-            mover.move(int(i), rings[i], two_rings(rings, int(i)), result.points, result.triangle);
+            mover.move(int(i), rings[i], points_around(rings, start, start_points, reach, int(i)), result.points,
+                       result.triangle);
         result.sweeps = sweep + 1;
     }
     return result;

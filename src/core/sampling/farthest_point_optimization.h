@@ -17,7 +17,7 @@ namespace ccbn {
 
 struct FpoParams {
     int max_sweeps = 100;
-    double min_gain = 1e-3;  ///< stop once a sweep raises the smallest distance by less than this, relatively
+    double min_gain = 1e-3;  ///< stop once a sweep raises neither the smallest nor the mean distance by this, relatively
 };
 
 struct FpoResult {

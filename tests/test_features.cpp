@@ -129,3 +129,55 @@ TEST(FeatureCurves, FandiskPointsLieOnTheCurvesWithoutGaps) {
 
 }  // namespace
 }  // namespace ccbn
+
+namespace ccbn {
+namespace {
+
+/// The gap along each curve by brute force: every point against every segment.
+double brute_force_gap(const SurfaceMesh& mesh, const FeatureCurves& curves, const std::vector<Vec3>& points,
+                       double spacing) {
+    double largest = 0;
+    for (const FeatureCurve& curve : curves.curves) {
+        std::vector<double> at(curve.vertices.size(), 0.0), on;
+        for (size_t k = 1; k < at.size(); ++k)
+            at[k] = at[k - 1] + (mesh.positions[curve.vertices[k]] - mesh.positions[curve.vertices[k - 1]]).norm();
+        for (const Vec3& p : points)
+            for (size_t k = 0; k + 1 < curve.vertices.size(); ++k) {
+                const Vec3 &a = mesh.positions[curve.vertices[k]], &b = mesh.positions[curve.vertices[k + 1]];
+                const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+                if ((a + t * (b - a) - p).norm() <= 1e-9) {
+                    on.push_back(at[k] + t * (b - a).norm());
+                    break;
+                }
+            }
+        std::sort(on.begin(), on.end());
+        if (on.empty()) {
+            largest = std::max(largest, at.back() / spacing);
+            continue;
+        }
+        for (size_t k = 1; k < on.size(); ++k) largest = std::max(largest, (on[k] - on[k - 1]) / spacing);
+        largest = std::max(largest, curve.closed ? (at.back() - on.back() + on.front()) / spacing
+                                                 : std::max(on.front(), at.back() - on.back()) / spacing);
+    }
+    return largest;
+}
+
+TEST(FeatureCurves, TheGapSearchAgreesWithBruteForce) {
+    const LoadedMesh fandisk = load_mesh(CCBN_ASSETS_DIR "/fandisk.off");
+    const FeatureCurves curves = detect_feature_curves(fandisk.mesh);
+    // Points on the curves (at random along random segments) and off them.
+    std::vector<Vec3> points;
+    unsigned state = 7;
+    auto next = [&] { return (state = state * 1103515245u + 12345u) / 4294967296.0; };
+    for (int k = 0; k < 400; ++k) {
+        const auto& e = curves.edges[size_t(next() * curves.edges.size())];
+        points.push_back(fandisk.mesh.positions[e[0]] + next() * (fandisk.mesh.positions[e[1]] - fandisk.mesh.positions[e[0]]));
+        points.push_back(fandisk.mesh.positions[size_t(next() * fandisk.mesh.vertex_count())] + Vec3(1e-3, 0, 0));
+    }
+    const double spacing = 0.05;
+    EXPECT_NEAR(largest_feature_gap(fandisk.mesh, curves, points, spacing), brute_force_gap(fandisk.mesh, curves, points, spacing),
+                1e-9);
+}
+
+}  // namespace
+}  // namespace ccbn

@@ -1,8 +1,15 @@
 #include "features/feature_snapping.h"
 
+#include "spatial/point_tree.h"
+
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Core>
+#include <climits>
+#include <cstdint>
+#include <functional>
 #include <map>
+#include <unordered_map>
 
 namespace ccbn {
 namespace {
@@ -11,6 +18,7 @@ struct Stretch {
     double length = 0;
     double mass = 0;
     Vec3 moment = Vec3::Zero();
+    int first_edge = INT_MAX, last_edge = -1;  ///< of the curve's edges the cell covers (flattened)
 };
 
 /// The owners of segment a-b as (site, t_begin, t_end) runs, candidates given.
@@ -46,15 +54,51 @@ Vec3 closest_on_segment(const Vec3& a, const Vec3& b, const Vec3& p) {
     return a + t * d;
 }
 
-}  // namespace
-
-Vec3 closest_on_curve(const SurfaceMesh& mesh, const FeatureCurve& curve, const Vec3& p) {
-    Vec3 best = mesh.positions[curve.vertices.front()];
-    for (size_t k = 0; k + 1 < curve.vertices.size(); ++k) {
+/// The closest point to p on segments first .. last of the curve.
+Vec3 closest_on_segments(const SurfaceMesh& mesh, const FeatureCurve& curve, const Vec3& p, size_t first, size_t last) {
+    Vec3 best = mesh.positions[curve.vertices[first]];
+    for (size_t k = first; k <= last && k + 1 < curve.vertices.size(); ++k) {
         Vec3 q = closest_on_segment(mesh.positions[curve.vertices[k]], mesh.positions[curve.vertices[k + 1]], p);
         if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
     }
     return best;
+}
+
+/// The accepted targets in a hash grid: "is one closer than r?" looks at
+/// the 27 cells around, not at all of them (a million points on curves).
+class TargetGrid {
+public:
+    explicit TargetGrid(double cell) : cell_(cell > 0 ? cell : 1) {}
+    bool any_within(const Vec3& p, double size, const std::function<double(int)>& size_of) const {
+        const Eigen::Vector3i c = cell_of(p);
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dz = -1; dz <= 1; ++dz) {
+                    auto it = cells_.find(key(c + Eigen::Vector3i(dx, dy, dz)));
+                    if (it == cells_.end()) continue;
+                    for (const auto& [q, id] : it->second)
+                        if ((q - p).norm() < 0.5 * std::max(size, size_of(id))) return true;
+                }
+        return false;
+    }
+    void add(const Vec3& p, int id) { cells_[key(cell_of(p))].push_back({p, id}); }
+
+private:
+    Eigen::Vector3i cell_of(const Vec3& p) const {
+        return Eigen::Vector3i(int(std::floor(p.x() / cell_)), int(std::floor(p.y() / cell_)), int(std::floor(p.z() / cell_)));
+    }
+    static std::uint64_t key(const Eigen::Vector3i& c) {
+        return (std::uint64_t(std::uint32_t(c.x())) * 73856093u) ^ (std::uint64_t(std::uint32_t(c.y())) << 21) ^
+               (std::uint64_t(std::uint32_t(c.z())) << 42);
+    }
+    double cell_;
+    std::unordered_map<std::uint64_t, std::vector<std::pair<Vec3, int>>> cells_;
+};
+
+}  // namespace
+
+Vec3 closest_on_curve(const SurfaceMesh& mesh, const FeatureCurve& curve, const Vec3& p) {
+    return closest_on_segments(mesh, curve, p, 0, curve.vertices.size());
 }
 
 FeatureTargets feature_targets(const SurfaceMesh& mesh, const FeatureCurves& curves, const RestrictedPowerDiagram& rpd,
@@ -67,6 +111,8 @@ FeatureTargets feature_targets(const SurfaceMesh& mesh, const FeatureCurves& cur
         list.erase(std::unique(list.begin(), list.end()), list.end());
     }
     std::vector<std::map<int, Stretch>> stretch(n);  // per site: per curve
+    std::vector<int> curve_start(curves.curves.size(), 0);  // first flattened edge of each curve
+    for (size_t e = curves.edges.size(); e-- > 0;) curve_start[curves.edge_curve[e]] = int(e);
     std::map<int, int> corner_owner;                 // corner vertex -> site
     const auto is_corner = [&](int v) { return std::binary_search(curves.corners.begin(), curves.corners.end(), v); };
     for (size_t e = 0; e < curves.edges.size(); ++e) {
@@ -82,6 +128,7 @@ FeatureTargets feature_targets(const SurfaceMesh& mesh, const FeatureCurves& cur
             const Vec3 x0 = a + t0 * (b - a), x1 = a + t1 * (b - a);
             const double l = (t1 - t0) * length;
             Stretch& s = stretch[site][curves.edge_curve[e]];
+            s.first_edge = std::min(s.first_edge, int(e)), s.last_edge = std::max(s.last_edge, int(e));
             s.length += l;
             s.mass += l * 0.5 * (r0 + r1);
             s.moment += l * ((2 * r0 + r1) * x0 + (r0 + 2 * r1) * x1) / 6.0;
@@ -115,7 +162,12 @@ FeatureTargets feature_targets(const SurfaceMesh& mesh, const FeatureCurves& cur
         // would crowd the curve with points from both of its sides.
         const double size = std::sqrt(std::max(rpd.capacity[i], 0.0) / (s.mass / s.length));
         if (s.length < min_stretch * size) continue;
-        candidates.push_back({i, s.length / size, closest_on_curve(mesh, curves.curves[best->first], s.moment / s.mass), size, false});
+        // The barycentre lies near the stretch: its edges and one on each side.
+        const int offset = curve_start[best->first];
+        const size_t first = size_t(std::max(0, s.first_edge - offset - 1)), last = size_t(s.last_edge - offset + 1);
+        candidates.push_back({i, s.length / size,
+                              closest_on_segments(mesh, curves.curves[best->first], s.moment / s.mass, first, last), size,
+                              false});
     }
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const Candidate& a, const Candidate& b) { return a.priority > b.priority; });
@@ -124,13 +176,14 @@ FeatureTargets feature_targets(const SurfaceMesh& mesh, const FeatureCurves& cur
     FeatureTargets out;
     out.on_feature.assign(n, 0);
     out.target = sites;
-    std::vector<const Candidate*> accepted;
-    for (const Candidate& c : candidates) {
-        const bool crowded = !c.corner && std::any_of(accepted.begin(), accepted.end(), [&](const Candidate* a) {
-            return (a->target - c.target).norm() < 0.5 * std::max(a->size, c.size);
-        });
-        if (crowded) continue;
-        accepted.push_back(&c);
+    double largest_size = 0;
+    for (const Candidate& c : candidates) largest_size = std::max(largest_size, c.size);
+    TargetGrid accepted(0.5 * largest_size);
+    const auto size_of = [&](int k) { return candidates[k].size; };
+    for (size_t k = 0; k < candidates.size(); ++k) {
+        const Candidate& c = candidates[k];
+        if (!c.corner && accepted.any_within(c.target, c.size, size_of)) continue;
+        accepted.add(c.target, int(k));
         out.on_feature[c.site] = 1;
         out.target[c.site] = c.target;
         out.corner_points += c.corner;
@@ -140,34 +193,63 @@ FeatureTargets feature_targets(const SurfaceMesh& mesh, const FeatureCurves& cur
 
 double largest_feature_gap(const SurfaceMesh& mesh, const FeatureCurves& curves, const std::vector<Vec3>& points,
                            double spacing, double tolerance) {
-    double largest = 0;
-    for (const FeatureCurve& curve : curves.curves) {
-        // Arc length of each vertex, then of each point on the curve.
-        std::vector<double> at(curve.vertices.size(), 0.0);
-        for (size_t k = 1; k < at.size(); ++k)
-            at[k] = at[k - 1] + (mesh.positions[curve.vertices[k]] - mesh.positions[curve.vertices[k - 1]]).norm();
-        std::vector<double> positions;
-        for (const Vec3& p : points)
-            for (size_t k = 0; k + 1 < curve.vertices.size(); ++k) {
-                const Vec3 &a = mesh.positions[curve.vertices[k]], &b = mesh.positions[curve.vertices[k + 1]];
-                const Vec3 q = closest_on_segment(a, b, p);
-                if ((q - p).norm() <= tolerance) {
-                    positions.push_back(at[k] + (q - a).norm());
-                    break;
+    // Each point against the segments next to the curve vertices near it (a
+    // point within `tolerance` of a segment is within that plus the longest
+    // segment of its ends): a kd-tree, not every point against every segment.
+    std::vector<Vec3> vertices;
+    std::vector<std::pair<int, int>> vertex_at;  // (curve, index along it)
+    double longest = 0;
+    for (size_t c = 0; c < curves.curves.size(); ++c) {
+        const std::vector<int>& v = curves.curves[c].vertices;
+        for (size_t k = 0; k < v.size(); ++k) {
+            vertices.push_back(mesh.positions[v[k]]);
+            vertex_at.push_back({int(c), int(k)});
+            if (k + 1 < v.size()) longest = std::max(longest, (mesh.positions[v[k + 1]] - mesh.positions[v[k]]).norm());
+        }
+    }
+    std::vector<std::vector<double>> at(curves.curves.size());  // arc length of each vertex
+    for (size_t c = 0; c < curves.curves.size(); ++c) {
+        const std::vector<int>& v = curves.curves[c].vertices;
+        at[c].assign(v.size(), 0.0);
+        for (size_t k = 1; k < v.size(); ++k) at[c][k] = at[c][k - 1] + (mesh.positions[v[k]] - mesh.positions[v[k - 1]]).norm();
+    }
+    std::vector<std::vector<double>> positions(curves.curves.size());  // arc lengths of the points on each curve
+    if (!vertices.empty()) {
+        const PointTree tree(vertices);
+        for (const Vec3& p : points) {
+            std::map<int, std::pair<int, double>> first_hit;  // per curve: (segment, arc length), the lowest segment
+            for (const auto& [id, squared] : tree.within(p, tolerance + longest)) {
+                const auto [c, k] = vertex_at[id];
+                const std::vector<int>& v = curves.curves[c].vertices;
+                for (int segment : {k - 1, k}) {
+                    if (segment < 0 || segment + 1 >= int(v.size())) continue;
+                    const Vec3 &a = mesh.positions[v[segment]], &b = mesh.positions[v[segment + 1]];
+                    const Vec3 q = closest_on_segment(a, b, p);
+                    if ((q - p).norm() > tolerance) continue;
+                    auto it = first_hit.find(c);
+                    if (it == first_hit.end() || segment < it->second.first)
+                        first_hit[c] = {segment, at[c][segment] + (q - a).norm()};
                 }
             }
-        const double total = at.back();
-        std::sort(positions.begin(), positions.end());
-        if (positions.empty()) {
+            for (const auto& [c, hit] : first_hit) positions[c].push_back(hit.second);
+        }
+    }
+    double largest = 0;
+    for (size_t c = 0; c < curves.curves.size(); ++c) {
+        const FeatureCurve& curve = curves.curves[c];
+        std::vector<double>& on = positions[c];
+        const double total = at[c].back();
+        std::sort(on.begin(), on.end());
+        if (on.empty()) {
             largest = std::max(largest, total / spacing);
             continue;
         }
-        for (size_t k = 1; k < positions.size(); ++k) largest = std::max(largest, (positions[k] - positions[k - 1]) / spacing);
+        for (size_t k = 1; k < on.size(); ++k) largest = std::max(largest, (on[k] - on[k - 1]) / spacing);
         if (curve.closed) {
-            largest = std::max(largest, (total - positions.back() + positions.front()) / spacing);
+            largest = std::max(largest, (total - on.back() + on.front()) / spacing);
         } else {
-            largest = std::max(largest, positions.front() / spacing);
-            largest = std::max(largest, (total - positions.back()) / spacing);
+            largest = std::max(largest, on.front() / spacing);
+            largest = std::max(largest, (total - on.back()) / spacing);
         }
     }
     return largest;

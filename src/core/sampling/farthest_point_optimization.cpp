@@ -43,12 +43,15 @@ public:
 
     double scale(int triangle, const Vec3& p) const { return std::sqrt(density_at(mesh_, triangle, p) / rho_mean_); }
 
-    /// The smallest scaled distance from p to the points of `near`.
-    double nearest(const Vec3& p, double s, const std::vector<int>& near, const std::vector<Vec3>& x, int self) const {
+    /// The smallest distance from p to the points of `near`, each pair in the
+    /// mean of its two local scales (so that neither side of a density
+    /// gradient is favoured).
+    double nearest(const Vec3& p, double s, const std::vector<int>& near, const std::vector<Vec3>& x,
+                   const std::vector<int>& triangle, int self) const {
         double best = INFINITY;
         for (int j : near)
-            if (j != self) best = std::min(best, (x[j] - p).norm());
-        return best * s;
+            if (j != self) best = std::min(best, (x[j] - p).norm() * 0.5 * (s + scale(triangle[j], x[j])));
+        return best;
     }
 
     /// Moves point i to the centre of the largest empty circle of its ring
@@ -87,11 +90,12 @@ public:
         Vec3 centre = Vec3::Zero();
         for (int j : ring) centre += x[j];
         candidates.push_back(centre / double(ring.size()));
-        double best = nearest(x[i], scale(triangle[i], x[i]), around, x, i);
+        double best = nearest(x[i], scale(triangle[i], x[i]), around, x, triangle, i);
         bool moved_any = false;
         for (const Vec3& c : candidates) {
             const SurfacePoint moved = projector_.closest(c);
-            const double after = nearest(moved.position, scale(moved.triangle, moved.position), around, x, i);
+            const double after =
+                nearest(moved.position, scale(moved.triangle, moved.position), around, x, triangle, i);
             if (!(after > best)) continue;
             best = after;
             x[i] = moved.position;

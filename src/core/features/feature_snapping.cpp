@@ -1,15 +1,12 @@
 #include "features/feature_snapping.h"
 
-#include "spatial/point_tree.h"
-
 #include <algorithm>
-#include <cmath>
-#include <Eigen/Core>
 #include <climits>
-#include <cstdint>
-#include <functional>
+#include <cmath>
 #include <map>
-#include <unordered_map>
+
+#include "spatial/hash_grid.h"
+#include "spatial/point_tree.h"
 
 namespace ccbn {
 namespace {
@@ -63,37 +60,6 @@ Vec3 closest_on_segments(const SurfaceMesh& mesh, const FeatureCurve& curve, con
     }
     return best;
 }
-
-/// The accepted targets in a hash grid: "is one closer than r?" looks at
-/// the 27 cells around, not at all of them (a million points on curves).
-class TargetGrid {
-public:
-    explicit TargetGrid(double cell) : cell_(cell > 0 ? cell : 1) {}
-    bool any_within(const Vec3& p, double size, const std::function<double(int)>& size_of) const {
-        const Eigen::Vector3i c = cell_of(p);
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dz = -1; dz <= 1; ++dz) {
-                    auto it = cells_.find(key(c + Eigen::Vector3i(dx, dy, dz)));
-                    if (it == cells_.end()) continue;
-                    for (const auto& [q, id] : it->second)
-                        if ((q - p).norm() < 0.5 * std::max(size, size_of(id))) return true;
-                }
-        return false;
-    }
-    void add(const Vec3& p, int id) { cells_[key(cell_of(p))].push_back({p, id}); }
-
-private:
-    Eigen::Vector3i cell_of(const Vec3& p) const {
-        return Eigen::Vector3i(int(std::floor(p.x() / cell_)), int(std::floor(p.y() / cell_)), int(std::floor(p.z() / cell_)));
-    }
-    static std::uint64_t key(const Eigen::Vector3i& c) {
-        return (std::uint64_t(std::uint32_t(c.x())) * 73856093u) ^ (std::uint64_t(std::uint32_t(c.y())) << 21) ^
-               (std::uint64_t(std::uint32_t(c.z())) << 42);
-    }
-    double cell_;
-    std::unordered_map<std::uint64_t, std::vector<std::pair<Vec3, int>>> cells_;
-};
 
 }  // namespace
 
@@ -178,12 +144,15 @@ FeatureTargets feature_targets(const SurfaceMesh& mesh, const FeatureCurves& cur
     out.target = sites;
     double largest_size = 0;
     for (const Candidate& c : candidates) largest_size = std::max(largest_size, c.size);
-    TargetGrid accepted(0.5 * largest_size);
-    const auto size_of = [&](int k) { return candidates[k].size; };
-    for (size_t k = 0; k < candidates.size(); ++k) {
-        const Candidate& c = candidates[k];
-        if (!c.corner && accepted.any_within(c.target, c.size, size_of)) continue;
-        accepted.add(c.target, int(k));
+    // The accepted targets in a hash grid (a million points on curves would
+    // make checking all of them quadratic).
+    HashGrid<double> accepted(0.5 * largest_size);
+    for (const Candidate& c : candidates) {
+        const bool crowded = !c.corner && accepted.any_near(c.target, [&](const Vec3& target, double size) {
+            return (target - c.target).norm() < 0.5 * std::max(size, c.size);
+        });
+        if (crowded) continue;
+        accepted.add(c.target, c.size);
         out.on_feature[c.site] = 1;
         out.target[c.site] = c.target;
         out.corner_points += c.corner;

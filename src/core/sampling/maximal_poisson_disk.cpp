@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <unordered_map>
+
+#include "spatial/hash_grid.h"
 
 namespace ccbn {
 namespace {
@@ -15,45 +16,27 @@ double unit_random(std::mt19937_64& engine) { return (engine() >> 11) * 0x1.0p-5
 /// that holds p has its centre in p's 27 cells.
 class DiskGrid {
 public:
-    explicit DiskGrid(double cell) : cell_(cell) {}
+    explicit DiskGrid(double cell) : grid_(cell) {}
 
     void add(const DiskSample& s) {
-        cells_[key(cell_of(s.position))].push_back(static_cast<int>(samples_.size()));
+        grid_.add(s.position, static_cast<int>(samples_.size()));
         samples_.push_back(s);
     }
     /// Some sample's disk holds every one of the points.
     template <int K>
     bool covered(const Vec3 (&points)[K]) const {
-        const Eigen::Vector3i c = cell_of(points[0]);
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dz = -1; dz <= 1; ++dz) {
-                    auto it = cells_.find(key(c + Eigen::Vector3i(dx, dy, dz)));
-                    if (it == cells_.end()) continue;
-                    for (int i : it->second) {
-                        const DiskSample& s = samples_[i];
-                        const double r2 = s.radius * s.radius;
-                        bool all = true;
-                        for (const Vec3& p : points) all = all && (p - s.position).squaredNorm() < r2;
-                        if (all) return true;
-                    }
-                }
-        return false;
+        return grid_.any_near(points[0], [&](const Vec3& centre, int i) {
+            const double r2 = samples_[i].radius * samples_[i].radius;
+            for (const Vec3& p : points)
+                if ((p - centre).squaredNorm() >= r2) return false;
+            return true;
+        });
     }
     std::vector<DiskSample> release() { return std::move(samples_); }
 
 private:
-    Eigen::Vector3i cell_of(const Vec3& p) const {
-        return Eigen::Vector3i(int(std::floor(p.x() / cell_)), int(std::floor(p.y() / cell_)), int(std::floor(p.z() / cell_)));
-    }
-    static std::uint64_t key(const Eigen::Vector3i& c) {
-        return (std::uint64_t(std::uint32_t(c.x())) * 73856093u) ^ (std::uint64_t(std::uint32_t(c.y())) << 21) ^
-               (std::uint64_t(std::uint32_t(c.z())) << 42);
-    }
-
-    double cell_;
+    HashGrid<int> grid_;
     std::vector<DiskSample> samples_;
-    std::unordered_map<std::uint64_t, std::vector<int>> cells_;
 };
 
 struct Fragment {

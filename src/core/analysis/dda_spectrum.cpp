@@ -1,7 +1,10 @@
 #include "analysis/dda_spectrum.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "spatial/point_tree.h"
 
@@ -34,25 +37,37 @@ DifferentialHistograms bin_differentials(const std::vector<Vec3>& points, const 
     hist.grid.assign(static_cast<size_t>(hist.bins) * hist.bins, 0.0);
     hist.radial.assign(static_cast<int>(std::ceil(radius / (h / 4))), 0.0);
     const double max_spacing = *std::max_element(spacing.begin(), spacing.end());
-    PointTree tree(points);
-    for (size_t i = 0; i < points.size(); ++i) {
-        Vec3 t1, t2;
-        tangent_frame(normals[i], t1, t2);
-        for (const auto& [j, squared] : tree.within(points[i], radius * max_spacing)) {
-            if (j == static_cast<int>(i)) continue;
-            const Vec3 d = points[j] - points[i];
-            double u = d.dot(t1), v = d.dot(t2);
-            // Keep the 3D length (a first-order log map), in local spacings.
-            const double planar = std::hypot(u, v), length = std::sqrt(squared) / spacing[i];
-            if (planar <= 0 || length >= radius) continue;
-            u *= length / planar;
-            v *= length / planar;
-            const double w = std::exp(-length * length / (2 * p.window_sigma * p.window_sigma));
-            int bx = std::clamp(static_cast<int>((u + radius) / h), 0, hist.bins - 1);
-            int by = std::clamp(static_cast<int>((v + radius) / h), 0, hist.bins - 1);
-            hist.grid[static_cast<size_t>(by) * hist.bins + bx] += w;
-            hist.radial[std::min(static_cast<int>(length / (h / 4)), static_cast<int>(hist.radial.size()) - 1)] += w;
+    const PointTree tree(points);
+    // A fixed number of blocks of points, each with its own histograms, summed
+    // in block order: the same bits for any thread count.
+    constexpr int kBlocks = 16;
+    const int n = static_cast<int>(points.size());
+    std::vector<DifferentialHistograms> partial(kBlocks, hist);
+    tbb::parallel_for(0, kBlocks, [&](int b) {
+        DifferentialHistograms& mine = partial[b];
+        for (int i = int(std::int64_t(n) * b / kBlocks); i < int(std::int64_t(n) * (b + 1) / kBlocks); ++i) {
+            Vec3 t1, t2;
+            tangent_frame(normals[i], t1, t2);
+            for (const auto& [j, squared] : tree.within(points[i], radius * max_spacing)) {
+                if (j == i) continue;
+                const Vec3 d = points[j] - points[i];
+                double u = d.dot(t1), v = d.dot(t2);
+                // Keep the 3D length (a first-order log map), in local spacings.
+                const double planar = std::hypot(u, v), length = std::sqrt(squared) / spacing[i];
+                if (planar <= 0 || length >= radius) continue;
+                u *= length / planar;
+                v *= length / planar;
+                const double w = std::exp(-length * length / (2 * p.window_sigma * p.window_sigma));
+                const int bx = std::clamp(static_cast<int>((u + radius) / h), 0, mine.bins - 1);
+                const int by = std::clamp(static_cast<int>((v + radius) / h), 0, mine.bins - 1);
+                mine.grid[static_cast<size_t>(by) * mine.bins + bx] += w;
+                mine.radial[std::min(static_cast<int>(length / (h / 4)), static_cast<int>(mine.radial.size()) - 1)] += w;
+            }
         }
+    });
+    for (const DifferentialHistograms& mine : partial) {
+        for (size_t k = 0; k < hist.grid.size(); ++k) hist.grid[k] += mine.grid[k];
+        for (size_t k = 0; k < hist.radial.size(); ++k) hist.radial[k] += mine.radial[k];
     }
     return hist;
 }

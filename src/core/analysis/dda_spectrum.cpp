@@ -27,6 +27,7 @@ struct DifferentialHistograms {
     int bins = 0;  ///< per side of the square grid
     std::vector<double> grid;
     std::vector<double> radial;
+    int bases = 0;  ///< points whose differentials were binned
 };
 
 DifferentialHistograms bin_differentials(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
@@ -42,13 +43,18 @@ DifferentialHistograms bin_differentials(const std::vector<Vec3>& points, const 
     // in block order: the same bits for any thread count.
     constexpr int kBlocks = 16;
     const int n = static_cast<int>(points.size());
+    const int stride = base_stride(n);
+    hist.bases = (n + stride - 1) / stride;
     std::vector<DifferentialHistograms> partial(kBlocks, hist);
     tbb::parallel_for(0, kBlocks, [&](int b) {
         DifferentialHistograms& mine = partial[b];
-        for (int i = int(std::int64_t(n) * b / kBlocks); i < int(std::int64_t(n) * (b + 1) / kBlocks); ++i) {
+        std::vector<std::pair<int, double>> near;
+        for (int k = int(std::int64_t(hist.bases) * b / kBlocks); k < int(std::int64_t(hist.bases) * (b + 1) / kBlocks); ++k) {
+            const int i = k * stride;
             Vec3 t1, t2;
             tangent_frame(normals[i], t1, t2);
-            for (const auto& [j, squared] : tree.within(points[i], radius * max_spacing)) {
+            tree.within_unsorted(points[i], radius * max_spacing, near);
+            for (const auto& [j, squared] : near) {
                 if (j == i) continue;
                 const Vec3 d = points[j] - points[i];
                 double u = d.dot(t1), v = d.dot(t2);
@@ -151,6 +157,8 @@ void anisotropy(Spectrum& s) {
 
 }  // namespace
 
+int base_stride(int n) { return std::max(1, (n + 199999) / 200000); }
+
 double Spectrum::image_frequency(int k) const {
     return -params.max_frequency + 2 * params.max_frequency * k / (params.image_size - 1);
 }
@@ -160,10 +168,9 @@ Spectrum dda_spectrum(const std::vector<Vec3>& points, const std::vector<Vec3>& 
     Spectrum s;
     s.params = params;
     if (points.size() < 2) return s;
-    const int n = static_cast<int>(points.size());
     DifferentialHistograms hist = bin_differentials(points, normals, spacing, params);
-    s.image = spectrum_image(hist, n, s);
-    radial_power(hist, n, s);
+    s.image = spectrum_image(hist, hist.bases, s);
+    radial_power(hist, hist.bases, s);
     anisotropy(s);
     return s;
 }

@@ -37,6 +37,12 @@ struct Spectrum {
     double image_frequency(int k) const;  ///< frequency of pixel column (or row) k
 };
 
+/// Base points of the estimators over large sets: every point up to
+/// 200,000, then every k-th one (the differentials of all points around
+/// each), so a million points cost what 200,000 do; the estimate of an
+/// average over bases changes by far less than its own noise.
+int base_stride(int n);
+
 /// points with their unit normals and local spacings (in length units).
 Spectrum dda_spectrum(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
                       const std::vector<double>& spacing, const SpectrumParams& params = {});

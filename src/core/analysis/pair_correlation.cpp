@@ -5,6 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "analysis/dda_spectrum.h"
 #include "spatial/point_tree.h"
 
 namespace ccbn {
@@ -26,18 +27,23 @@ PairCorrelation pair_correlation(const std::vector<Vec3>& points, const std::vec
     const double fine = p.sigma / 8;
     const int bins = static_cast<int>(std::ceil(reach / fine));
     constexpr int kBlock = 2048;
-    const int blocks = (n + kBlock - 1) / kBlock;
+    const int stride = base_stride(n), bases = (n + stride - 1) / stride;
+    const int blocks = (bases + kBlock - 1) / kBlock;
     std::vector<std::vector<double>> counts(blocks);
     const PointTree tree(points);
     tbb::parallel_for(0, blocks, [&](int b) {
         std::vector<double>& count = counts[b];
         count.assign(bins, 0.0);
-        for (int i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
-            for (const auto& [j, squared] : tree.within(points[i], reach * max_spacing)) {
+        std::vector<std::pair<int, double>> near;
+        for (int k = b * kBlock; k < std::min(bases, (b + 1) * kBlock); ++k) {
+            const int i = k * stride;
+            tree.within_unsorted(points[i], reach * max_spacing, near);
+            for (const auto& [j, squared] : near) {
                 if (j == i) continue;
                 const double d = std::sqrt(squared) / spacing[i];
                 if (d < reach) count[std::min(bins - 1, static_cast<int>(d / fine))] += 1;
             }
+        }
     });
     std::vector<double> count(bins, 0.0);
     for (const std::vector<double>& c : counts)
@@ -52,7 +58,7 @@ PairCorrelation pair_correlation(const std::vector<Vec3>& points, const std::vec
             const double u = (g.radius[k] - (b + 0.5) * fine) / p.sigma;
             sum += count[b] * norm * std::exp(-0.5 * u * u);
         }
-        g.value[k] = sum / ((n - 1) * rho_u * 2 * pi * g.radius[k]);
+        g.value[k] = sum * n / bases / ((n - 1) * rho_u * 2 * pi * g.radius[k]);
     }
     return g;
 }

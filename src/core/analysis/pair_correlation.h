@@ -10,6 +10,8 @@
 //   g(r) = n / (n - 1) (1/n) sum_i sum_{j != i} k(r - d_ij / s_i) / (rho_u 2 pi r),
 // rho_u = 2 / sqrt(3) points per unit area in those units (the DDA
 // spectrum's). On a sphere this is exact for random points at every r.
+// Beyond 200,000 points the sum over i runs over every k-th point only
+// (base_stride), normalized to match.
 #include <vector>
 
 #include "mesh/surface_mesh.h"

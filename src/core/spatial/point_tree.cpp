@@ -39,6 +39,12 @@ std::vector<std::pair<int, double>> PointTree::within(const Vec3& p, double radi
     return found;
 }
 
+void PointTree::within_unsorted(const Vec3& p, double radius, std::vector<std::pair<int, double>>& found) const {
+    nanoflann::SearchParams params;
+    params.sorted = false;
+    index_->tree.radiusSearch(p.data(), radius * radius, found, params);
+}
+
 double PointTree::nearest_distance(const Vec3& p) const {
     if (points_.empty()) return INFINITY;
     int index = 0;

@@ -20,6 +20,9 @@ public:
     /// (index, squared distance) of every point within `radius` of p, sorted
     /// by distance then index (thread-safe).
     std::vector<std::pair<int, double>> within(const Vec3& p, double radius) const;
+    /// The same into `found` (cleared first), in the tree's own order, which
+    /// is fixed: for the hot loops over every point's neighbours.
+    void within_unsorted(const Vec3& p, double radius, std::vector<std::pair<int, double>>& found) const;
     /// Distance from p to the nearest point of the tree (infinity if empty).
     double nearest_distance(const Vec3& p) const;
     /// Distance from point i to its nearest other point (infinity if alone).

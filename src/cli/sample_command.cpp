@@ -23,6 +23,7 @@ int run_sample(const SampleArguments& args) {
         std::cerr << "ccbn: warning: " << outcome.result.message << '\n';
         return 2;
     }
+    if (!outcome.result.message.empty()) std::cerr << "ccbn: note: " << outcome.result.message << '\n';
     return 0;
 }
 

@@ -37,6 +37,7 @@ nlohmann::json sample_report(const SampleRequest& request, const SampleResult& r
                                       {"n", request.n},
                                       {"seed", request.seed},
                                       {"converged", result.converged},
+                                      {"message", result.message},
                                       {"timings", {{"total", result.seconds}}}};
     report["method"] = to_string(result.method);
     const auto [lo, hi] = std::minmax_element(mesh.density.begin(), mesh.density.end());

@@ -13,6 +13,8 @@ target_link_libraries(ccbn_python PRIVATE ccbn_core TBB::tbb)
 target_compile_definitions(ccbn_python PRIVATE CCBN_VERSION="${PROJECT_VERSION}")
 ccbn_warnings(ccbn_python)
 
-set(CCBN_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
+# lib/python3.X/dist-packages: on Debian's python3 path under /usr/local
+# (the default prefix) and under /usr alike.
+set(CCBN_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages" CACHE STRING
     "Where cmake --install puts the ccbn Python module (relative to the prefix)")
 install(TARGETS ccbn_python LIBRARY DESTINATION ${CCBN_PYTHON_INSTALL_DIR})

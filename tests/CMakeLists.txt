@@ -9,6 +9,7 @@ add_executable(ccbn_tests
   test_mesh_loading.cpp
   test_point_set_io.cpp
   test_optimizer.cpp
+  test_weight_system_solver.cpp
   test_restricted_power_diagram.cpp
   test_rpd_threads.cpp
   test_spatial_order.cpp)

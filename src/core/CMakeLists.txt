@@ -34,6 +34,7 @@ add_library(ccbn_core STATIC
   optimize/capacity_optimizer.cpp
   optimize/lbfgs_memory.cpp
   optimize/newton_direction.cpp
+  optimize/weight_system_solver.cpp
   optimize/optimizer_param_table.cpp
   optimize/optimizer_params.cpp
   optimize/randomness_phase.cpp

@@ -16,6 +16,7 @@
 #include "optimize/lbfgs_memory.h"
 #include "optimize/optimizer_params.h"
 #include "optimize/optimizer_state.h"
+#include "optimize/weight_system_solver.h"
 #include "spatial/surface_projector.h"
 #include "rpd/restricted_power_diagram.h"
 
@@ -148,6 +149,7 @@ private:
     RestrictedPowerDiagram rpd_;
     double eps0_ = 0;  ///< KMT: the smallest cell the damped Newton step may leave
     LbfgsMemory lbfgs_;
+    WeightSystemSolver weight_solver_;  ///< keeps a factor from one Newton system to the next
     std::vector<char> on_feature_;
     bool vertex_phase_blocked_ = false;  ///< a vertex step was undone: the phase ends
     int weight_halving_hint_ = 0;  ///< where the next weight line search starts, in halvings

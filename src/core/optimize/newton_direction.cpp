@@ -1,12 +1,9 @@
 #include "optimize/newton_direction.h"
 
-#include <Eigen/CholmodSupport>
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <cmath>
 #include <numeric>
 
-#include "util/errors.h"
 
 namespace ccbn {
 namespace {
@@ -66,7 +63,8 @@ Eigen::VectorXd remove_piece_means(Eigen::VectorXd& v, const std::vector<int>& p
 
 }  // namespace
 
-NewtonDirection newton_direction(const RestrictedPowerDiagram& rpd, const Eigen::VectorXd& rhs, LinearSolver solver) {
+NewtonDirection newton_direction(const RestrictedPowerDiagram& rpd, const Eigen::VectorXd& rhs,
+                                 WeightSystemSolver& solver, double relative_residual) {
     NewtonDirection out;
     out.pieces = label_pieces(rpd, out.piece_of_site);
     Eigen::VectorXd b = rhs;
@@ -80,30 +78,7 @@ NewtonDirection newton_direction(const RestrictedPowerDiagram& rpd, const Eigen:
     const double shift = std::max(scale, 1e-300) * 1e-10;
     SparseMatrix L = laplacian(rpd, shift);
 
-    if (solver == LinearSolver::Cholesky) {
-        // CHOLMOD's automatic choice, with two settings measured on the bunny
-        // (2 threads): AMD alone, because its default also tries METIS when
-        // AMD fills much, which cost 500 ms of analysis at 100K sites for a
-        // 20% smaller factor; and the supernodal method only from 150 flops
-        // per factor entry up (CHOLMOD: 40). At 10K sites, 78 flops per entry,
-        // the simplicial factorization took 9 ms against 26-33 ms supernodal;
-        // at 100K, 261 per entry, supernodal is faster.
-        Eigen::CholmodDecomposition<SparseMatrix> cholesky;
-        cholesky.setMode(Eigen::CholmodAuto);
-        cholesky.cholmod().nmethods = 1;
-        cholesky.cholmod().method[0].ordering = CHOLMOD_AMD;
-        cholesky.cholmod().supernodal_switch = 150;
-        cholesky.compute(L);
-        if (cholesky.info() != Eigen::Success) throw SolverError("the weight Hessian could not be factorized");
-        out.dw = cholesky.solve(b);
-    } else {
-        Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg(L);
-        cg.setTolerance(1e-12);
-        cg.setMaxIterations(5000);
-        out.dw = cg.solve(b);
-        if (cg.info() != Eigen::Success && cg.error() > 1e-6)
-            throw SolverError("conjugate gradients did not converge on the weight Hessian");
-    }
+    out.dw = solver.solve(L, b, relative_residual);
     remove_piece_means(out.dw, out.piece_of_site, out.pieces);
     return out;
 }

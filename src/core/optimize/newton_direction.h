@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "optimize/optimizer_params.h"
+#include "optimize/weight_system_solver.h"
 #include "rpd/restricted_power_diagram.h"
 
 namespace ccbn {
@@ -20,7 +20,10 @@ struct NewtonDirection {
     double unsolvable_norm = 0;  ///< |rhs part the Laplacian cannot reach|
 };
 
+/// `relative_residual`: how closely L dw must match the reachable part of
+/// rhs (an inexact Newton step; see WeightSystemSolver).
 /// \throw SolverError if the factorization fails.
-NewtonDirection newton_direction(const RestrictedPowerDiagram& rpd, const Eigen::VectorXd& rhs, LinearSolver solver);
+NewtonDirection newton_direction(const RestrictedPowerDiagram& rpd, const Eigen::VectorXd& rhs,
+                                 WeightSystemSolver& solver, double relative_residual);
 
 }  // namespace ccbn

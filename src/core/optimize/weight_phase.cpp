@@ -28,8 +28,16 @@ Eigen::VectorXd capacity_residual(const std::vector<double>& targets, const std:
 bool CapacityOptimizer::newton_iteration() {
     const Eigen::VectorXd residual = capacity_residual(targets_, rpd_.capacity);
     auto solve_start = Clock::now();
-    NewtonDirection direction = newton_direction(rpd_, residual, setup_.params.solver);
+    if (weight_solver_.kind() != setup_.params.solver) weight_solver_ = WeightSystemSolver(setup_.params.solver);
+    // An inexact Newton step (Eisenstat and Walker's forcing term): a
+    // residual of 1% of the relative capacity error keeps the convergence
+    // superlinear, and the first, damped steps need no more than 1e-4.
+    const double forcing = std::clamp(1e-2 * state_.capacity_rel_std, 1e-10, 1e-4);
+    NewtonDirection direction = newton_direction(rpd_, residual, weight_solver_, forcing);
     state_.timings.linear_solve += seconds_since(solve_start);
+    state_.factorizations = weight_solver_.stats().factorizations;
+    state_.preconditioned_solves = weight_solver_.stats().preconditioned_solves;
+    state_.cg_iterations = weight_solver_.stats().cg_iterations;
 
     const double negligible =
         std::max(1e-3 * residual.norm(), 0.1 * setup_.params.capacity_tolerance * total_mass_ / setup_.n);

@@ -1,0 +1,102 @@
+#include "optimize/weight_system_solver.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/IterativeLinearSolvers>
+#include <cmath>
+
+#include "util/errors.h"
+
+namespace ccbn {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+struct WeightSystemSolver::Factor {
+    Eigen::CholmodDecomposition<SparseMatrix> cholesky;
+    Eigen::Index size = 0;
+};
+
+WeightSystemSolver::WeightSystemSolver(LinearSolver kind, int reuse_from_sites)
+    : kind_(kind), reuse_from_sites_(reuse_from_sites) {}
+WeightSystemSolver::~WeightSystemSolver() = default;
+WeightSystemSolver::WeightSystemSolver(WeightSystemSolver&&) noexcept = default;
+WeightSystemSolver& WeightSystemSolver::operator=(WeightSystemSolver&&) noexcept = default;
+
+void WeightSystemSolver::reset() { factor_.reset(); }
+
+Eigen::VectorXd WeightSystemSolver::solve(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual) {
+    if (kind_ == LinearSolver::ConjugateGradient) return iterative_solve(L, b);
+    const bool reuse = L.rows() >= reuse_from_sites_ && factor_ && factor_->size == L.rows() && !factor_stale_;
+    if (reuse) {
+        Eigen::VectorXd x;
+        int iterations = 0;
+        const bool converged = preconditioned_cg(L, b, relative_residual, x, iterations);
+        ++stats_.preconditioned_solves;
+        stats_.cg_iterations += iterations;
+        factor_stale_ = iterations > kIterationsBeforeRefactor;
+        if (converged) return x;
+    }
+    return factorize_and_solve(L, b);
+}
+
+Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, const Eigen::VectorXd& b) {
+    // CHOLMOD's automatic choice, with two settings measured on the bunny
+    // (2 threads): AMD alone, because its default also tries METIS when AMD
+    // fills much, which cost 500 ms of analysis at 100K sites for a 20%
+    // smaller factor (at 1M: 8 s of METIS analysis against 2.5 s, for a
+    // factorization 15% faster); and the supernodal method only from 150
+    // flops per factor entry up (CHOLMOD: 40). At 10K sites, 78 flops per
+    // entry, the simplicial factorization took 9 ms against 26-33 ms
+    // supernodal; at 100K, 261 per entry, supernodal is faster.
+    factor_ = std::make_unique<Factor>();
+    Eigen::CholmodDecomposition<SparseMatrix>& cholesky = factor_->cholesky;
+    cholesky.setMode(Eigen::CholmodAuto);
+    cholesky.cholmod().nmethods = 1;
+    cholesky.cholmod().method[0].ordering = CHOLMOD_AMD;
+    cholesky.cholmod().supernodal_switch = 150;
+    cholesky.compute(L);
+    ++stats_.factorizations;
+    if (cholesky.info() != Eigen::Success) {
+        factor_.reset();
+        throw SolverError("the weight Hessian could not be factorized");
+    }
+    factor_->size = L.rows();
+    factor_stale_ = false;
+    return cholesky.solve(b);
+}
+
+bool WeightSystemSolver::preconditioned_cg(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual,
+                                           Eigen::VectorXd& x, int& iterations) const {
+    const Eigen::CholmodDecomposition<SparseMatrix>& preconditioner = factor_->cholesky;
+    const double goal = relative_residual * b.norm();
+    x = Eigen::VectorXd::Zero(b.size());
+    Eigen::VectorXd r = b;
+    Eigen::VectorXd z = preconditioner.solve(r);
+    Eigen::VectorXd p = z, q;
+    double rz = r.dot(z);
+    for (iterations = 0; iterations < 2 * kIterationsBeforeRefactor; ++iterations) {
+        if (r.norm() <= goal) return true;
+        q = L * p;
+        const double curvature = p.dot(q);
+        if (!(curvature > 0)) return false;  // not definite in floating point: factorize afresh
+        const double alpha = rz / curvature;
+        x += alpha * p;
+        r -= alpha * q;
+        z = preconditioner.solve(r);
+        const double rz_next = r.dot(z);
+        p = z + (rz_next / rz) * p;
+        rz = rz_next;
+    }
+    return r.norm() <= goal;
+}
+
+Eigen::VectorXd WeightSystemSolver::iterative_solve(const SparseMatrix& L, const Eigen::VectorXd& b) const {
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg(L);
+    cg.setTolerance(1e-12);
+    cg.setMaxIterations(5000);
+    Eigen::VectorXd x = cg.solve(b);
+    if (cg.info() != Eigen::Success && cg.error() > 1e-6)
+        throw SolverError("conjugate gradients did not converge on the weight Hessian");
+    return x;
+}
+
+}  // namespace ccbn

@@ -1,0 +1,61 @@
+#pragma once
+// The linear systems of the weight phase, L dw = b with L a shifted graph
+// Laplacian of the diagram (newton_direction.h). Each Newton iteration
+// brings a new L, but one close to the last: the points do not move within
+// a weight phase and the weights change little after the first steps. At a
+// million sites a Cholesky factorization costs 5-8 s and a solve with it
+// 0.15 s, so from `reuse_from_sites` sites on, the factor of an earlier L
+// preconditions conjugate gradients on the new one, and L is factorized
+// again only when that takes too many iterations.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <memory>
+
+#include "optimize/optimizer_params.h"
+
+namespace ccbn {
+
+struct WeightSolverStats {
+    int factorizations = 0;
+    int preconditioned_solves = 0;  ///< solves by CG with an earlier factor
+    int cg_iterations = 0;          ///< in those solves
+};
+
+class WeightSystemSolver {
+public:
+    /// More iterations than this mean the factor is too far from L: the next
+    /// system is factorized afresh. A solve that has not converged by twice
+    /// this many is redone with a new factor. (A factorization costs about
+    /// 50 solves with a factor at 1M sites, 30 at 100K.)
+    static constexpr int kIterationsBeforeRefactor = 15;
+
+    explicit WeightSystemSolver(LinearSolver kind = LinearSolver::Cholesky, int reuse_from_sites = 50000);
+    ~WeightSystemSolver();
+    WeightSystemSolver(WeightSystemSolver&&) noexcept;
+    WeightSystemSolver& operator=(WeightSystemSolver&&) noexcept;
+
+    /// x with |L x - b| <= relative_residual |b| (exact up to rounding when
+    /// L is factorized afresh).
+    /// \throw SolverError if L cannot be factorized (or CG diverges).
+    Eigen::VectorXd solve(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b, double relative_residual);
+    /// Forgets the factor (the points moved, or n changed).
+    void reset();
+    const WeightSolverStats& stats() const { return stats_; }
+    LinearSolver kind() const { return kind_; }
+
+private:
+    struct Factor;
+    Eigen::VectorXd factorize_and_solve(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b);
+    /// Empty if CG has not converged within the iteration limit.
+    bool preconditioned_cg(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b, double relative_residual,
+                           Eigen::VectorXd& x, int& iterations) const;
+    Eigen::VectorXd iterative_solve(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b) const;
+
+    LinearSolver kind_;
+    int reuse_from_sites_;
+    std::unique_ptr<Factor> factor_;
+    bool factor_stale_ = false;
+    WeightSolverStats stats_;
+};
+
+}  // namespace ccbn

@@ -1,0 +1,122 @@
+// The weight phase's linear solver against a dense reference: the exact
+// factorized solve, the conjugate gradients preconditioned by the factor of
+// an earlier, different Laplacian, and the refactorization when that factor
+// is too far off.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "optimize/weight_system_solver.h"
+
+namespace ccbn {
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+/// A shifted weighted Laplacian of a w x h grid graph with diagonals, its
+/// edge weights drawn from [lo, hi] (the shape of a diagram's Hessian).
+SparseMatrix grid_laplacian(int w, int h, double lo, double hi, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> weight(lo, hi);
+    const int n = w * h;
+    std::vector<Eigen::Triplet<double>> entries;
+    std::vector<double> diagonal(n, 1e-6);
+    auto edge = [&](int a, int b) {
+        const double c = weight(rng);
+        entries.emplace_back(a, b, -c), entries.emplace_back(b, a, -c);
+        diagonal[a] += c, diagonal[b] += c;
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int i = y * w + x;
+            if (x + 1 < w) edge(i, i + 1);
+            if (y + 1 < h) edge(i, i + w);
+            if (x + 1 < w && y + 1 < h) edge(i, i + w + 1);
+        }
+    for (int i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal[i]);
+    SparseMatrix L(n, n);
+    L.setFromTriplets(entries.begin(), entries.end());
+    return L;
+}
+
+Eigen::VectorXd random_rhs(int n, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> normal;
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i) b[i] = normal(rng);
+    return b;
+}
+
+double relative_residual(const SparseMatrix& L, const Eigen::VectorXd& x, const Eigen::VectorXd& b) {
+    return (L * x - b).norm() / b.norm();
+}
+
+TEST(WeightSystemSolver, FactorizedSolveMatchesADenseSolve) {
+    const SparseMatrix L = grid_laplacian(20, 15, 0.5, 2.0, 1);
+    const Eigen::VectorXd b = random_rhs(L.rows(), 2);
+    WeightSystemSolver solver(LinearSolver::Cholesky, 0);
+    const Eigen::VectorXd x = solver.solve(L, b, 1e-6);
+    const Eigen::VectorXd reference = Eigen::MatrixXd(L).ldlt().solve(b);
+    EXPECT_LT((x - reference).norm() / reference.norm(), 1e-9);
+    EXPECT_EQ(solver.stats().factorizations, 1);
+    EXPECT_EQ(solver.stats().preconditioned_solves, 0);
+}
+
+TEST(WeightSystemSolver, AnEarlierFactorPreconditionsTheNextSystemToTheAskedResidual) {
+    WeightSystemSolver solver(LinearSolver::Cholesky, 0);
+    const SparseMatrix first = grid_laplacian(30, 30, 0.5, 2.0, 3);
+    solver.solve(first, random_rhs(first.rows(), 4), 1e-6);
+    // The same graph with every edge weight changed by up to 20%.
+    SparseMatrix next = grid_laplacian(30, 30, 0.5, 2.0, 3);
+    const SparseMatrix change = grid_laplacian(30, 30, 0.8, 1.2, 5);
+    next = next.cwiseProduct(change.cwiseAbs());
+    for (int i = 0; i < next.rows(); ++i) next.coeffRef(i, i) = 0;
+    Eigen::VectorXd row_sums = -(next * Eigen::VectorXd::Ones(next.rows()));
+    for (int i = 0; i < next.rows(); ++i) next.coeffRef(i, i) = row_sums[i] + 1e-6;
+
+    const Eigen::VectorXd b = random_rhs(next.rows(), 6);
+    for (double tolerance : {1e-4, 1e-8}) {
+        const Eigen::VectorXd x = solver.solve(next, b, tolerance);
+        EXPECT_LE(relative_residual(next, x, b), tolerance);
+        const Eigen::VectorXd reference = Eigen::MatrixXd(next).ldlt().solve(b);
+        EXPECT_LT((next * (x - reference)).norm() / b.norm(), 2 * tolerance);
+    }
+    EXPECT_EQ(solver.stats().factorizations, 1) << "the first factor was good enough for both";
+    EXPECT_EQ(solver.stats().preconditioned_solves, 2);
+    EXPECT_GT(solver.stats().cg_iterations, 2);
+}
+
+TEST(WeightSystemSolver, AFactorTooFarOffIsReplacedAndTheSolveStaysExact) {
+    WeightSystemSolver solver(LinearSolver::Cholesky, 0);
+    const SparseMatrix first = grid_laplacian(30, 30, 1.0, 1.0, 7);
+    solver.solve(first, random_rhs(first.rows(), 8), 1e-6);
+    // Edge weights spread over eight orders of magnitude: the uniform
+    // Laplacian's factor is a poor preconditioner for this one.
+    SparseMatrix far = grid_laplacian(30, 30, 1e-4, 1e4, 9);
+    const Eigen::VectorXd b = random_rhs(far.rows(), 10);
+    const Eigen::VectorXd x = solver.solve(far, b, 1e-10);
+    // Its condition number is near 1e14: a dense solve's rounding sets the bar.
+    const Eigen::VectorXd dense = Eigen::MatrixXd(far).ldlt().solve(b);
+    EXPECT_LE(relative_residual(far, x, b), std::max(1e-10, 10 * relative_residual(far, dense, b)));
+    EXPECT_EQ(solver.stats().factorizations, 2);
+    EXPECT_EQ(solver.stats().preconditioned_solves, 1);
+    // A smaller system than the factor: factorized afresh, not preconditioned.
+    const SparseMatrix small = grid_laplacian(10, 10, 0.5, 2.0, 11);
+    const Eigen::VectorXd bs = random_rhs(small.rows(), 12);
+    EXPECT_LE(relative_residual(small, solver.solve(small, bs, 1e-6), bs), 1e-9);
+    EXPECT_EQ(solver.stats().factorizations, 3);
+}
+
+TEST(WeightSystemSolver, BelowTheSizeThresholdEverySystemIsFactorized) {
+    WeightSystemSolver solver(LinearSolver::Cholesky, 10000);
+    const SparseMatrix L = grid_laplacian(20, 20, 0.5, 2.0, 13);
+    const Eigen::VectorXd b = random_rhs(L.rows(), 14);
+    solver.solve(L, b, 1e-4);
+    const Eigen::VectorXd x = solver.solve(L, b, 1e-4);
+    EXPECT_LE(relative_residual(L, x, b), 1e-10) << "an exact solve, not a 1e-4 one";
+    EXPECT_EQ(solver.stats().factorizations, 2);
+}
+
+}  // namespace
+}  // namespace ccbn

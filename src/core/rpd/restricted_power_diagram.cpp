@@ -81,24 +81,21 @@ void sum_cells(const std::vector<TriangleBatch>& batches, RestrictedPowerDiagram
 }
 
 void sum_neighbours(const std::vector<TriangleBatch>& batches, RestrictedPowerDiagram& rpd) {
-    // Records grouped by i in batch order (CSR), then per site in parallel:
-    // a stable sort by j keeps each pair's summation order, and so the bits,
-    // independent of the thread count.
+    // Records grouped by i in batch order (CSR) right in rpd.neighbours, then
+    // per site in parallel: a stable sort by j keeps each pair's summation
+    // order, and so the bits, independent of the thread count. At a million
+    // sites the records take 300 MB, so they are merged in place.
     const int n = rpd.site_count();
     std::vector<int> offset(n + 1, 0);
     for (const TriangleBatch& batch : batches)
         for (const HessianRecord& h : batch.hessian) ++offset[h.i + 1];
     for (int i = 0; i < n; ++i) offset[i + 1] += offset[i];
-    struct Grouped {
-        int j;
-        double hessian;
-        Vec3 moment;
-    };
-    std::vector<Grouped> grouped(offset[n]);
+    std::vector<NeighbourPair>& grouped = rpd.neighbours;
+    grouped.resize(offset[n]);
     {
         std::vector<int> fill(offset.begin(), offset.end() - 1);
         for (const TriangleBatch& batch : batches)
-            for (const HessianRecord& h : batch.hessian) grouped[fill[h.i]++] = {h.j, h.hessian, h.bisector_moment};
+            for (const HessianRecord& h : batch.hessian) grouped[fill[h.i]++] = {h.i, h.j, h.hessian, h.bisector_moment};
     }
     std::vector<int> distinct(n, 0);
     tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
@@ -112,7 +109,7 @@ void sum_neighbours(const std::vector<TriangleBatch>& batches, RestrictedPowerDi
             for (auto it = first; it != last; ++it) {
                 if (out != first && (out - 1)->j == it->j) {
                     (out - 1)->hessian += it->hessian;
-                    (out - 1)->moment += it->moment;
+                    (out - 1)->bisector_moment += it->bisector_moment;
                 } else {
                     *out++ = *it;
                 }
@@ -120,16 +117,14 @@ void sum_neighbours(const std::vector<TriangleBatch>& batches, RestrictedPowerDi
             distinct[i] = static_cast<int>(out - first);
         }
     });
-    std::vector<int> start(n + 1, 0);
-    for (int i = 0; i < n; ++i) start[i + 1] = start[i] + distinct[i];
-    rpd.neighbours.resize(start[n]);
-    tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
-        for (int i = r.begin(); i != r.end(); ++i)
-            for (int k = 0; k < distinct[i]; ++k) {
-                const Grouped& g = grouped[offset[i] + k];
-                rpd.neighbours[start[i] + k] = {i, g.j, g.hessian, g.moment};
-            }
-    });
+    // Each site's merged pairs move down to their final place, in order.
+    size_t end = 0;
+    for (int i = 0; i < n; ++i) {
+        if (end != static_cast<size_t>(offset[i]))
+            std::move(grouped.begin() + offset[i], grouped.begin() + offset[i] + distinct[i], grouped.begin() + end);
+        end += distinct[i];
+    }
+    grouped.resize(end);
     for (const NeighbourPair& p : rpd.neighbours) ++rpd.valence[p.i], ++rpd.valence[p.j];
 }
 

@@ -19,6 +19,10 @@ string(REGEX MATCH "step ([0-9]+)" step "${out}")
 if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 LESS 1)
   message(FATAL_ERROR "the optimizer did not advance during the frames:\n${out}")
 endif()
+# The mesh panel describes the mesh it shows (it once showed 0 of everything).
+if(NOT out MATCHES "mesh_vertices 926 mesh_triangles 1848")
+  message(FATAL_ERROR "the viewer's mesh statistics are not the sphere's 926 vertices and 1848 triangles:\n${out}")
+endif()
 message(STATUS "viewer screenshot ${size} bytes; ${out}")
 
 # With the panels at a chosen size: the PNG has that size, whatever the window's.

@@ -57,7 +57,7 @@ bool ViewerApp::load_mesh(const std::string& path) {
         auto live = std::make_unique<live::LiveOptimization>(mesh, settings_, style_);
         live_ = std::move(live);  // the previous run (if any) stops and joins here
         mesh_ = mesh;
-        topology_ = analyze_topology(loaded.mesh);
+        topology_ = analyze_topology(*mesh);
         mesh_path_ = path;
         std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
         shown_.reset();
@@ -107,6 +107,7 @@ std::string ViewerApp::status_line() const {
         << std::scientific << std::setprecision(3) << " capacity_rel_std " << s->state.capacity_rel_std
         << " capacity_max_rel_err " << s->state.capacity_max_rel_err << " valence6 " << std::fixed
         << s->valence6_share;
+    if (topology_) out << " mesh_vertices " << topology_->vertices << " mesh_triangles " << topology_->triangles;
     return out.str();
 }
 

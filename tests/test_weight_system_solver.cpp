@@ -52,6 +52,13 @@ double relative_residual(const SparseMatrix& L, const Eigen::VectorXd& x, const 
     return (L * x - b).norm() / b.norm();
 }
 
+/// A solver that reuses factors at any size, holding the factor of `first`.
+WeightSystemSolver solver_holding_factor_of(const SparseMatrix& first) {
+    WeightSystemSolver solver(LinearSolver::Cholesky, 0);
+    solver.solve(first, random_rhs(first.rows(), 99), 1e-6);
+    return solver;
+}
+
 TEST(WeightSystemSolver, FactorizedSolveMatchesADenseSolve) {
     const SparseMatrix L = grid_laplacian(20, 15, 0.5, 2.0, 1);
     const Eigen::VectorXd b = random_rhs(L.rows(), 2);
@@ -64,9 +71,7 @@ TEST(WeightSystemSolver, FactorizedSolveMatchesADenseSolve) {
 }
 
 TEST(WeightSystemSolver, AnEarlierFactorPreconditionsTheNextSystemToTheAskedResidual) {
-    WeightSystemSolver solver(LinearSolver::Cholesky, 0);
-    const SparseMatrix first = grid_laplacian(30, 30, 0.5, 2.0, 3);
-    solver.solve(first, random_rhs(first.rows(), 4), 1e-6);
+    WeightSystemSolver solver = solver_holding_factor_of(grid_laplacian(30, 30, 0.5, 2.0, 3));
     // The same graph with every edge weight changed by up to 20%.
     SparseMatrix next = grid_laplacian(30, 30, 0.5, 2.0, 3);
     const SparseMatrix change = grid_laplacian(30, 30, 0.8, 1.2, 5);
@@ -88,9 +93,7 @@ TEST(WeightSystemSolver, AnEarlierFactorPreconditionsTheNextSystemToTheAskedResi
 }
 
 TEST(WeightSystemSolver, AFactorTooFarOffIsReplacedAndTheSolveStaysExact) {
-    WeightSystemSolver solver(LinearSolver::Cholesky, 0);
-    const SparseMatrix first = grid_laplacian(30, 30, 1.0, 1.0, 7);
-    solver.solve(first, random_rhs(first.rows(), 8), 1e-6);
+    WeightSystemSolver solver = solver_holding_factor_of(grid_laplacian(30, 30, 1.0, 1.0, 7));
     // Edge weights spread over eight orders of magnitude: the uniform
     // Laplacian's factor is a poor preconditioner for this one.
     SparseMatrix far = grid_laplacian(30, 30, 1e-4, 1e4, 9);

@@ -308,8 +308,9 @@ TEST(CapacityOptimizerRecovery, VertexStepsThatBlowUpACellAreDampedOrUndone) {
         // blows up, goes that eighth (so that the phase moves at all).
         const bool first_step_shortened = before.phase_iteration == 0 &&
                                           after.recoveries.damped_vertex_steps > before.recoveries.damped_vertex_steps;
-        if (!first_step_shortened)
+        if (!first_step_shortened) {
             EXPECT_LE(after.capacity_max_rel_err, std::max(9.0, 2 * before.capacity_max_rel_err)) << "step " << after.step;
+        }
     }
     EXPECT_GT(vertex_steps, 2);
     EXPECT_GT(optimizer.state().recoveries.damped_vertex_steps + optimizer.state().recoveries.rejected_vertex_steps, 0);

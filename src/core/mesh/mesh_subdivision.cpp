@@ -1,7 +1,8 @@
 #include "mesh/mesh_subdivision.h"
 
-#include <algorithm>
 #include <unordered_map>
+
+#include "mesh/mesh_topology.h"
 
 namespace ccbn {
 namespace {
@@ -14,8 +15,7 @@ SurfaceMesh split_once(const SurfaceMesh& mesh) {
     std::unordered_map<std::uint64_t, int> midpoint;
     midpoint.reserve(3 * mesh.triangles.size() / 2);
     auto middle = [&](int a, int b) {
-        const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::uint32_t(std::max(a, b));
-        auto [it, inserted] = midpoint.emplace(key, static_cast<int>(out.positions.size()));
+        auto [it, inserted] = midpoint.emplace(undirected_edge_key(a, b), static_cast<int>(out.positions.size()));
         if (inserted) {
             out.positions.push_back(0.5 * (mesh.positions[a] + mesh.positions[b]));
             out.density.push_back(0.5 * (mesh.density[a] + mesh.density[b]));

@@ -64,7 +64,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
             const int a = c[k], b = c[(k + 1) % 3];
             used[a] = 1;
             if (a == b) continue;
-            edges.push_back((std::uint64_t(std::min(a, b)) << 32) | std::uint32_t(std::max(a, b)));
+            edges.push_back(undirected_edge_key(a, b));
             parent[find_root(parent, a)] = find_root(parent, b);
         }
         std::sort(c.begin(), c.end());

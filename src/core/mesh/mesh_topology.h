@@ -1,6 +1,8 @@
 #pragma once
 // Counts of what a mesh file holds that users should know about but that
 // ccbn handles: degenerate faces, boundaries, non-manifold edges, components.
+#include <algorithm>
+#include <cstdint>
 #include <string>
 
 #include "mesh/surface_mesh.h"
@@ -21,6 +23,11 @@ struct MeshTopology {
 /// For each point, the number of its class of exactly equal positions
 /// (+0.0 and -0.0 equal), classes numbered in order of first occurrence.
 std::vector<int> equal_position_classes(const std::vector<Vec3>& points, int& classes);
+
+/// One 64-bit key per undirected edge a-b (the smaller index in the high half).
+inline std::uint64_t undirected_edge_key(int a, int b) {
+    return (std::uint64_t(std::min(a, b)) << 32) | std::uint32_t(std::max(a, b));
+}
 
 /// Computes the counts on vertices merged by exact position, so that a reader
 /// that split non-manifold vertices does not hide them.

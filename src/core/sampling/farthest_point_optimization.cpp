@@ -129,10 +129,12 @@ std::pair<double, double> nearest_distances(const PointMover& mover, const std::
 /// sheet's points are close without being neighbours on the surface), from
 /// the sweep's start; a point moves less than a spacing in a sweep.
 std::vector<int> points_around(const std::vector<std::vector<int>>& rings, const PointTree& start,
-                               const std::vector<Vec3>& start_points, double reach, int i) {
+                               const std::vector<Vec3>& start_points, double reach, int i,
+                               std::vector<std::pair<int, double>>& near) {
     std::vector<int> around = rings[i];
     for (int j : rings[i]) around.insert(around.end(), rings[j].begin(), rings[j].end());
-    for (const auto& [j, squared] : start.within(start_points[i], reach)) around.push_back(j);
+    start.within_unsorted(start_points[i], reach, near);  // sorted with the rest below
+    for (const auto& [j, squared] : near) around.push_back(j);
     std::sort(around.begin(), around.end());
     around.erase(std::unique(around.begin(), around.end()), around.end());
     return around;
@@ -168,8 +170,9 @@ FpoResult farthest_point_optimization(const SurfaceMesh& mesh, const std::vector
         const std::vector<Vec3> start_points = result.points;
         const PointTree start(start_points);
         const double reach = 3 * hexagonal_spacing(surface_area(mesh), int(start_points.size()));
+        std::vector<std::pair<int, double>> near;
         for (size_t i = 0; i < result.points.size(); ++i)
-            mover.move(int(i), rings[i], points_around(rings, start, start_points, reach, int(i)), result.points,
+            mover.move(int(i), rings[i], points_around(rings, start, start_points, reach, int(i), near), result.points,
                        result.triangle);
         result.sweeps = sweep + 1;
     }

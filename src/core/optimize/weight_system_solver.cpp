@@ -21,8 +21,6 @@ WeightSystemSolver::~WeightSystemSolver() = default;
 WeightSystemSolver::WeightSystemSolver(WeightSystemSolver&&) noexcept = default;
 WeightSystemSolver& WeightSystemSolver::operator=(WeightSystemSolver&&) noexcept = default;
 
-void WeightSystemSolver::reset() { factor_.reset(); }
-
 Eigen::VectorXd WeightSystemSolver::solve(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual) {
     if (kind_ == LinearSolver::ConjugateGradient) return iterative_solve(L, b);
     const bool reuse = L.rows() >= reuse_from_sites_ && factor_ && factor_->size == L.rows() && !factor_stale_;

@@ -38,8 +38,6 @@ public:
     /// L is factorized afresh).
     /// \throw SolverError if L cannot be factorized (or CG diverges).
     Eigen::VectorXd solve(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b, double relative_residual);
-    /// Forgets the factor (the points moved, or n changed).
-    void reset();
     const WeightSolverStats& stats() const { return stats_; }
     LinearSolver kind() const { return kind_; }
 

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <memory>
 
 #include "headless/headless_snapshot.h"
 #include "headless/osmesa_context.h"
 #include "render/cached_view.h"
+#include "render/framebuffer.h"
 #include "render/renderer.h"
 #include "optimize/capacity_optimizer.h"
 #include "rpd/restricted_power_diagram.h"
@@ -136,6 +138,84 @@ TEST(HeadlessRendering, PiecesInOrderGiveTheWholePicture) {
     EXPECT_EQ(renderer.read_pixels(w, h).rgba, whole.rgba);
 }
 
+TEST(HeadlessRendering, AStagedSceneIsCopiedInPiecesAndThenDrawnWhole) {
+    // The viewer copies a large snapshot to the GPU a bounded piece a frame;
+    // the old scene is drawn until the copy is complete, then the new one
+    // exactly as a copy at once would draw it.
+    SurfaceMesh sphere = test::icosphere(3);
+    auto old_scene = std::make_shared<render::Scene>(sphere_cells(sphere, 100, 1, true));
+    auto new_scene = std::make_shared<render::Scene>(sphere_cells(sphere, 200, 2, true));
+    new_scene->version = 1;
+    const int w = 160, h = 120;
+    headless::OsMesaContext context(w, h);
+    render::Camera camera;
+    camera.fit(old_scene->bounds_min, old_scene->bounds_max);
+    render::DrawOptions draw;
+    render::Renderer renderer;
+    auto picture = [&] {
+        renderer.draw(camera, w, h, draw);
+        return renderer.read_pixels(w, h).rgba;
+    };
+    renderer.set_scene(new_scene);
+    const auto new_picture = picture();
+    renderer.set_scene(old_scene);
+    const auto old_picture = picture();
+    ASSERT_NE(old_picture, new_picture);
+
+    renderer.stage_scene(new_scene);
+    int pieces = 0;
+    while (renderer.upload_piece(10000)) {
+        ++pieces;
+        EXPECT_EQ(renderer.scene(), old_scene);
+        if (pieces % 10 == 0) {
+            EXPECT_EQ(picture(), old_picture);
+        }
+    }
+    EXPECT_GT(pieces, 20);  // the arrays are some 300 KB
+    EXPECT_FALSE(renderer.uploading());
+    EXPECT_EQ(renderer.scene(), new_scene);
+    EXPECT_EQ(picture(), new_picture);
+    // A scene of the version drawn is not copied again.
+    renderer.stage_scene(std::make_shared<render::Scene>(*new_scene));
+    EXPECT_FALSE(renderer.uploading());
+    EXPECT_EQ(picture(), new_picture);
+}
+
+TEST(HeadlessRendering, ThePickedPointLiesOnTheSurfaceUnderThePixel) {
+    // Picking reads the depth of the picture on screen, which lives in the
+    // view cache's buffer (multisampled or not), not in the window's.
+    SurfaceMesh sphere = test::icosphere(4);
+    auto scene = std::make_shared<render::Scene>(sphere_cells(sphere, 100, 1, false));
+    const int w = 200, h = 160;
+    headless::OsMesaContext context(w, h);
+    render::Renderer renderer;
+    renderer.set_scene(scene);
+    render::Camera camera;
+    camera.target = {0, 0, 0};
+    camera.distance = 4;
+    render::DrawOptions draw;
+    for (int samples : {0, 4}) {
+        SCOPED_TRACE(samples);
+        render::Framebuffer window;  // stands for the window's framebuffer
+        window.allocate(w, h, samples);
+        render::CachedView view;
+        view.draw(renderer, camera, w, h, draw);
+        EXPECT_FALSE(view.surface_point(2, 2));  // background
+        EXPECT_FALSE(view.surface_point(-1, 50));
+        EXPECT_FALSE(view.surface_point(w, 50));
+        for (auto [x, y] : {std::pair{100, 80}, std::pair{120, 95}, std::pair{85, 60}}) {
+            std::optional<glm::vec3> p = view.surface_point(x, y);
+            ASSERT_TRUE(p) << x << "," << y;
+            EXPECT_NEAR(glm::length(*p), 1.0, 0.01);  // on the unit sphere, to its facets
+            EXPECT_LT(glm::length(*p - camera.eye()), camera.distance);  // the near side
+            // Projected back, the point falls in the pixel it was picked at.
+            glm::vec3 back = glm::project(*p, camera.view(), camera.projection(float(w) / h), glm::vec4(0, 0, w, h));
+            EXPECT_NEAR(back.x, x + 0.5, 0.6);
+            EXPECT_NEAR(back.y, y + 0.5, 0.6);
+        }
+    }
+}
+
 TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
     SurfaceMesh sphere = test::icosphere(3);
     auto scene_with = [&](int n, unsigned seed, std::uint64_t version) {
@@ -165,7 +245,16 @@ TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
     view.draw(renderer, camera, w, h, draw);  // the first draw is whole, at once
     EXPECT_FALSE(view.busy());
     EXPECT_EQ(renderer.read_pixels(w, h).rgba, old_picture);
-    renderer.set_scene(new_scene);
+    // The new scene is copied to the GPU over some frames, then drawn over some more.
+    renderer.stage_scene(new_scene);
+    view.set_bytes_per_upload(50000);
+    int uploads = 0;
+    for (; renderer.uploading(); ++uploads) {
+        view.draw(renderer, camera, w, h, draw);
+        EXPECT_FALSE(view.busy());
+        EXPECT_EQ(renderer.read_pixels(w, h).rgba, old_picture);
+    }
+    EXPECT_GT(uploads, 3);
     const int pieces = renderer.piece_count(draw);
     ASSERT_GT(pieces, 3);
     for (int k = 0; k + 1 < pieces; ++k) {

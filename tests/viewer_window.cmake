@@ -3,6 +3,7 @@
 find_program(XVFB_RUN xvfb-run REQUIRED)
 file(REMOVE "${OUT}")
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --frames 120 --screenshot ${OUT}
+                        --pick 640 360
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "ccbn-viewer failed (${rc}):\n${err}")
@@ -23,6 +24,10 @@ endif()
 if(NOT out MATCHES "mesh_vertices 926 mesh_triangles 1848")
   message(FATAL_ERROR "the viewer's mesh statistics are not the sphere's 926 vertices and 1848 triangles:\n${out}")
 endif()
+# A click at the centre of the window lands on the sphere and picks a cell.
+if(NOT out MATCHES "picked ([0-9]+) at 640,360")
+  message(FATAL_ERROR "a click at the centre of the view picked no cell:\n${out}")
+endif()
 message(STATUS "viewer screenshot ${size} bytes; ${out}")
 
 # With the panels at a chosen size: the PNG has that size, whatever the window's.
@@ -30,9 +35,13 @@ set(sized "${OUT}.sized.png")
 file(REMOVE "${sized}")
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --frames 10 --paused
                         --screenshot ${sized} --screenshot-size 1000x600
+                        --pick 1270 700
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
 if(NOT rc EQUAL 0 OR NOT EXISTS "${sized}")
   message(FATAL_ERROR "ccbn-viewer --screenshot-size failed (${rc}):\n${err}")
+endif()
+if(NOT out MATCHES "picked -1 at 1270,700")
+  message(FATAL_ERROR "a click on the background picked a cell:\n${out}")
 endif()
 file(READ "${sized}" header HEX OFFSET 16 LIMIT 8)  # the PNG IHDR: width, height (big-endian)
 if(NOT header STREQUAL "000003e800000258")

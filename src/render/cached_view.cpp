@@ -1,5 +1,6 @@
 #include "render/cached_view.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <utility>
 
 #include "render/gl.h"
@@ -59,11 +60,35 @@ void CachedView::draw(Renderer& renderer, const Camera& camera, int width, int h
             std::swap(front_, back_);
             finish_redraw(renderer, camera, options);
         }
+    } else if (renderer.uploading()) {
+        renderer.upload_piece(bytes_per_upload_);
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, front_.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+}
+
+std::optional<glm::vec3> CachedView::surface_point(int x, int y) {
+    if (redraws_ == 0 || x < 0 || y < 0 || x >= width_ || y >= height_) return std::nullopt;
+    GLint previous = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, front_.id());
+    int read_x = x, read_y = y;
+    if (samples_ > 0) {  // a multisampled buffer cannot be read: resolve the pixel first
+        if (!probe_.id()) probe_.allocate(1, 1, 0);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, front_.id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, probe_.id());
+        glBlitFramebuffer(x, y, x + 1, y + 1, 0, 0, 1, 1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, probe_.id());
+        read_x = read_y = 0;
+    }
+    float depth = 1;
+    glReadPixels(read_x, read_y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    if (!(depth < 1.0f)) return std::nullopt;
+    return glm::unProject(glm::vec3(x + 0.5f, y + 0.5f, depth), camera_.view(),
+                          camera_.projection(float(width_) / float(height_)), glm::vec4(0, 0, width_, height_));
 }
 
 }  // namespace ccbn::render

@@ -11,7 +11,14 @@
 // takes llvmpipe about 300 ms to draw, costs no single frame more than a
 // piece. A change of camera, size or options redraws at once: the user is
 // looking at that frame.
+//
+// Before that, a staged scene (Renderer::stage_scene) is copied to the GPU
+// a bounded number of bytes a frame while nothing is being drawn; the copy
+// of a million-cell snapshot took one 200 ms frame.
+#include <cstddef>
 #include <cstdint>
+#include <glm/glm.hpp>
+#include <optional>
 
 #include "render/framebuffer.h"
 #include "render/renderer.h"
@@ -26,18 +33,28 @@ public:
     /// True while a new scene is being drawn: keep the renderer's scene until then.
     bool busy() const { return next_piece_ >= 0; }
     int redraws() const { return redraws_; }
+    /// The surface point under framebuffer pixel (x, y) (rows from the
+    /// bottom) of the picture on screen, from its depth; none where the
+    /// background shows. Drawing leaves the window's own depth unwritten.
+    std::optional<glm::vec3> surface_point(int x, int y);
+    void set_bytes_per_upload(size_t bytes) { bytes_per_upload_ = bytes > 0 ? bytes : 1; }
 
 private:
     bool same_view(const Camera& camera, int width, int height, const DrawOptions& options) const;
     void finish_redraw(const Renderer& renderer, const Camera& camera, const DrawOptions& options);
 
     Framebuffer front_, back_;  ///< on screen; being drawn
+    Framebuffer probe_;         ///< one pixel of front_'s depth, resolved
     int width_ = 0, height_ = 0, samples_ = -1;
     std::uint64_t scene_version_ = ~0ull;  ///< the scene in front_
     Camera camera_;
     DrawOptions options_;
     int next_piece_ = -1;  ///< of the progressive redraw into back_, or -1
     int redraws_ = 0;
+    /// A frame's copy of 24 MiB took 15-20 ms of llvmpipe on this project's
+    /// 2-core machine while the optimizer ran beside it (a million-cell
+    /// snapshot, some 500 MB, in about 20 frames).
+    size_t bytes_per_upload_ = size_t(24) << 20;
 };
 
 }  // namespace ccbn::render

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/framebuffer.h"
@@ -11,8 +12,18 @@
 
 namespace ccbn::render {
 
+/// A buffer's contents still to be copied to the GPU: a staged scene is
+/// uploaded a bounded number of bytes a frame, so that a snapshot of a
+/// million cells (about 0.5 GB of arrays) never holds one frame for long.
+struct BufferUpload {
+    GLuint buffer;
+    const char* data;  ///< owned by the staged Scene
+    size_t size, done = 0;
+};
+
 /// One vertex array with up to three float attributes (location 0, 1, 2)
-/// and an optional index buffer.
+/// and an optional index buffer. The storage is allocated at once and its
+/// contents queued in `uploads`.
 struct GpuArray {
     GLuint vao = 0;
     GLuint buffers[4] = {0, 0, 0, 0};
@@ -27,19 +38,20 @@ struct GpuArray {
         glDeleteBuffers(4, buffers);
         glDeleteVertexArrays(1, &vao);
     }
-    void set_indices(const std::vector<std::uint32_t>& indices) {
+    GpuArray(const GpuArray&) = delete;
+    GpuArray& operator=(const GpuArray&) = delete;
+
+    template <class T>
+    void set_indices(const std::vector<T>& indices, std::vector<BufferUpload>& uploads) {
         glBindVertexArray(vao);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[3]);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t),
-                     indices.empty() ? nullptr : indices.data(), GL_STATIC_DRAW);
+        allocate(GL_ELEMENT_ARRAY_BUFFER, 3, indices, uploads);
         indexed = true;
         count = static_cast<GLsizei>(indices.size());
     }
     template <class T>
-    void attribute(int location, const std::vector<T>& data, int components) {
+    void attribute(int location, const std::vector<T>& data, int components, std::vector<BufferUpload>& uploads) {
         glBindVertexArray(vao);
-        glBindBuffer(GL_ARRAY_BUFFER, buffers[location]);
-        glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(T), data.empty() ? nullptr : data.data(), GL_STATIC_DRAW);
+        allocate(GL_ARRAY_BUFFER, location, data, uploads);
         if (data.empty()) {
             glDisableVertexAttribArray(location);
         } else {
@@ -57,6 +69,31 @@ struct GpuArray {
         else
             glDrawArrays(mode, first, n);
     }
+
+private:
+    /// Storage is reallocated only to grow, with room to spare: llvmpipe
+    /// takes about 3 ms per MB to allocate a buffer (the pages are faulted in
+    /// and cleared) and 0.07 ms per MB to copy into one, and snapshots of one
+    /// run have nearly the same size.
+    size_t capacity_[4] = {0, 0, 0, 0};
+
+    template <class T>
+    void allocate(GLenum target, int slot, const std::vector<T>& data, std::vector<BufferUpload>& uploads) {
+        const size_t bytes = data.size() * sizeof(T);
+        glBindBuffer(target, buffers[slot]);
+        if (bytes > capacity_[slot]) {
+            capacity_[slot] = bytes + bytes / 4;
+            glBufferData(target, static_cast<GLsizeiptr>(capacity_[slot]), nullptr, GL_STATIC_DRAW);
+        }
+        if (bytes > 0) uploads.push_back({buffers[slot], reinterpret_cast<const char*>(data.data()), bytes});
+    }
+};
+
+/// The GPU copy of one scene.
+struct GpuScene {
+    GpuArray surface, boundaries, wireframe, points, color_bar;
+    std::vector<std::array<float, 2>> bar_corners;  ///< kept until uploaded
+    std::vector<Rgb> bar_colors;
 };
 
 namespace {
@@ -76,33 +113,46 @@ using Float2 = std::array<float, 2>;
 
 struct Renderer::Gpu {
     ShaderProgram surface{"surface"}, points{"points"}, lines{"lines"}, overlay{"overlay"};
-    GpuArray surface_array, boundary_array, wireframe_array, point_array, bar_array;
-    float scene_size = 1;
+    std::unique_ptr<GpuScene> drawn = std::make_unique<GpuScene>(), staged = std::make_unique<GpuScene>();
+    std::vector<BufferUpload> uploads;  ///< of the staged scene, in order
+    size_t next_upload = 0;
 };
 
 Renderer::Renderer() : gpu_(std::make_unique<Gpu>()) {}
 Renderer::~Renderer() = default;
 
 void Renderer::set_scene(SceneHandle scene) {
-    scene_ = std::move(scene);
-    if (!scene_ || scene_->version == uploaded_version_) return;
-    const Scene& s = *scene_;
+    stage_scene(std::move(scene));
+    while (upload_piece(SIZE_MAX)) {
+    }
+}
+
+void Renderer::stage_scene(SceneHandle scene) {
     Gpu& g = *gpu_;
-    g.surface_array.attribute(0, s.surface.positions, 3);
-    g.surface_array.attribute(1, s.surface.normals, 3);
-    g.surface_array.attribute(2, s.surface.colors, 3);
-    g.surface_array.set_indices(s.surface.indices);
-    g.boundary_array.attribute(0, s.cell_boundaries.endpoints, 3);
-    g.boundary_array.count = static_cast<GLsizei>(s.cell_boundaries.endpoints.size());
-    g.wireframe_array.attribute(0, s.wireframe.endpoints, 3);
-    g.wireframe_array.count = static_cast<GLsizei>(s.wireframe.endpoints.size());
-    g.point_array.attribute(0, s.points.positions, 3);
-    g.point_array.attribute(2, s.points.colors, 3);
-    g.point_array.count = static_cast<GLsizei>(s.points.positions.size());
+    g.uploads.clear();
+    g.next_upload = 0;
+    staged_scene_.reset();
+    if (!scene || scene->version == uploaded_version_) {
+        scene_ = std::move(scene);
+        return;
+    }
+    const Scene& s = *scene;
+    GpuScene& gpu = *g.staged;
+    gpu.surface.attribute(0, s.surface.positions, 3, g.uploads);
+    gpu.surface.attribute(1, s.surface.normals, 3, g.uploads);
+    gpu.surface.attribute(2, s.surface.colors, 3, g.uploads);
+    gpu.surface.set_indices(s.surface.indices, g.uploads);
+    gpu.boundaries.attribute(0, s.cell_boundaries.endpoints, 3, g.uploads);
+    gpu.boundaries.count = static_cast<GLsizei>(s.cell_boundaries.endpoints.size());
+    gpu.wireframe.attribute(0, s.wireframe.endpoints, 3, g.uploads);
+    gpu.wireframe.count = static_cast<GLsizei>(s.wireframe.endpoints.size());
+    gpu.points.attribute(0, s.points.positions, 3, g.uploads);
+    gpu.points.attribute(2, s.points.colors, 3, g.uploads);
+    gpu.points.count = static_cast<GLsizei>(s.points.positions.size());
 
     // The colour bar: a vertical strip of quads at the right edge of the view.
-    std::vector<Float2> bar;
-    std::vector<Rgb> bar_colors;
+    gpu.bar_corners.clear();
+    gpu.bar_colors.clear();
     const auto& ramp = s.color_bar.ramp;
     for (size_t k = 0; k + 1 < ramp.size(); ++k) {
         const float span = kColorBarTop - kColorBarBottom;
@@ -110,26 +160,46 @@ void Renderer::set_scene(SceneHandle scene) {
         const float l = kColorBarLeft, r = kColorBarRight;
         Float2 quad[6] = {{l, y0}, {r, y0}, {r, y1}, {l, y0}, {r, y1}, {l, y1}};
         Rgb c[6] = {ramp[k], ramp[k], ramp[k + 1], ramp[k], ramp[k + 1], ramp[k + 1]};
-        bar.insert(bar.end(), quad, quad + 6);
-        bar_colors.insert(bar_colors.end(), c, c + 6);
+        gpu.bar_corners.insert(gpu.bar_corners.end(), quad, quad + 6);
+        gpu.bar_colors.insert(gpu.bar_colors.end(), c, c + 6);
     }
-    g.bar_array.attribute(0, bar, 2);
-    g.bar_array.attribute(2, bar_colors, 3);
-    g.bar_array.count = static_cast<GLsizei>(bar.size());
+    gpu.color_bar.attribute(0, gpu.bar_corners, 2, g.uploads);
+    gpu.color_bar.attribute(2, gpu.bar_colors, 3, g.uploads);
+    gpu.color_bar.count = static_cast<GLsizei>(gpu.bar_corners.size());
 
-    float size = 0;
-    for (int k = 0; k < 3; ++k) size = std::max(size, s.bounds_max[k] - s.bounds_min[k]);
-    g.scene_size = size > 0 ? size : 1;
-    uploaded_version_ = s.version;
+    staged_scene_ = std::move(scene);
+    glBindVertexArray(0);
+}
+
+bool Renderer::upload_piece(size_t bytes) {
+    if (!staged_scene_) return false;
+    Gpu& g = *gpu_;
+    while (g.next_upload < g.uploads.size() && bytes > 0) {
+        BufferUpload& u = g.uploads[g.next_upload];
+        const size_t chunk = std::min(bytes, u.size - u.done);
+        glBindBuffer(GL_COPY_WRITE_BUFFER, u.buffer);
+        glBufferSubData(GL_COPY_WRITE_BUFFER, static_cast<GLintptr>(u.done), static_cast<GLsizeiptr>(chunk), u.data + u.done);
+        u.done += chunk;
+        bytes -= chunk;
+        if (u.done == u.size) ++g.next_upload;
+    }
+    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+    if (g.next_upload < g.uploads.size()) return true;
+    std::swap(g.drawn, g.staged);
+    g.uploads.clear();
+    g.next_upload = 0;
+    scene_ = std::move(staged_scene_);
+    uploaded_version_ = scene_->version;
+    return false;
 }
 
 const GpuArray* Renderer::layer_array(int layer, const DrawOptions& options) const {
-    const Gpu& g = *gpu_;
+    const GpuScene& g = *gpu_->drawn;
     switch (layer) {
-        case kSurface: return options.show_surface ? &g.surface_array : nullptr;
-        case kWireframe: return options.show_wireframe ? &g.wireframe_array : nullptr;
-        case kBoundaries: return options.show_cell_boundaries ? &g.boundary_array : nullptr;
-        default: return options.show_points ? &g.point_array : nullptr;
+        case kSurface: return options.show_surface ? &g.surface : nullptr;
+        case kWireframe: return options.show_wireframe ? &g.wireframe : nullptr;
+        case kBoundaries: return options.show_cell_boundaries ? &g.boundaries : nullptr;
+        default: return options.show_points ? &g.points : nullptr;
     }
 }
 
@@ -197,7 +267,7 @@ void Renderer::draw_piece(const Camera& camera, int width, int height, const Dra
     if (piece == piece_count(options) - 1 && options.show_color_bar && scene_->color_bar.visible) {
         glDisable(GL_DEPTH_TEST);
         g.overlay.use();
-        g.bar_array.draw(GL_TRIANGLES);
+        g.drawn->color_bar.draw(GL_TRIANGLES);
         glEnable(GL_DEPTH_TEST);
     }
     glBindVertexArray(0);

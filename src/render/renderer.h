@@ -1,7 +1,9 @@
 #pragma once
 // Draws a Scene with OpenGL 3.3 core in whatever context is current (a GLFW
-// window or an OSMesa buffer). Holds GPU copies only; re-uploads when the
-// scene's version changes.
+// window or an OSMesa buffer). Holds GPU copies only: the scene drawn, and
+// the next one while it is copied in pieces (the viewer spreads a large
+// snapshot's copy over frames; a snapshot of the same version is not copied).
+#include <cstddef>
 #include <memory>
 
 #include "render/camera.h"
@@ -30,7 +32,17 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
+    /// The scene to draw, copied to the GPU at once.
     void set_scene(SceneHandle scene);
+    /// Starts copying a scene to the GPU in pieces (upload_piece); the
+    /// scene drawn stays the previous one until the last piece is copied.
+    /// A scene of the version already drawn needs no copy.
+    void stage_scene(SceneHandle scene);
+    /// Copies up to `bytes` more of the staged scene; after the last piece
+    /// it becomes the drawn scene(). True while some of it is left.
+    bool upload_piece(size_t bytes);
+    bool uploading() const { return staged_scene_ != nullptr; }
+    /// The scene drawn: complete on the GPU.
     const SceneHandle& scene() const { return scene_; }
     void draw(const Camera& camera, int width, int height, const DrawOptions& options);
     /// The same drawing cut into pieces of bounded work, for a redraw spread
@@ -50,7 +62,7 @@ private:
     struct Gpu;
     const struct GpuArray* layer_array(int layer, const DrawOptions& options) const;
     std::unique_ptr<Gpu> gpu_;
-    SceneHandle scene_;
+    SceneHandle scene_, staged_scene_;
     std::uint64_t uploaded_version_ = ~0ull;
     /// Well under 50 ms of llvmpipe on this project's 2-core machine, even in
     /// its slow hours: a 100K-cell bunny, 1.4M primitives, took 290-300 ms to

@@ -33,7 +33,8 @@ struct Arguments {
     int samples = 0;  ///< multisampling; costly on software renderers
     std::string view_size;  ///< "WxH": screenshot of the 3D view alone at this size
     std::string screenshot_size;  ///< "WxH": screenshot with the panels at this size (default: the window's)
-    std::pair<int, int> screenshot_pixels{0, 0};  ///< the one of the two sizes given, parsed; 0 x 0: the window's
+    std::pair<int, int> screenshot_pixels{0, 0};
+    std::vector<double> pick;  ///< x, y: a click after the last frame  ///< the one of the two sizes given, parsed; 0 x 0: the window's
 };
 
 std::string glfw_error_text;
@@ -94,8 +95,17 @@ void print_frame_times(const ccbn::viewer::ViewerApp& app) {
     std::sort(times.begin(), times.end());
     double median_ms = times.empty() ? 0 : 1e3 * times[times.size() / 2];
     double max_ms = times.empty() ? 0 : 1e3 * times.back();
+    const auto slow = times.end() - std::upper_bound(times.begin(), times.end(), 0.05);
     std::cout << "ccbn-viewer: " << app.status_line() << " median_frame_ms " << median_ms << " max_frame_ms " << max_ms
-              << '\n';
+              << " frames_over_50ms " << slow << '\n';
+}
+
+/// A scripted click: the cell picked and how long the pick took.
+void print_pick(ccbn::viewer::ViewerApp& app, double x, double y) {
+    const double start = glfwGetTime();
+    const int picked = app.pick(x, y);
+    std::cout << "ccbn-viewer: picked " << picked << " at " << x << "," << y << " in " << 1e3 * (glfwGetTime() - start)
+              << " ms\n";
 }
 
 /// The window's options for the no-display fallback, which draws the 3D view
@@ -105,6 +115,7 @@ ccbn::viewer::HeadlessRequest headless_request(const Arguments& args) {
     if (!args.screenshot_size.empty())
         throw ccbn::InputError("--screenshot-size", "the panels need a display; without one use --view-size for the 3D view");
     if (args.paused) throw ccbn::InputError("--paused", "without a display there is no window to pause in");
+    if (!args.pick.empty()) throw ccbn::InputError("--pick", "without a display there is no window to click in");
     if (args.frames > 0 && args.screenshot.empty())
         throw ccbn::InputError("--frames", "without a display the run goes to its end; add --screenshot FILE for its picture");
     ccbn::viewer::HeadlessRequest request;
@@ -140,6 +151,7 @@ int run_window(GLFWwindow* window, const Arguments& args) {
             if (auto shot = app.take_panel_screenshot()) write_panel_screenshot(app, *shot);
             if (args.frames > 0 && frame + 1 >= args.frames) {
                 print_frame_times(app);  // before the screenshot's own frame
+                if (!args.pick.empty()) print_pick(app, args.pick[0], args.pick[1]);
                 if (!args.screenshot.empty()) {
                     const auto [w, h] = args.screenshot_pixels;
                     if (w > 0) app.set_screenshot_size(w, h);
@@ -183,6 +195,8 @@ int main(int argc, char** argv) {
                    "With --screenshot: the view and the panels at WIDTHxHEIGHT (default: the window's size)");
     cli.add_option("--features", args.features, "Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
     cli.add_option("--msaa", args.samples, "Multisample antialiasing samples (0: off)");
+    cli.add_option("--pick", args.pick, "With --frames: click at window point X Y (from the top left) after the last frame")
+        ->expected(2);
     cli.add_flag("--paused", args.paused, "With --frames: do not start the optimizer");
     cli.add_option("--width", args.width, "Window width");
     cli.add_option("--height", args.height, "Window height");

@@ -61,6 +61,7 @@ bool ViewerApp::load_mesh(const std::string& path) {
         mesh_path_ = path;
         std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
         shown_.reset();
+        staged_.reset();
         picked_ = -1;
         error_ = note.empty() ? "" : "note: " + note;
         const render::Scene& scene = *live_->latest()->scene;
@@ -119,17 +120,26 @@ void ViewerApp::frame(int width, int height) {
         load_mesh(pending_load_);
         pending_load_.clear();
     }
-    if (live_) {
-        auto latest = live_->latest();  // never waits for the optimizer
-        // A snapshot still being drawn keeps the renderer's scene until it is on screen.
-        if (!shown_ || (latest->version != shown_->version && !view_cache_.busy())) {
-            shown_ = latest;
-            renderer_.set_scene(shown_->scene);
-        }
-    }
+    if (live_) take_latest_snapshot();
     handle_input();
     view_cache_.draw(renderer_, camera_, width, height, draw_);  // redrawn only when something changed
     draw_panels();
+}
+
+void ViewerApp::take_latest_snapshot() {
+    // One snapshot at a time is copied to the GPU and drawn (both spread
+    // over frames by the view cache); it is the one shown, in the view and
+    // in the panels, once its scene is drawn. Newer ones wait until then.
+    if (staged_ && shown_ != staged_ && renderer_.scene() == staged_->scene) {
+        live_->retire(std::move(shown_));  // freed on the optimizer's thread
+        shown_ = staged_;
+    }
+    if (renderer_.uploading() || view_cache_.busy()) return;
+    auto latest = live_->latest();  // never waits for the optimizer
+    if (latest != staged_) {
+        staged_ = latest;
+        renderer_.stage_scene(staged_->scene);
+    }
 }
 
 void ViewerApp::handle_input() {
@@ -154,28 +164,23 @@ void ViewerApp::handle_input() {
         camera_.fit(shown_->scene->bounds_min, shown_->scene->bounds_max);
 }
 
-void ViewerApp::pick(double x, double y) {
+int ViewerApp::pick(double x, double y) {
     // The depth under the cursor gives the surface point; the nearest site wins.
-    if (!shown_) return;
+    picked_ = -1;
+    if (!shown_) return picked_;
     int w = 1, h = 1, fw = 1, fh = 1;
     glfwGetWindowSize(window_, &w, &h);
     glfwGetFramebufferSize(window_, &fw, &fh);
-    int px = int(x * fw / w), py = fh - 1 - int(y * fh / h);
-    float depth = 1;
-    glReadPixels(px, py, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
-    if (depth >= 1.0f) {
-        picked_ = -1;
-        return;
-    }
-    glm::vec3 world = glm::unProject(glm::vec3(px, py, depth), camera_.view(), camera_.projection(float(fw) / fh),
-                                     glm::vec4(0, 0, fw, fh));
-    Vec3 p(world.x, world.y, world.z);
+    const std::optional<glm::vec3> world = view_cache_.surface_point(int(x * fw / w), fh - 1 - int(y * fh / h));
+    if (!world) return picked_;
+    Vec3 p(world->x, world->y, world->z);
     double best = INFINITY;
     for (size_t i = 0; i < shown_->points.size(); ++i) {
         const Vec3& q = shown_->points[i];
         double d = (q - p).squaredNorm() - shown_->weights[i];  // the power cell under the cursor
         if (d < best) best = d, picked_ = static_cast<int>(i);
     }
+    return picked_;
 }
 
 void ViewerApp::draw_panels() {

@@ -50,10 +50,13 @@ public:
     /// One line: phase, step, capacity error (printed by scripted runs).
     std::string status_line() const;
     const std::vector<double>& frame_times() const { return frame_times_; }
+    /// Selects the cell under window point (x, y) (from the top left, as the
+    /// cursor) for the picked-cell panel; its index, or -1 off the surface.
+    int pick(double x, double y);
 
 private:
+    void take_latest_snapshot();
     void handle_input();
-    void pick(double x, double y);
     void draw_panels();
     void mesh_panel();
     void view_panel();
@@ -77,7 +80,8 @@ private:
     std::optional<MeshTopology> topology_;
     std::string mesh_path_;
     std::unique_ptr<live::LiveOptimization> live_;
-    std::shared_ptr<const live::Snapshot> shown_;
+    std::shared_ptr<const live::Snapshot> shown_;   ///< its scene is the one drawn
+    std::shared_ptr<const live::Snapshot> staged_;  ///< the next, or shown_
     live::RunSettings settings_;
 
     std::string error_, message_;

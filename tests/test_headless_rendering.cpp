@@ -51,6 +51,15 @@ render::Scene sphere_cells(const SurfaceMesh& sphere, int n, unsigned seed, bool
     return scene::build_scene(data, scene::SceneStyle{});
 }
 
+/// What a fresh view cache shows: after its first frame, or once complete.
+std::vector<std::uint8_t> cached_picture(render::Renderer& renderer, const render::Camera& camera, int w, int h,
+                                         const render::DrawOptions& draw, bool complete) {
+    render::CachedView view;
+    view.draw(renderer, camera, w, h, draw);
+    while (complete && view.busy()) view.draw(renderer, camera, w, h, draw);
+    return renderer.read_pixels(w, h).rgba;
+}
+
 TEST(HeadlessRendering, SphereCoversItsProjectedDisk) {
     SurfaceMesh sphere = test::icosphere(4);
     scene::SceneData data;
@@ -231,19 +240,17 @@ TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
     render::DrawOptions draw;
     auto old_scene = scene_with(100, 1, 1), new_scene = scene_with(200, 2, 2);
     camera.fit(old_scene->bounds_min, old_scene->bounds_max);
-    auto whole = [&](const render::SceneHandle& scene) {  // a first draw: whole, at once
-        render::CachedView fresh;
+    auto whole = [&](const render::SceneHandle& scene) {
         renderer.set_scene(scene);
-        fresh.draw(renderer, camera, w, h, draw);
-        return renderer.read_pixels(w, h).rgba;
+        return cached_picture(renderer, camera, w, h, draw, true);
     };
     const auto old_picture = whole(old_scene), new_picture = whole(new_scene);
     ASSERT_NE(old_picture, new_picture);
 
     render::CachedView view;
     renderer.set_scene(old_scene);
-    view.draw(renderer, camera, w, h, draw);  // the first draw is whole, at once
-    EXPECT_FALSE(view.busy());
+    while (view.draw(renderer, camera, w, h, draw), view.busy()) {
+    }
     EXPECT_EQ(renderer.read_pixels(w, h).rgba, old_picture);
     // The new scene is copied to the GPU over some frames, then drawn over some more.
     renderer.stage_scene(new_scene);
@@ -265,6 +272,58 @@ TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
     view.draw(renderer, camera, w, h, draw);
     EXPECT_FALSE(view.busy());
     EXPECT_EQ(renderer.read_pixels(w, h).rgba, new_picture);
+}
+
+TEST(HeadlessRendering, AMovingCameraShowsThePreviewThenTheWholeScene) {
+    // A scene of many pieces cannot be drawn in the frame the camera moves
+    // in: that frame shows the bare mesh, and the whole scene follows in
+    // pieces while the camera holds still. A small scene is drawn whole.
+    SurfaceMesh sphere = test::icosphere(3), fine_sphere = test::icosphere(6);  // 1280, 81920 triangles
+    auto scene = std::make_shared<render::Scene>(sphere_cells(sphere, 150, 1, true));
+    auto large = std::make_shared<render::Scene>(sphere_cells(fine_sphere, 150, 1, true));
+    large->version = 1;
+    const int w = 160, h = 120;
+    headless::OsMesaContext context(w, h);
+    render::Renderer renderer;
+    renderer.set_scene(scene);
+    render::Camera camera;
+    camera.fit(scene->bounds_min, scene->bounds_max);
+    render::DrawOptions draw;
+    render::CachedView view;
+    renderer.set_primitives_per_piece(300);
+    for (bool small : {true, false}) {
+        SCOPED_TRACE(small);
+        if (!small) renderer.set_scene(large);
+        camera.orbit(0.4f, 0.1f);
+        const auto whole = cached_picture(renderer, camera, w, h, draw, true);
+        const auto first_frame = cached_picture(renderer, camera, w, h, draw, false);
+        view.draw(renderer, camera, w, h, draw);
+        if (small) {  // drawn at once
+            EXPECT_FALSE(view.busy());
+            EXPECT_EQ(renderer.read_pixels(w, h).rgba, whole);
+            EXPECT_EQ(first_frame, whole);
+            continue;
+        }
+        const auto preview = first_frame;
+        auto dark = [](const std::vector<std::uint8_t>& rgba) {  // boundaries and points
+            int count = 0;
+            for (size_t k = 0; k < rgba.size(); k += 4) count += rgba[k] < 40 && rgba[k + 1] < 40 && rgba[k + 2] < 40;
+            return count;
+        };
+        EXPECT_LT(dark(preview), 20);  // the bare mesh
+        EXPECT_GT(dark(whole), 500);
+        EXPECT_TRUE(view.busy());
+        EXPECT_EQ(renderer.read_pixels(w, h).rgba, preview);
+        int frames = 1;
+        for (; view.busy(); ++frames) {
+            view.draw(renderer, camera, w, h, draw);
+            if (view.busy()) {
+                EXPECT_EQ(renderer.read_pixels(w, h).rgba, preview);
+            }
+        }
+        EXPECT_EQ(frames, renderer.piece_count(draw) + 1);
+        EXPECT_EQ(renderer.read_pixels(w, h).rgba, whole);
+    }
 }
 
 TEST(HeadlessRendering, ErrorHeatmapIsUniformAfterConvergenceAndNotBefore) {

@@ -49,9 +49,17 @@ void CachedView::draw(Renderer& renderer, const Camera& camera, int width, int h
         redraws_ = 0;  // force a draw into the new buffers
     }
     if (!same_view(camera, width, height, options)) {
-        glBindFramebuffer(GL_FRAMEBUFFER, front_.id());  // at once, whole
-        renderer.draw(camera, width, height, options);
-        finish_redraw(renderer, camera, options);
+        glBindFramebuffer(GL_FRAMEBUFFER, front_.id());  // at once
+        if (renderer.primitive_count(options) <= kPrimitivesDrawnAtOnce) {
+            renderer.draw(camera, width, height, options);
+            finish_redraw(renderer, camera, options);
+        } else {
+            // Too large for one frame: the bare mesh now, the whole scene in
+            // pieces behind it while the view stays as it is.
+            renderer.draw_preview(camera, width, height, options);
+            finish_redraw(renderer, camera, options);
+            next_piece_ = 0;
+        }
     } else if (busy() || version_of(renderer) != scene_version_) {
         if (!busy()) next_piece_ = 0;
         glBindFramebuffer(GL_FRAMEBUFFER, back_.id());

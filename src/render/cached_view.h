@@ -9,8 +9,10 @@
 // frame (Renderer::draw_piece), while the previous picture stays on screen;
 // the buffers swap when it is complete. So a snapshot of 100K cells, which
 // takes llvmpipe about 300 ms to draw, costs no single frame more than a
-// piece. A change of camera, size or options redraws at once: the user is
-// looking at that frame.
+// piece. A change of camera, size or options redraws at once, the user is
+// looking at that frame: the whole scene when it is small, else the bare
+// mesh (Scene::preview), with the whole scene drawn in pieces behind it once
+// the view holds still.
 //
 // Before that, a staged scene (Renderer::stage_scene) is copied to the GPU
 // a bounded number of bytes a frame while nothing is being drawn; the copy
@@ -51,6 +53,9 @@ private:
     DrawOptions options_;
     int next_piece_ = -1;  ///< of the progressive redraw into back_, or -1
     int redraws_ = 0;
+    /// Scenes up to this size are redrawn whole when the camera moves (some
+    /// 60-80 ms of llvmpipe); larger ones show the preview.
+    static constexpr long kPrimitivesDrawnAtOnce = 80000;
     /// A frame's copy of 24 MiB took 15-20 ms of llvmpipe on this project's
     /// 2-core machine while the optimizer ran beside it (a million-cell
     /// snapshot, some 500 MB, in about 20 frames).

@@ -70,6 +70,17 @@ struct GpuArray {
             glDrawArrays(mode, first, n);
     }
 
+    /// Gives each buffer at least `other`'s storage (contents undefined).
+    void reserve_like(const GpuArray& other) {
+        for (int slot = 0; slot < 4; ++slot) {
+            if (capacity_[slot] >= other.capacity_[slot]) continue;
+            capacity_[slot] = other.capacity_[slot];
+            glBindBuffer(GL_COPY_WRITE_BUFFER, buffers[slot]);
+            glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(capacity_[slot]), nullptr, GL_STATIC_DRAW);
+        }
+        glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+    }
+
 private:
     /// Storage is reallocated only to grow, with room to spare: llvmpipe
     /// takes about 3 ms per MB to allocate a buffer (the pages are faulted in
@@ -91,9 +102,15 @@ private:
 
 /// The GPU copy of one scene.
 struct GpuScene {
-    GpuArray surface, boundaries, wireframe, points, color_bar;
+    GpuArray surface, preview, boundaries, wireframe, points, color_bar;
     std::vector<std::array<float, 2>> bar_corners;  ///< kept until uploaded
     std::vector<Rgb> bar_colors;
+
+    void reserve_like(const GpuScene& other) {
+        surface.reserve_like(other.surface), preview.reserve_like(other.preview);
+        boundaries.reserve_like(other.boundaries), wireframe.reserve_like(other.wireframe);
+        points.reserve_like(other.points), color_bar.reserve_like(other.color_bar);
+    }
 };
 
 namespace {
@@ -142,6 +159,10 @@ void Renderer::stage_scene(SceneHandle scene) {
     gpu.surface.attribute(1, s.surface.normals, 3, g.uploads);
     gpu.surface.attribute(2, s.surface.colors, 3, g.uploads);
     gpu.surface.set_indices(s.surface.indices, g.uploads);
+    gpu.preview.attribute(0, s.preview.positions, 3, g.uploads);
+    gpu.preview.attribute(1, s.preview.normals, 3, g.uploads);
+    gpu.preview.attribute(2, s.preview.colors, 3, g.uploads);
+    gpu.preview.set_indices(s.preview.indices, g.uploads);
     gpu.boundaries.attribute(0, s.cell_boundaries.endpoints, 3, g.uploads);
     gpu.boundaries.count = static_cast<GLsizei>(s.cell_boundaries.endpoints.size());
     gpu.wireframe.attribute(0, s.wireframe.endpoints, 3, g.uploads);
@@ -167,6 +188,10 @@ void Renderer::stage_scene(SceneHandle scene) {
     gpu.color_bar.attribute(2, gpu.bar_colors, 3, g.uploads);
     gpu.color_bar.count = static_cast<GLsizei>(gpu.bar_corners.size());
 
+    // The first scene of a session allocates both sets of buffers, in the
+    // frame after loading rather than in the middle of the run; later
+    // scenes of about the same size allocate nothing.
+    if (!scene_) g.drawn->reserve_like(gpu);
     staged_scene_ = std::move(scene);
     glBindVertexArray(0);
 }
@@ -212,30 +237,52 @@ int Renderer::piece_count(const DrawOptions& options) const {
     return std::max(pieces, 1);
 }
 
+long Renderer::primitive_count(const DrawOptions& options) const {
+    long primitives = 0;
+    if (scene_)
+        for (int layer = 0; layer < kLayers; ++layer)
+            if (const GpuArray* array = layer_array(layer, options)) primitives += array->count / kVerticesPerPrimitive[layer];
+    return primitives;
+}
+
 void Renderer::draw(const Camera& camera, int width, int height, const DrawOptions& options) {
     const int pieces = piece_count(options);
     for (int piece = 0; piece < pieces; ++piece) draw_piece(camera, width, height, options, piece);
 }
 
+void Renderer::draw_preview(const Camera& camera, int width, int height, const DrawOptions& options) {
+    const GpuArray& preview = gpu_->drawn->preview;
+    if (!scene_ || preview.count == 0) return draw(camera, width, height, options);
+    begin_frame(width, height, options);
+    glEnable(GL_DEPTH_TEST);
+    use_program(gpu_->surface, camera, width, height);
+    preview.draw(GL_TRIANGLES);
+    glBindVertexArray(0);
+}
+
+void Renderer::begin_frame(int width, int height, const DrawOptions& options) const {
+    glViewport(0, 0, width, height);
+    glClearColor(options.background[0], options.background[1], options.background[2], 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void Renderer::use_program(const ShaderProgram& program, const Camera& camera, int width, int height) const {
+    const glm::mat4 view = camera.view();
+    const glm::mat4 projection = camera.projection(height > 0 ? float(width) / height : 1.0f);
+    program.use();
+    glUniformMatrix4fv(program.uniform("view"), 1, GL_FALSE, glm::value_ptr(view));
+    glUniformMatrix4fv(program.uniform("projection"), 1, GL_FALSE, glm::value_ptr(projection));
+}
+
 void Renderer::draw_piece(const Camera& camera, int width, int height, const DrawOptions& options, int piece) {
     Gpu& g = *gpu_;
-    glViewport(0, 0, width, height);
-    if (piece == 0) {
-        glClearColor(options.background[0], options.background[1], options.background[2], 1);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    }
+    if (piece == 0) begin_frame(width, height, options);
+    else glViewport(0, 0, width, height);
     if (!scene_) return;
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_PROGRAM_POINT_SIZE);
-    const glm::mat4 view = camera.view();
-    const glm::mat4 projection = camera.projection(height > 0 ? float(width) / height : 1.0f);
     // A small shift toward the eye keeps lines and points above the surface.
     const float offset = 2e-3f * camera.distance;
-    auto set_matrices = [&](const ShaderProgram& p) {
-        p.use();
-        glUniformMatrix4fv(p.uniform("view"), 1, GL_FALSE, glm::value_ptr(view));
-        glUniformMatrix4fv(p.uniform("projection"), 1, GL_FALSE, glm::value_ptr(projection));
-    };
     // Find the layer and the range of this piece: the layers in draw order,
     // each cut into runs of primitives_per_piece_.
     int layer = 0, first_piece = 0;
@@ -251,14 +298,14 @@ void Renderer::draw_piece(const Camera& camera, int width, int height, const Dra
         const GLsizei first = (piece - first_piece) * step, n = std::min(step, array->count - first);
         const GLenum mode = layer == kSurface ? GL_TRIANGLES : layer == kPoints ? GL_POINTS : GL_LINES;
         if (layer == kSurface) {
-            set_matrices(g.surface);
+            use_program(g.surface, camera, width, height);
         } else if (layer == kPoints) {
-            set_matrices(g.points);
+            use_program(g.points, camera, width, height);
             glUniform1f(g.points.uniform("point_size"), options.point_size);
             glUniform1f(g.points.uniform("eye_offset"), offset);
         } else {
             const Rgb& color = layer == kWireframe ? options.wireframe_color : options.boundary_color;
-            set_matrices(g.lines);
+            use_program(g.lines, camera, width, height);
             glUniform1f(g.lines.uniform("eye_offset"), layer == kWireframe ? 0.5f * offset : offset);
             glUniform3f(g.lines.uniform("line_color"), color[0], color[1], color[2]);
         }

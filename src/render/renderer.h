@@ -12,6 +12,8 @@
 
 namespace ccbn::render {
 
+class ShaderProgram;
+
 struct DrawOptions {
     bool show_surface = true;
     bool show_cell_boundaries = true;
@@ -49,9 +51,14 @@ public:
     /// over several frames: draw_piece(0) clears, and pieces 0 .. count-1 in
     /// order give exactly draw()'s picture.
     int piece_count(const DrawOptions& options) const;
+    /// The triangles, segments and points of the layers shown.
+    long primitive_count(const DrawOptions& options) const;
     /// The work bound of a piece, in primitives (triangles, segments, points).
     void set_primitives_per_piece(int primitives) { primitives_per_piece_ = primitives > 0 ? primitives : 1; }
     void draw_piece(const Camera& camera, int width, int height, const DrawOptions& options, int piece);
+    /// The scene's preview (Scene::preview, the bare mesh) alone, for frames
+    /// where the camera moves; draw() when the scene has none.
+    void draw_preview(const Camera& camera, int width, int height, const DrawOptions& options);
     /// The current framebuffer, top row first.
     Image read_pixels(int width, int height) const;
     /// Draws into an offscreen framebuffer of any size and reads it back
@@ -60,6 +67,8 @@ public:
 
 private:
     struct Gpu;
+    void begin_frame(int width, int height, const DrawOptions& options) const;  ///< viewport and clear
+    void use_program(const ShaderProgram& program, const Camera& camera, int width, int height) const;
     const struct GpuArray* layer_array(int layer, const DrawOptions& options) const;
     std::unique_ptr<Gpu> gpu_;
     SceneHandle scene_, staged_scene_;

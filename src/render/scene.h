@@ -43,6 +43,9 @@ constexpr float kColorBarLeft = 0.88f, kColorBarRight = 0.94f, kColorBarBottom =
 
 struct Scene {
     TriangleMesh surface;
+    /// The bare mesh, plainly shaded: drawn whole, in one frame, while the
+    /// camera moves over a scene too large to draw in one (empty: none).
+    TriangleMesh preview;
     LineSet cell_boundaries;
     LineSet wireframe;
     PointCloud points;

@@ -25,20 +25,24 @@ std::vector<Vec3> vertex_normals(const SurfaceMesh& mesh) {
     return normals;
 }
 
-/// The mesh's own vertices (smooth normals) at the start of the surface.
-void add_mesh_vertices(const SurfaceMesh& mesh, const Rgb& color, render::Scene& scene) {
+/// The mesh's own vertices (smooth normals) at the start of `surface`.
+void add_mesh_vertices(const SurfaceMesh& mesh, const Rgb& color, render::TriangleMesh& surface) {
     std::vector<Vec3> normals = vertex_normals(mesh);
     for (int v = 0; v < mesh.vertex_count(); ++v) {
-        scene.surface.positions.push_back(to_float(mesh.positions[v]));
-        scene.surface.normals.push_back(to_float(normals[v]));
-        scene.surface.colors.push_back(color);
+        surface.positions.push_back(to_float(mesh.positions[v]));
+        surface.normals.push_back(to_float(normals[v]));
+        surface.colors.push_back(color);
     }
 }
 
-void add_mesh_surface(const SurfaceMesh& mesh, bool by_density, const Rgb& plain, render::Scene& scene) {
-    add_mesh_vertices(mesh, plain, scene);
+void add_mesh_triangles(const SurfaceMesh& mesh, render::TriangleMesh& surface) {
     for (const Triangle& t : mesh.triangles)
-        for (int v : t) scene.surface.indices.push_back(static_cast<std::uint32_t>(v));
+        for (int v : t) surface.indices.push_back(static_cast<std::uint32_t>(v));
+}
+
+void add_mesh_surface(const SurfaceMesh& mesh, bool by_density, const Rgb& plain, render::Scene& scene) {
+    add_mesh_vertices(mesh, plain, scene.surface);
+    add_mesh_triangles(mesh, scene.surface);
     if (!by_density) return;
     auto [lo, hi] = std::minmax_element(mesh.density.begin(), mesh.density.end());
     // Adaptive densities span up to 1:100: a log scale shows the whole range.
@@ -103,7 +107,7 @@ bool is_whole_triangle(const RestrictedPowerDiagram& rpd, const CellPiece& piece
 void add_cell_pieces(const SceneData& data, const std::vector<Rgb>& colors, render::Scene& scene) {
     const RestrictedPowerDiagram& rpd = *data.rpd;
     const SurfaceMesh& mesh = *data.mesh;
-    add_mesh_vertices(mesh, {0.7f, 0.7f, 0.7f}, scene);
+    add_mesh_vertices(mesh, {0.7f, 0.7f, 0.7f}, scene.surface);
     for (const CellPiece& piece : rpd.pieces) {
         if (is_whole_triangle(rpd, piece)) {
             for (int v : mesh.triangles[piece.triangle]) {
@@ -170,6 +174,8 @@ render::Scene build_scene(const SceneData& data, const SceneStyle& style) {
     else add_mesh_surface(mesh, style.coloring == CellColoring::Density, style.plain_color, scene);
     if (data.rpd) add_cell_boundaries(*data.rpd, scene);
     add_wireframe(mesh, scene);
+    add_mesh_vertices(mesh, style.plain_color, scene.preview);
+    add_mesh_triangles(mesh, scene.preview);
     if (data.sites)
         for (size_t i = 0; i < data.sites->size(); ++i) {
             scene.points.positions.push_back(to_float((*data.sites)[i]));

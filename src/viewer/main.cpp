@@ -34,7 +34,8 @@ struct Arguments {
     std::string view_size;  ///< "WxH": screenshot of the 3D view alone at this size
     std::string screenshot_size;  ///< "WxH": screenshot with the panels at this size (default: the window's)
     std::pair<int, int> screenshot_pixels{0, 0};
-    std::vector<double> pick;  ///< x, y: a click after the last frame  ///< the one of the two sizes given, parsed; 0 x 0: the window's
+    std::vector<double> pick;  ///< x, y: a click after the last frame
+    float orbit = 0;           ///< radians the camera turns each frame of the second half  ///< the one of the two sizes given, parsed; 0 x 0: the window's
 };
 
 std::string glfw_error_text;
@@ -116,6 +117,7 @@ ccbn::viewer::HeadlessRequest headless_request(const Arguments& args) {
         throw ccbn::InputError("--screenshot-size", "the panels need a display; without one use --view-size for the 3D view");
     if (args.paused) throw ccbn::InputError("--paused", "without a display there is no window to pause in");
     if (!args.pick.empty()) throw ccbn::InputError("--pick", "without a display there is no window to click in");
+    if (args.orbit != 0) throw ccbn::InputError("--orbit", "without a display there is no window to turn");
     if (args.frames > 0 && args.screenshot.empty())
         throw ccbn::InputError("--frames", "without a display the run goes to its end; add --screenshot FILE for its picture");
     ccbn::viewer::HeadlessRequest request;
@@ -147,6 +149,7 @@ int run_window(GLFWwindow* window, const Arguments& args) {
             glfwPollEvents();
             int width = 0, height = 0;
             glfwGetFramebufferSize(window, &width, &height);
+            if (args.frames > 0 && args.orbit != 0 && 2 * frame >= args.frames) app.orbit_camera(args.orbit);
             draw_frame(app, width, height);
             if (auto shot = app.take_panel_screenshot()) write_panel_screenshot(app, *shot);
             if (args.frames > 0 && frame + 1 >= args.frames) {
@@ -197,6 +200,7 @@ int main(int argc, char** argv) {
     cli.add_option("--msaa", args.samples, "Multisample antialiasing samples (0: off)");
     cli.add_option("--pick", args.pick, "With --frames: click at window point X Y (from the top left) after the last frame")
         ->expected(2);
+    cli.add_option("--orbit", args.orbit, "With --frames: turn the camera by this many radians each frame of the second half");
     cli.add_flag("--paused", args.paused, "With --frames: do not start the optimizer");
     cli.add_option("--width", args.width, "Window width");
     cli.add_option("--height", args.height, "Window height");

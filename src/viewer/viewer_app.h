@@ -53,6 +53,8 @@ public:
     /// Selects the cell under window point (x, y) (from the top left, as the
     /// cursor) for the picked-cell panel; its index, or -1 off the surface.
     int pick(double x, double y);
+    /// Turns the camera about the up axis, as a drag would (scripted runs).
+    void orbit_camera(float radians) { camera_.orbit(radians, 0); }
 
 private:
     void take_latest_snapshot();

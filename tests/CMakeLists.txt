@@ -23,6 +23,7 @@ gtest_discover_tests(ccbn_tests DISCOVERY_TIMEOUT 60)
 
 # Tests of concurrent code, also run under ThreadSanitizer by .ci/run.
 add_executable(ccbn_threaded_tests
+  test_background_release.cpp
   test_live_optimization.cpp)
 target_link_libraries(ccbn_threaded_tests PRIVATE ccbn_core ccbn_live GTest::gtest_main)
 ccbn_warnings(ccbn_threaded_tests)

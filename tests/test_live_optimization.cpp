@@ -2,7 +2,6 @@
 // shutdown (also run under ThreadSanitizer by .ci/run).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
 #include <tbb/global_control.h>
 #include <thread>
@@ -101,27 +100,6 @@ TEST(LiveOptimization, BadParametersShowAsAnErrorAndTheRunGoesOn) {
     EXPECT_NE(s->error.find("--alpha1"), std::string::npos);
     live.step();
     EXPECT_EQ(live.wait_newer(s->version, 10)->state.step, 1);
-}
-
-TEST(LiveOptimization, ARetiredSnapshotIsFreedOnTheOptimizerThreadWithoutAStep) {
-    // The viewer hands back the snapshots it no longer shows, so that no
-    // frame spends time freeing one; while paused that must not step.
-    live::LiveOptimization live(sphere(), settings(150), scene::SceneStyle{});
-    const auto current = live.latest();
-    std::atomic<bool> freed{false};
-    std::thread::id freed_on;
-    auto retired = std::shared_ptr<const live::Snapshot>(new live::Snapshot(*current), [&](const live::Snapshot* s) {
-        freed_on = std::this_thread::get_id();
-        delete s;
-        freed = true;
-    });
-    live.retire(std::move(retired));
-    live.retire(nullptr);  // nothing to free
-    auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    while (!freed && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    ASSERT_TRUE(freed);
-    EXPECT_NE(freed_on, std::this_thread::get_id());
-    EXPECT_EQ(live.wait_newer(current->version, 0.3)->version, current->version);  // no step, no new snapshot
 }
 
 TEST(LiveOptimization, DestroyedWhileRunning) {

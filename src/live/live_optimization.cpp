@@ -98,13 +98,6 @@ void LiveOptimization::reset(int n, std::uint64_t seed, const PointClasses& clas
     changed_.notify_all();
 }
 
-void LiveOptimization::retire(std::shared_ptr<const Snapshot> snapshot) {
-    if (!snapshot) return;
-    std::lock_guard<std::mutex> lock(mutex_);
-    retired_.push_back(std::move(snapshot));
-    changed_.notify_all();
-}
-
 void LiveOptimization::set_params(const OptimizerParams& params) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.params = params;
@@ -126,11 +119,9 @@ std::shared_ptr<const Snapshot> LiveOptimization::wait_newer(std::uint64_t versi
 void LiveOptimization::thread_main() {
     for (;;) {
         Pending work;
-        std::vector<std::shared_ptr<const Snapshot>> retired;
         {
             std::unique_lock<std::mutex> lock(mutex_);
-            changed_.wait(lock, [&] { return pending_.has_work() || !retired_.empty(); });
-            retired.swap(retired_);
+            changed_.wait(lock, [&] { return pending_.has_work(); });
             work = pending_;
             // Commands are consumed; the running flag persists until paused.
             pending_.manual = Manual::None;
@@ -138,9 +129,7 @@ void LiveOptimization::thread_main() {
             pending_.params.reset();
             pending_.style.reset();
         }
-        retired.clear();  // freed here, outside the lock
         if (work.quit) return;
-        if (!work.has_work()) continue;  // it was only memory to free
         std::string error;
         try {
             arena_->execute([&] {

@@ -66,10 +66,6 @@ public:
 
     /// The newest snapshot (never null after construction); lock-free for the caller.
     std::shared_ptr<const Snapshot> latest() const { return std::atomic_load(&latest_); }
-    /// Hands back a snapshot the UI shows no longer: it is freed on the
-    /// optimizer's thread, between two steps, and not in a frame (a
-    /// million-cell snapshot takes some 40 ms to free).
-    void retire(std::shared_ptr<const Snapshot> snapshot);
     /// Blocks until a snapshot newer than `version` exists or `seconds` pass (tests, scripts).
     std::shared_ptr<const Snapshot> wait_newer(std::uint64_t version, double seconds) const;
 
@@ -94,7 +90,6 @@ private:
     mutable std::mutex mutex_;
     mutable std::condition_variable changed_;
     Pending pending_;  ///< guarded by mutex_
-    std::vector<std::shared_ptr<const Snapshot>> retired_;  ///< guarded by mutex_
 
     // Owned by the worker thread only.
     std::unique_ptr<CapacityOptimizer> optimizer_;

@@ -91,14 +91,17 @@ bool write_panel_screenshot(ccbn::viewer::ViewerApp& app, const ccbn::viewer::Vi
 }
 
 void print_frame_times(const ccbn::viewer::ViewerApp& app) {
-    std::vector<double> times(app.frame_times().begin() + std::min<size_t>(2, app.frame_times().size()),
-                              app.frame_times().end());
+    // The first two are the load (the app's construction to the first frame)
+    // and the first frame, which copies the first snapshot to the GPU.
+    const std::vector<double>& all = app.frame_times();
+    std::vector<double> times(all.begin() + std::min<size_t>(2, all.size()), all.end());
     std::sort(times.begin(), times.end());
     double median_ms = times.empty() ? 0 : 1e3 * times[times.size() / 2];
     double max_ms = times.empty() ? 0 : 1e3 * times.back();
     const auto slow = times.end() - std::upper_bound(times.begin(), times.end(), 0.05);
-    std::cout << "ccbn-viewer: " << app.status_line() << " median_frame_ms " << median_ms << " max_frame_ms " << max_ms
-              << " frames_over_50ms " << slow << '\n';
+    std::cout << "ccbn-viewer: " << app.status_line() << " load_ms " << (all.size() > 0 ? 1e3 * all[0] : 0)
+              << " first_frame_ms " << (all.size() > 1 ? 1e3 * all[1] : 0) << " median_frame_ms " << median_ms
+              << " max_frame_ms " << max_ms << " frames_over_50ms " << slow << '\n';
 }
 
 /// A scripted click: the cell picked and how long the pick took.

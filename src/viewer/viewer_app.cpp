@@ -131,7 +131,7 @@ void ViewerApp::take_latest_snapshot() {
     // over frames by the view cache); it is the one shown, in the view and
     // in the panels, once its scene is drawn. Newer ones wait until then.
     if (staged_ && shown_ != staged_ && renderer_.scene() == staged_->scene) {
-        live_->retire(std::move(shown_));  // freed on the optimizer's thread
+        release_.release(std::move(shown_));  // freed off the render loop
         shown_ = staged_;
     }
     if (renderer_.uploading() || view_cache_.busy()) return;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "density/density_field.h"
+#include "live/background_release.h"
 #include "live/live_optimization.h"
 #include "mesh/mesh_loader.h"
 #include "render/cached_view.h"
@@ -82,6 +83,7 @@ private:
     std::optional<MeshTopology> topology_;
     std::string mesh_path_;
     std::unique_ptr<live::LiveOptimization> live_;
+    live::BackgroundRelease release_;  ///< frees the snapshots no longer shown
     std::shared_ptr<const live::Snapshot> shown_;   ///< its scene is the one drawn
     std::shared_ptr<const live::Snapshot> staged_;  ///< the next, or shown_
     live::RunSettings settings_;

@@ -77,7 +77,9 @@ private:
     /// its slow hours: a 100K-cell bunny, 1.4M primitives, took 290-300 ms to
     /// draw at 1280x720; in pieces of 60K the longest frame took 37 ms in a
     /// fast hour but 53-60 ms in a slow one, where pieces of 40K took 35-36 ms.
-    int primitives_per_piece_ = 40000;
+    /// With a million-cell optimizer step running beside it, 40K-primitive
+    /// frames took 50-80 ms now and then (25 of 9000 frames over 50 ms).
+    int primitives_per_piece_ = 30000;
 };
 
 }  // namespace ccbn::render

@@ -12,7 +12,8 @@ add_executable(ccbn_tests
   test_weight_system_solver.cpp
   test_restricted_power_diagram.cpp
   test_rpd_threads.cpp
-  test_spatial_order.cpp)
+  test_spatial_order.cpp
+  test_surface_projector.cpp)
 # OpenMesh: an independent reader the mesh loading tests compare with.
 target_link_libraries(ccbn_tests PRIVATE ccbn_core ccbn::openmesh TBB::tbb GTest::gtest_main)
 target_compile_definitions(ccbn_tests PRIVATE

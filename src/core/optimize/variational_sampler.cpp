@@ -92,7 +92,7 @@ VariationalResult optimize_variational(const SurfaceMesh& mesh, std::vector<Vec3
             const double tau = std::ldexp(1.0, -attempt);
             std::vector<Vec3> proposed(points.size());
             for (size_t i = 0; i < points.size(); ++i) proposed[i] = x0.segment<3>(3 * i) + tau * d.segment<3>(3 * i);
-            std::vector<SurfacePoint> moved = projector.closest_all(proposed);
+            std::vector<SurfacePoint> moved = projector.closest_all(proposed, points);
             Eigen::VectorXd moved_scale(scale.size());
             VariationalEnergy trial = objective.evaluate(moved, &moved_scale);
             if (trial.value <= current.value + kArmijo * tau * slope) {

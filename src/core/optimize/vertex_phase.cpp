@@ -41,7 +41,9 @@ double CapacityOptimizer::functional(const RestrictedPowerDiagram& rpd, const st
 
 void CapacityOptimizer::move_points(const std::vector<Vec3>& proposed) {
     auto start = Clock::now();
-    std::vector<SurfacePoint> projected = projector().closest_all(proposed);
+    std::vector<SurfacePoint> from(points_.size());
+    for (size_t i = 0; i < from.size(); ++i) from[i] = {points_[i], point_triangle_[i]};
+    std::vector<SurfacePoint> projected = projector().closest_all(proposed, from);
     for (size_t i = 0; i < projected.size(); ++i) {
         points_[i] = projected[i].position;
         point_triangle_[i] = projected[i].triangle;

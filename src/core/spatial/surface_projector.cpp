@@ -40,10 +40,29 @@ SurfacePoint SurfaceProjector::closest(const Vec3& p) const {
     return {Vec3(hit.first.x(), hit.first.y(), hit.first.z()), triangle};
 }
 
+SurfacePoint SurfaceProjector::closest(const Vec3& p, const SurfacePoint& hint) const {
+    if (hint.triangle < 0 || hint.triangle >= static_cast<int>(tree_->triangles.size())) return closest(p);
+    const Tree::Point near(hint.position.x(), hint.position.y(), hint.position.z());
+    auto hit = tree_->tree.closest_point_and_primitive(Tree::Point(p.x(), p.y(), p.z()),
+                                                       {near, tree_->triangles.begin() + hint.triangle});
+    int triangle = static_cast<int>(hit.second - tree_->triangles.begin());
+    return {Vec3(hit.first.x(), hit.first.y(), hit.first.z()), triangle};
+}
+
 std::vector<SurfacePoint> SurfaceProjector::closest_all(const std::vector<Vec3>& points) const {
     std::vector<SurfacePoint> out(points.size());
     tbb::parallel_for(tbb::blocked_range<size_t>(0, points.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
         for (size_t i = r.begin(); i != r.end(); ++i) out[i] = closest(points[i]);
+    });
+    return out;
+}
+
+std::vector<SurfacePoint> SurfaceProjector::closest_all(const std::vector<Vec3>& points,
+                                                        const std::vector<SurfacePoint>& hints) const {
+    if (hints.size() != points.size()) return closest_all(points);
+    std::vector<SurfacePoint> out(points.size());
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, points.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) out[i] = closest(points[i], hints[i]);
     });
     return out;
 }

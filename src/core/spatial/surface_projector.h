@@ -21,8 +21,15 @@ public:
 
     /// The closest point of the surface to p (thread-safe).
     SurfacePoint closest(const Vec3& p) const;
+    /// The same, searched from `hint`, a point of the surface (in its triangle).
+    SurfacePoint closest(const Vec3& p, const SurfacePoint& hint) const;
     /// Projects every point in parallel.
     std::vector<SurfacePoint> closest_all(const std::vector<Vec3>& points) const;
+    /// The same closest points, each searched from a point of the surface
+    /// near it (where it was before it moved): the distance to the hint
+    /// bounds the tree search from the start. Any hints give the exact
+    /// closest points; near ones give them sooner.
+    std::vector<SurfacePoint> closest_all(const std::vector<Vec3>& points, const std::vector<SurfacePoint>& hints) const;
 
 private:
     struct Tree;

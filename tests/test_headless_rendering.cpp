@@ -51,6 +51,26 @@ render::Scene sphere_cells(const SurfaceMesh& sphere, int n, unsigned seed, bool
     return scene::build_scene(data, scene::SceneStyle{});
 }
 
+/// Pixels of the cell boundaries and points, which are drawn near black.
+int dark_pixels(const std::vector<std::uint8_t>& rgba) {
+    int dark = 0;
+    for (size_t k = 0; k < rgba.size(); k += 4) dark += rgba[k] < 40 && rgba[k + 1] < 40 && rgba[k + 2] < 40;
+    return dark;
+}
+
+/// A headless context of one size with a renderer showing `scene` and the
+/// camera fitted to it.
+struct SceneOnScreen {
+    headless::OsMesaContext context;
+    render::Renderer renderer;
+    render::Camera camera;
+    render::DrawOptions draw;
+    SceneOnScreen(const render::SceneHandle& scene, int w, int h) : context(w, h) {
+        renderer.set_scene(scene);
+        camera.fit(scene->bounds_min, scene->bounds_max);
+    }
+};
+
 /// What a fresh view cache shows: after its first frame, or once complete.
 std::vector<std::uint8_t> cached_picture(render::Renderer& renderer, const render::Camera& camera, int w, int h,
                                          const render::DrawOptions& draw, bool complete) {
@@ -108,16 +128,11 @@ TEST(HeadlessRendering, KnownColourReadsBack) {
 TEST(HeadlessRendering, CellBoundariesAppearOnlyWhenDrawn) {
     SurfaceMesh sphere = test::icosphere(3);
     render::Scene scene = sphere_cells(sphere, 150, 3, false);
-    auto dark_pixels = [](const render::Image& image) {
-        int dark = 0;
-        for (size_t k = 0; k < image.rgba.size(); k += 4) dark += image.rgba[k] < 40 && image.rgba[k + 1] < 40 && image.rgba[k + 2] < 40;
-        return dark;
-    };
     headless::SnapshotRequest request = small_request(300, 300);
     request.draw.show_points = false;
-    int with = dark_pixels(headless::render_snapshot(scene, request));
+    int with = dark_pixels(headless::render_snapshot(scene, request).rgba);
     request.draw.show_cell_boundaries = false;
-    int without = dark_pixels(headless::render_snapshot(scene, request));
+    int without = dark_pixels(headless::render_snapshot(scene, request).rgba);
     EXPECT_GT(with, 1500);  // about 150 cells of boundary, a pixel wide
     EXPECT_LT(without, 50);
 }
@@ -126,14 +141,9 @@ TEST(HeadlessRendering, PiecesInOrderGiveTheWholePicture) {
     // The viewer draws a new scene a bounded piece per frame; the pieces,
     // drawn in order, must make exactly the picture of one whole draw.
     SurfaceMesh sphere = test::icosphere(3);
-    auto scene = std::make_shared<render::Scene>(sphere_cells(sphere, 150, 3, true));
     const int w = 160, h = 120;
-    headless::OsMesaContext context(w, h);
-    render::Renderer renderer;
-    renderer.set_scene(scene);
-    render::Camera camera;
-    camera.fit(scene->bounds_min, scene->bounds_max);
-    render::DrawOptions draw;
+    SceneOnScreen on_screen(std::make_shared<render::Scene>(sphere_cells(sphere, 150, 3, true)), w, h);
+    auto& [context, renderer, camera, draw] = on_screen;
     draw.show_wireframe = true;
     renderer.draw(camera, w, h, draw);
     const render::Image whole = renderer.read_pixels(w, h);
@@ -194,15 +204,11 @@ TEST(HeadlessRendering, ThePickedPointLiesOnTheSurfaceUnderThePixel) {
     // Picking reads the depth of the picture on screen, which lives in the
     // view cache's buffer (multisampled or not), not in the window's.
     SurfaceMesh sphere = test::icosphere(4);
-    auto scene = std::make_shared<render::Scene>(sphere_cells(sphere, 100, 1, false));
     const int w = 200, h = 160;
-    headless::OsMesaContext context(w, h);
-    render::Renderer renderer;
-    renderer.set_scene(scene);
-    render::Camera camera;
+    SceneOnScreen on_screen(std::make_shared<render::Scene>(sphere_cells(sphere, 100, 1, false)), w, h);
+    auto& [context, renderer, camera, draw] = on_screen;
     camera.target = {0, 0, 0};
     camera.distance = 4;
-    render::DrawOptions draw;
     for (int samples : {0, 4}) {
         SCOPED_TRACE(samples);
         render::Framebuffer window;  // stands for the window's framebuffer
@@ -283,12 +289,8 @@ TEST(HeadlessRendering, AMovingCameraShowsThePreviewThenTheWholeScene) {
     auto large = std::make_shared<render::Scene>(sphere_cells(fine_sphere, 150, 1, true));
     large->version = 1;
     const int w = 160, h = 120;
-    headless::OsMesaContext context(w, h);
-    render::Renderer renderer;
-    renderer.set_scene(scene);
-    render::Camera camera;
-    camera.fit(scene->bounds_min, scene->bounds_max);
-    render::DrawOptions draw;
+    SceneOnScreen on_screen(scene, w, h);
+    auto& [context, renderer, camera, draw] = on_screen;
     render::CachedView view;
     renderer.set_primitives_per_piece(300);
     for (bool small : {true, false}) {
@@ -305,13 +307,8 @@ TEST(HeadlessRendering, AMovingCameraShowsThePreviewThenTheWholeScene) {
             continue;
         }
         const auto preview = first_frame;
-        auto dark = [](const std::vector<std::uint8_t>& rgba) {  // boundaries and points
-            int count = 0;
-            for (size_t k = 0; k < rgba.size(); k += 4) count += rgba[k] < 40 && rgba[k + 1] < 40 && rgba[k + 2] < 40;
-            return count;
-        };
-        EXPECT_LT(dark(preview), 20);  // the bare mesh
-        EXPECT_GT(dark(whole), 500);
+        EXPECT_LT(dark_pixels(preview), 20);  // the bare mesh
+        EXPECT_GT(dark_pixels(whole), 500);
         EXPECT_TRUE(view.busy());
         EXPECT_EQ(renderer.read_pixels(w, h).rgba, preview);
         int frames = 1;

@@ -187,7 +187,7 @@ int run_window(GLFWwindow* window, const Arguments& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    ccbn::keep_freed_memory_for_reuse();
+    ccbn::keep_freed_memory_for_reuse(ccbn::LargeBlocks::Mapped);  // see memory_reuse.cpp
     ccbn::install_interrupt_handlers();
     CLI::App cli{"ccbn-viewer: watch, tune and export capacity-constrained blue-noise sampling"};
     Arguments args;

@@ -11,6 +11,10 @@
 
 namespace ccbn {
 
-void keep_freed_memory_for_reuse();
+/// Whether blocks larger than glibc's largest mmap threshold (32 MiB) are
+/// mapped on their own (and unmapped when freed) or come from the heap too.
+enum class LargeBlocks { Mapped, FromHeap };
+
+void keep_freed_memory_for_reuse(LargeBlocks large = LargeBlocks::FromHeap);
 
 }  // namespace ccbn

@@ -139,12 +139,21 @@ Renderer::Renderer() : gpu_(std::make_unique<Gpu>()) {}
 Renderer::~Renderer() = default;
 
 void Renderer::set_scene(SceneHandle scene) {
-    stage_scene(std::move(scene));
+    stage(std::move(scene));
     while (upload_piece(SIZE_MAX)) {
     }
 }
 
 void Renderer::stage_scene(SceneHandle scene) {
+    const bool first = !scene_;
+    stage(std::move(scene));
+    // The first scene staged allocates both sets of buffers, in the frame
+    // after loading rather than in the middle of the run; later scenes of
+    // about the same size allocate nothing.
+    if (first && staged_scene_) gpu_->drawn->reserve_like(*gpu_->staged);
+}
+
+void Renderer::stage(SceneHandle scene) {
     Gpu& g = *gpu_;
     g.uploads.clear();
     g.next_upload = 0;
@@ -188,10 +197,6 @@ void Renderer::stage_scene(SceneHandle scene) {
     gpu.color_bar.attribute(2, gpu.bar_colors, 3, g.uploads);
     gpu.color_bar.count = static_cast<GLsizei>(gpu.bar_corners.size());
 
-    // The first scene of a session allocates both sets of buffers, in the
-    // frame after loading rather than in the middle of the run; later
-    // scenes of about the same size allocate nothing.
-    if (!scene_) g.drawn->reserve_like(gpu);
     staged_scene_ = std::move(scene);
     glBindVertexArray(0);
 }

@@ -67,6 +67,7 @@ public:
 
 private:
     struct Gpu;
+    void stage(SceneHandle scene);  ///< into the staged buffers, none copied yet
     void begin_frame(int width, int height, const DrawOptions& options) const;  ///< viewport and clear
     void use_program(const ShaderProgram& program, const Camera& camera, int width, int height) const;
     const struct GpuArray* layer_array(int layer, const DrawOptions& options) const;

@@ -25,24 +25,23 @@ std::vector<Vec3> vertex_normals(const SurfaceMesh& mesh) {
     return normals;
 }
 
-/// The mesh's own vertices (smooth normals) at the start of `surface`.
-void add_mesh_vertices(const SurfaceMesh& mesh, const Rgb& color, render::TriangleMesh& surface) {
+/// The mesh itself, plainly shaded with smooth normals: the preview, and the
+/// start of every surface (whose first vertices are the mesh's).
+render::TriangleMesh bare_mesh(const SurfaceMesh& mesh, const Rgb& color) {
+    render::TriangleMesh bare;
     std::vector<Vec3> normals = vertex_normals(mesh);
     for (int v = 0; v < mesh.vertex_count(); ++v) {
-        surface.positions.push_back(to_float(mesh.positions[v]));
-        surface.normals.push_back(to_float(normals[v]));
-        surface.colors.push_back(color);
+        bare.positions.push_back(to_float(mesh.positions[v]));
+        bare.normals.push_back(to_float(normals[v]));
     }
-}
-
-void add_mesh_triangles(const SurfaceMesh& mesh, render::TriangleMesh& surface) {
+    bare.colors.assign(mesh.positions.size(), color);
     for (const Triangle& t : mesh.triangles)
-        for (int v : t) surface.indices.push_back(static_cast<std::uint32_t>(v));
+        for (int v : t) bare.indices.push_back(static_cast<std::uint32_t>(v));
+    return bare;
 }
 
-void add_mesh_surface(const SurfaceMesh& mesh, bool by_density, const Rgb& plain, render::Scene& scene) {
-    add_mesh_vertices(mesh, plain, scene.surface);
-    add_mesh_triangles(mesh, scene.surface);
+void add_mesh_surface(const SurfaceMesh& mesh, bool by_density, render::Scene& scene) {
+    scene.surface = scene.preview;
     if (!by_density) return;
     auto [lo, hi] = std::minmax_element(mesh.density.begin(), mesh.density.end());
     // Adaptive densities span up to 1:100: a log scale shows the whole range.
@@ -107,7 +106,9 @@ bool is_whole_triangle(const RestrictedPowerDiagram& rpd, const CellPiece& piece
 void add_cell_pieces(const SceneData& data, const std::vector<Rgb>& colors, render::Scene& scene) {
     const RestrictedPowerDiagram& rpd = *data.rpd;
     const SurfaceMesh& mesh = *data.mesh;
-    add_mesh_vertices(mesh, {0.7f, 0.7f, 0.7f}, scene.surface);
+    scene.surface.positions = scene.preview.positions;  // the mesh's vertices first
+    scene.surface.normals = scene.preview.normals;
+    scene.surface.colors.assign(mesh.positions.size(), {0.7f, 0.7f, 0.7f});
     for (const CellPiece& piece : rpd.pieces) {
         if (is_whole_triangle(rpd, piece)) {
             for (int v : mesh.triangles[piece.triangle]) {
@@ -168,14 +169,13 @@ render::Scene build_scene(const SceneData& data, const SceneStyle& style) {
     scene.bounds_min = to_float(lo);
     scene.bounds_max = to_float(hi);
 
+    scene.preview = bare_mesh(mesh, style.plain_color);
     bool draw_cells = data.rpd && !data.rpd->pieces.empty() && style.coloring != CellColoring::Plain &&
                       style.coloring != CellColoring::Density;
     if (draw_cells) add_cell_pieces(data, cell_colors(data, style, scene), scene);
-    else add_mesh_surface(mesh, style.coloring == CellColoring::Density, style.plain_color, scene);
+    else add_mesh_surface(mesh, style.coloring == CellColoring::Density, scene);
     if (data.rpd) add_cell_boundaries(*data.rpd, scene);
     add_wireframe(mesh, scene);
-    add_mesh_vertices(mesh, style.plain_color, scene.preview);
-    add_mesh_triangles(mesh, scene.preview);
     if (data.sites)
         for (size_t i = 0; i < data.sites->size(); ++i) {
             scene.points.positions.push_back(to_float((*data.sites)[i]));

@@ -84,7 +84,7 @@ std::optional<glm::vec3> CachedView::surface_point(int x, int y) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, front_.id());
     int read_x = x, read_y = y;
     if (samples_ > 0) {  // a multisampled buffer cannot be read: resolve the pixel first
-        if (!probe_.id()) probe_.allocate(1, 1, 0);
+        if (!probe_.id()) probe_.allocate(1, 1, 0);  // leaves it bound
         glBindFramebuffer(GL_READ_FRAMEBUFFER, front_.id());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, probe_.id());
         glBlitFramebuffer(x, y, x + 1, y + 1, 0, 0, 1, 1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);

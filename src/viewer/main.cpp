@@ -33,9 +33,9 @@ struct Arguments {
     int samples = 0;  ///< multisampling; costly on software renderers
     std::string view_size;  ///< "WxH": screenshot of the 3D view alone at this size
     std::string screenshot_size;  ///< "WxH": screenshot with the panels at this size (default: the window's)
-    std::pair<int, int> screenshot_pixels{0, 0};
+    std::pair<int, int> screenshot_pixels{0, 0};  ///< the one of the two sizes given, parsed; 0 x 0: the window's
     std::vector<double> pick;  ///< x, y: a click after the last frame
-    float orbit = 0;           ///< radians the camera turns each frame of the second half  ///< the one of the two sizes given, parsed; 0 x 0: the window's
+    float orbit = 0;           ///< radians the camera turns each frame of the second half
 };
 
 std::string glfw_error_text;

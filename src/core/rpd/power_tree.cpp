@@ -7,15 +7,6 @@
 
 namespace ccbn {
 
-double box_distance_squared(const Vec3& a_lo, const Vec3& a_hi, const Vec3& b_lo, const Vec3& b_hi) {
-    double d = 0;
-    for (int axis = 0; axis < 3; ++axis) {
-        const double gap = std::max({0.0, b_lo[axis] - a_hi[axis], a_lo[axis] - b_hi[axis]});
-        d += gap * gap;
-    }
-    return d;
-}
-
 namespace {
 
 /// Nodes of the subtree over `count` sites: its shape depends on the count only.
@@ -31,6 +22,12 @@ PowerTree::PowerTree(const std::vector<Vec3>& sites, const std::vector<double>& 
     if (sites.empty()) return;
     nodes_.resize(subtree_nodes(static_cast<int>(sites.size())));
     build(0, 0, static_cast<int>(sites.size()));
+    pack_sites();
+}
+
+void PowerTree::pack_sites() {
+    packed_.resize(order_.size());
+    for (size_t k = 0; k < order_.size(); ++k) packed_[k] = {sites_[order_[k]], weights_[order_[k]]};
 }
 
 // Node `index` gets its subtree's nodes right after it, the left child's
@@ -66,15 +63,6 @@ void PowerTree::build(int index, int begin, int end) {
     }
 }
 
-double PowerTree::node_bound(int k, const Vec3& box_lo, const Vec3& box_hi) const {
-    const Node& n = nodes_[k];
-    return box_distance_squared(box_lo, box_hi, n.lo, n.hi) - n.max_weight;
-}
-
-double PowerTree::site_bound(int j, const Vec3& box_lo, const Vec3& box_hi) const {
-    return box_distance_squared(box_lo, box_hi, sites_[j], sites_[j]) - weights_[j];
-}
-
 int PowerTree::nearest(const Vec3& x, int guess, std::vector<std::pair<double, int>>& stack) const {
     double best = guess >= 0 ? (x - sites_[guess]).squaredNorm() - weights_[guess] : INFINITY;
     int best_site = guess;
@@ -98,7 +86,7 @@ int PowerTree::nearest(const Vec3& x, int guess, std::vector<std::pair<double, i
         const Node& leaf = nodes_[k];
         for (int i = leaf.begin; i < leaf.end; ++i) {
             const int j = order_[i];
-            const double power = (x - sites_[j]).squaredNorm() - weights_[j];
+            const double power = (x - packed_[i].x).squaredNorm() - packed_[i].w;
             if (power < best || (power == best && (best_site < 0 || j < best_site))) best = power, best_site = j;
         }
     }
@@ -120,9 +108,8 @@ void PowerTree::collect(const Vec3& box_lo, const Vec3& box_hi, double bound, st
             continue;
         }
         for (int i = node.begin; i < node.end; ++i) {
-            const int j = order_[i];
-            const double lower = site_bound(j, box_lo, box_hi);
-            if (lower <= bound) out.emplace_back(lower, j);
+            const double lower = box_distance_squared(box_lo, box_hi, packed_[i].x, packed_[i].x) - packed_[i].w;
+            if (lower <= bound) out.emplace_back(lower, order_[i]);
         }
     }
 }

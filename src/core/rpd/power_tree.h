@@ -5,6 +5,7 @@
 // so whole nodes can be ruled out of a power query. Used for the power-nearest
 // site of the mesh vertices and for the candidate sites of groups of mesh
 // triangles (triangle_clipper.h); exact for any spread of the weights.
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -27,8 +28,6 @@ public:
 
     /// Lower bound of pow_j over a box, for every j in node k.
     double node_bound(int k, const Vec3& box_lo, const Vec3& box_hi) const;
-    /// Lower bound of pow_j over a box: |box - x_j|^2 - w_j.
-    double site_bound(int j, const Vec3& box_lo, const Vec3& box_hi) const;
 
     /// The power-nearest site to x: min (pow_j(x), j), so ties go to the
     /// smallest index. A guess (a site likely near, or -1) only speeds the
@@ -43,13 +42,38 @@ public:
 private:
     void build(int index, int begin, int end);
 
+    /// The sites in tree order, so that a leaf's are read in one sweep
+    /// rather than looked up one by one through order_ (the searches from
+    /// a million mesh triangles spent a quarter of a diagram's clipping in
+    /// the tree).
+    struct PackedSite {
+        Vec3 x;
+        double w;
+    };
+    void pack_sites();
+
     const std::vector<Vec3>& sites_;
     const std::vector<double>& weights_;
     std::vector<int> order_;
     std::vector<Node> nodes_;
+    std::vector<PackedSite> packed_;  ///< packed_[k]: site order_[k]
 };
 
 /// Squared distance between two axis-aligned boxes (0 if they overlap).
-double box_distance_squared(const Vec3& a_lo, const Vec3& a_hi, const Vec3& b_lo, const Vec3& b_hi);
+/// Inline: the clipping's candidate filters call it tens of millions of
+/// times per diagram at a million sites.
+inline double box_distance_squared(const Vec3& a_lo, const Vec3& a_hi, const Vec3& b_lo, const Vec3& b_hi) {
+    double d = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const double gap = std::max(std::max(b_lo[axis] - a_hi[axis], a_lo[axis] - b_hi[axis]), 0.0);
+        d += gap * gap;
+    }
+    return d;
+}
+
+inline double PowerTree::node_bound(int k, const Vec3& box_lo, const Vec3& box_hi) const {
+    const Node& n = nodes_[k];
+    return box_distance_squared(box_lo, box_hi, n.lo, n.hi) - n.max_weight;
+}
 
 }  // namespace ccbn

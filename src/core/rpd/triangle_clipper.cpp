@@ -8,11 +8,7 @@
 namespace ccbn {
 
 void TriangleClipper::clip_run(const int* triangles, int count, TriangleBatch& out) {
-    for (int first = 0; first < count; first += kTrianglesPerSearch) {
-        const int group = std::min(kTrianglesPerSearch, count - first);
-        if (ctx_.power_tree) gather_group_candidates(triangles + first, group);
-        for (int k = 0; k < group; ++k) clip(triangles[first + k], k, out);
-    }
+    for (int k = 0; k < count; ++k) clip(triangles[k], out);
 }
 
 bool TriangleClipper::single_owner(int t) const {
@@ -21,7 +17,7 @@ bool TriangleClipper::single_owner(int t) const {
     return o0 == ctx_.vertex_owner[tri[1]] && o0 == ctx_.vertex_owner[tri[2]];
 }
 
-void TriangleClipper::clip(int t, int in_group, TriangleBatch& out) {
+void TriangleClipper::clip(int t, TriangleBatch& out) {
     const Triangle& tri = ctx_.mesh.triangles[t];
     if (single_owner(t)) {
         // Power cells are convex in space: a triangle whose corners one site
@@ -31,7 +27,7 @@ void TriangleClipper::clip(int t, int in_group, TriangleBatch& out) {
         return;
     }
     const Vec3 normal = triangle_normal(ctx_.mesh, t);
-    if (ctx_.power_tree) gather_triangle_candidates(group_bounds_[in_group]);
+    if (ctx_.power_tree) gather_triangle_candidates(triangle_bound(t));
     visited_.clear();
     for (int k = 0; k < 3; ++k) {
         int seed = ctx_.vertex_owner[tri[k]];
@@ -102,48 +98,46 @@ TriangleClipper::TriangleBound TriangleClipper::triangle_bound(int t) const {
     return b;
 }
 
-// One tree search serves a group of triangles close along the curve: their
-// union box and largest bound give a superset of each one's candidates,
-// which a scan then filters. The filtered list is each triangle's own exact
-// set, whatever group it fell in, so the result does not depend on grouping.
-void TriangleClipper::gather_group_candidates(const int* triangles, int count) {
-    TriangleBound group{Vec3::Constant(INFINITY), Vec3::Constant(-INFINITY), -INFINITY};
-    bool any = false;
-    for (int k = 0; k < count; ++k) {
-        if (single_owner(triangles[k])) continue;  // clipped without candidates
-        const TriangleBound& b = group_bounds_[k] = triangle_bound(triangles[k]);
-        group.lo = group.lo.cwiseMin(b.lo), group.hi = group.hi.cwiseMax(b.hi);
-        group.envelope = std::max(group.envelope, b.envelope);
-        any = true;
-    }
-    group_candidates_.clear();
-    if (any) ctx_.power_tree->collect(group.lo, group.hi, group.envelope, group_candidates_, stack_);
-}
-
 void TriangleClipper::gather_triangle_candidates(const TriangleBound& b) {
     candidates_.clear();
-    for (const auto& [group_lower, j] : group_candidates_) {
-        const double lower = ctx_.power_tree->site_bound(j, b.lo, b.hi);
-        if (lower <= b.envelope) candidates_.emplace_back(lower, j);
-    }
+    ctx_.power_tree->collect(b.lo, b.hi, b.envelope, candidates_, stack_);
     std::sort(candidates_.begin(), candidates_.end());  // by lower bound, ties by index
 }
 
+// Two tests before a candidate j is clipped with, both exact:
+//  - the sorted stop: its lower bound over the triangle is not below the
+//    piece's largest power of s, nor is any later one's;
+//  - the ball test: with e = x_j - x_s and R the piece's largest distance
+//    from x_s, pow_j - pow_s = |e|^2 + w_s - w_j - 2 (x - x_s).e >= a - 2 R |e|
+//    on the piece, a = |e|^2 + w_s - w_j; so a >= 2 R |e| means j cuts
+//    nothing. It costs a tenth of a clip and rejects most candidates
+//    when many sites share a triangle (75K sites on the elephant's 5.6K
+//    triangles: 60 of 77 clips per piece cut nothing).
 void TriangleClipper::clip_by_triangle_candidates(int s) {
     const Vec3& xs = ctx_.sites[s];
     const double ws = ctx_.weights[s];
-    auto reach = [&] {  // max over the piece of pow_s (convex: at a vertex)
-        double top = -INFINITY;
-        for (int k = 0; k < front_->count; ++k) top = std::max(top, (front_->points[k] - xs).squaredNorm() - ws);
-        return top;
+    double radius_squared = 0;  // R^2: pow_s is convex, so its maximum is at a vertex
+    auto measure = [&] {
+        radius_squared = 0;
+        for (int k = 0; k < front_->count; ++k)
+            radius_squared = std::max(radius_squared, (front_->points[k] - xs).squaredNorm());
     };
-    double top = reach();
-    for (const auto& [lower, j] : candidates_) {
-        if (lower >= top) return;  // sorted: no later candidate can beat s on the piece
-        if (j == s || !clip_by_bisector(*front_, xs, ws, ctx_.sites[j], ctx_.weights[j], j, *back_)) continue;
+    auto clip_by = [&](int j) {  // false once the piece is empty
+        const Vec3 e = ctx_.sites[j] - xs;
+        const double e_squared = e.squaredNorm();
+        const double a = e_squared + ws - ctx_.weights[j];
+        // The margin keeps the test on the safe side of rounding.
+        if (a > 0 && a * a > 4 * radius_squared * e_squared * (1 + 1e-9)) return true;
+        if (!clip_by_bisector(*front_, xs, ws, ctx_.sites[j], ctx_.weights[j], j, *back_)) return true;
         std::swap(front_, back_);
-        if (front_->empty()) return;
-        top = reach();
+        if (front_->empty()) return false;
+        measure();
+        return true;
+    };
+    measure();
+    for (const auto& [lower, j] : candidates_) {
+        if (lower >= radius_squared - ws) return;  // sorted: no later candidate can beat s on the piece
+        if (j != s && !clip_by(j)) return;
     }
 }
 

@@ -73,8 +73,7 @@ public:
     void clip_run(const int* triangles, int count, TriangleBatch& out);
 
 private:
-    /// Triangle t, number `in_group` of its group of kTrianglesPerSearch.
-    void clip(int t, int in_group, TriangleBatch& out);
+    void clip(int t, TriangleBatch& out);
     bool single_owner(int t) const;  ///< one site owns all three corners
     void clip_cell(int t, int s, const Vec3& normal, TriangleBatch& out);
     /// Clips front_ by the neighbours of s in `order`; true once certified.
@@ -84,10 +83,8 @@ private:
         double envelope;  ///< an upper bound of the power envelope over the triangle
     };
     TriangleBound triangle_bound(int t) const;
-    /// The power tree's candidates for a group of triangles (group_candidates_).
-    void gather_group_candidates(const int* triangles, int count);
-    /// Those of them that may own part of the triangle with bound b, sorted
-    /// by their lower bound of power over it (into candidates_).
+    /// The power tree's sites that may own part of the triangle with bound b,
+    /// sorted by their lower bound of power over it (into candidates_).
     void gather_triangle_candidates(const TriangleBound& b);
     /// Clips front_ by the triangle's candidates until none left can cut it (always exact).
     void clip_by_triangle_candidates(int s);
@@ -101,9 +98,6 @@ private:
     std::vector<int> wide_;
     std::vector<double> wide_squared_;
     std::vector<std::pair<double, int>> candidates_;  ///< power tree: (lower bound over the triangle, site)
-    static constexpr int kTrianglesPerSearch = 8;
-    TriangleBound group_bounds_[kTrianglesPerSearch];  ///< of the group's triangles with several owners
-    std::vector<std::pair<double, int>> group_candidates_;
     std::vector<int> stack_;
     ClipPolygon buffers_[2];
     ClipPolygon* front_ = &buffers_[0];  ///< the piece being clipped

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "optimize/weight_solver_stats.h"
+
 namespace ccbn {
 
 enum class Phase { Initializing, Weights, Vertices, FinalWeights, Randomizing, Done, Failed };
@@ -57,9 +59,7 @@ struct OptimizerState {
     std::vector<int> valence_before_noise;  ///< per point, just before the randomness improvement
     std::vector<int> newton_per_weight_phase;  ///< Newton iterations of each weight phase
     int line_search_halvings = 0;
-    int factorizations = 0;         ///< Cholesky factorizations of the weight Hessian
-    int preconditioned_solves = 0;  ///< Newton systems solved by CG with an earlier factor
-    int cg_iterations = 0;          ///< in those solves
+    WeightSolverStats solves;
     int rpd_evaluations = 0;        ///< restricted power diagrams computed
     int bridges = 0;                ///< weight raises that reconnected separated cells
     OptimizerRecoveries recoveries;

@@ -35,9 +35,7 @@ bool CapacityOptimizer::newton_iteration() {
     const double forcing = std::clamp(1e-2 * state_.capacity_rel_std, 1e-10, 1e-4);
     NewtonDirection direction = newton_direction(rpd_, residual, weight_solver_, forcing);
     state_.timings.linear_solve += seconds_since(solve_start);
-    state_.factorizations = weight_solver_.stats().factorizations;
-    state_.preconditioned_solves = weight_solver_.stats().preconditioned_solves;
-    state_.cg_iterations = weight_solver_.stats().cg_iterations;
+    state_.solves = weight_solver_.stats();
 
     const double negligible =
         std::max(1e-3 * residual.norm(), 0.1 * setup_.params.capacity_tolerance * total_mass_ / setup_.n);

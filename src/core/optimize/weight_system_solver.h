@@ -12,14 +12,9 @@
 #include <memory>
 
 #include "optimize/optimizer_params.h"
+#include "optimize/weight_solver_stats.h"
 
 namespace ccbn {
-
-struct WeightSolverStats {
-    int factorizations = 0;
-    int preconditioned_solves = 0;  ///< solves by CG with an earlier factor
-    int cg_iterations = 0;          ///< in those solves
-};
 
 class WeightSystemSolver {
 public:

@@ -4,6 +4,7 @@ add_executable(ccbn_tests
   test_analysis.cpp
   test_baselines.cpp
   test_density.cpp
+  test_density_painting.cpp
   test_features.cpp
   test_input_precision.cpp
   test_mesh_loading.cpp

@@ -11,6 +11,8 @@ add_library(ccbn_core STATIC
   features/feature_curves.cpp
   features/feature_snapping.cpp
   density/density_field.cpp
+  density/density_painter.cpp
+  edit/edit_history.cpp
   density/local_feature_size.cpp
   io/analysis_report.cpp
   io/mesh_ply_writer.cpp

@@ -1,0 +1,173 @@
+// The density brush against values computed here from its definition, on
+// meshes whose reached vertices are known; and the edit history's undo and
+// redo, which must give back the earlier densities bit for bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "density/density_painter.h"
+#include "edit/edit_history.h"
+#include "test_meshes.h"
+
+namespace ccbn {
+namespace {
+
+/// The falloff a vertex at distance d gets (0 outside the radius).
+double falloff(const DensityBrush& brush, double d) {
+    if (d >= brush.radius) return 0;
+    const double s = 1 - (d / brush.radius) * (d / brush.radius);
+    return brush.strength * s * s;
+}
+
+/// The triangle of the grid whose first corner is vertex (i, j), lower half.
+int grid_face(int cells, int i, int j) { return 2 * (j * cells + i); }
+
+TEST(DensityPainter, RaiseScalesEveryVertexWithinTheRadiusByItsFalloffAndNoOther) {
+    const SurfaceMesh grid = test::bumpy_grid(40);
+    DensityPainter painter(grid);
+    std::vector<double> density(grid.vertex_count(), 2.0);
+    const std::vector<double> original = density;
+    const DensityBrush brush{BrushMode::Raise, 0.15, 0.8};
+    const int face = grid_face(40, 20, 20);
+    const Vec3 centre = (grid.corner(face, 0) + grid.corner(face, 1) + grid.corner(face, 2)) / 3.0;
+    const std::vector<int> changed = painter.paint(brush, centre, face, original, density);
+
+    int inside = 0;
+    for (int v = 0; v < grid.vertex_count(); ++v) {
+        const double f = falloff(brush, (grid.positions[v] - centre).norm());
+        if (f > 0) ++inside;
+        if (f > 0) {
+            EXPECT_NEAR(density[v], 2.0 * (1 + f), 1e-14) << v;
+        } else {
+            EXPECT_EQ(density[v], 2.0) << v;
+        }
+    }
+    EXPECT_GT(inside, 50);
+    EXPECT_EQ(static_cast<int>(changed.size()), inside);
+}
+
+TEST(DensityPainter, ASheetCloseByButNotJoinedWithinTheRadiusKeepsItsDensity) {
+    // Two flat sheets 1e-3 apart, as the two sides of a thin plate.
+    SurfaceMesh plate = test::bumpy_grid(20);
+    for (Vec3& p : plate.positions) p.z() = 0;
+    const int half = plate.vertex_count();
+    const size_t faces = plate.triangles.size();
+    for (int v = 0; v < half; ++v) plate.positions.push_back(plate.positions[v] + Vec3(0, 0, 1e-3));
+    for (size_t t = 0; t < faces; ++t) {
+        const Triangle& tri = plate.triangles[t];
+        plate.triangles.push_back({tri[0] + half, tri[2] + half, tri[1] + half});
+    }
+    plate.density.assign(plate.positions.size(), 1.0);
+    DensityPainter painter(plate);
+    std::vector<double> density = plate.density;
+    const int face = grid_face(20, 10, 10);
+    const Vec3 centre = plate.corner(face, 0);
+    painter.paint({BrushMode::Raise, 0.2, 1.0}, centre, face, plate.density, density);
+    for (int v = 0; v < half; ++v)
+        if ((plate.positions[v] - centre).norm() < 0.19) {
+            EXPECT_GT(density[v], 1.0) << v;
+        }
+    for (int v = half; v < plate.vertex_count(); ++v) EXPECT_EQ(density[v], 1.0) << "the other sheet, vertex " << v;
+}
+
+TEST(DensityPainter, LowerUndoesRaiseAndEraseReturnsToTheOriginal) {
+    const SurfaceMesh grid = test::bumpy_grid(30);
+    DensityPainter painter(grid);
+    const std::vector<double> original(grid.vertex_count(), 1.0);
+    std::vector<double> density = original;
+    const int face = grid_face(30, 12, 17);
+    const Vec3 centre = grid.corner(face, 1);
+    painter.paint({BrushMode::Raise, 0.2, 0.6}, centre, face, original, density);
+    std::vector<double> raised = density;
+    painter.paint({BrushMode::Lower, 0.2, 0.6}, centre, face, original, density);
+    for (int v = 0; v < grid.vertex_count(); ++v) EXPECT_NEAR(density[v], 1.0, 1e-15) << v;
+
+    density = raised;
+    const std::vector<int> changed = painter.paint({BrushMode::Erase, 0.2, 1.0}, centre, face, original, density);
+    // Strength 1 at distance 0: the centre vertex is back exactly; the rest
+    // moved towards 1 by their falloff.
+    const int centre_vertex = grid.triangles[face][1];
+    EXPECT_EQ(density[centre_vertex], 1.0);
+    for (int v : changed) {
+        const double f = falloff({BrushMode::Erase, 0.2, 1.0}, (grid.positions[v] - centre).norm());
+        EXPECT_NEAR(density[v], raised[v] + f * (1.0 - raised[v]), 1e-14) << v;
+    }
+}
+
+TEST(DensityPainter, SmoothPullsEachReachedVertexTowardsItsOneRingMean) {
+    const SurfaceMesh grid = test::bumpy_grid(20);
+    DensityPainter painter(grid);
+    std::mt19937 engine(3);
+    std::uniform_real_distribution<double> noise(0.5, 1.5);
+    std::vector<double> density(grid.vertex_count());
+    for (double& rho : density) rho = noise(engine);
+    const std::vector<double> before = density;
+    const int face = grid_face(20, 10, 10);
+    const Vec3 centre = grid.corner(face, 0);
+    const DensityBrush brush{BrushMode::Smooth, 0.25, 0.7};
+    const std::vector<int> changed = painter.paint(brush, centre, face, before, density);
+    ASSERT_FALSE(changed.empty());
+    // The one-ring, brute force: the vertices sharing a triangle with v.
+    for (int v : changed) {
+        std::vector<int> ring;
+        for (const Triangle& t : grid.triangles)
+            for (int k = 0; k < 3; ++k)
+                if (t[k] == v)
+                    for (int m = 0; m < 3; ++m)
+                        if (m != k && std::find(ring.begin(), ring.end(), t[m]) == ring.end()) ring.push_back(t[m]);
+        double mean = 0;
+        for (int u : ring) mean += before[u];
+        mean /= ring.size();
+        const double f = falloff(brush, (grid.positions[v] - centre).norm());
+        EXPECT_NEAR(density[v], before[v] + f * (mean - before[v]), 1e-14) << v;
+        EXPECT_GT(density[v], 0);
+    }
+}
+
+TEST(EditHistory, UndoAndRedoGiveBackEachDensityBitForBit) {
+    std::vector<double> density = {1.0, 2.0, 3.0, 4.0};
+    const std::vector<double> first = density;
+    EditHistory history;
+    std::vector<double> second = {1.0, 2.5, 3.0, 4.0 / 3.0};
+    history.record(DensityEdit::between(density, second));
+    density = second;
+    std::vector<double> third = {0.1, 2.5, 3.0, 4.0 / 3.0};
+    history.record(DensityEdit::between(density, third));
+    density = third;
+
+    ASSERT_TRUE(history.undo(density));
+    EXPECT_EQ(density, second);
+    ASSERT_TRUE(history.undo(density));
+    EXPECT_EQ(density, first);
+    EXPECT_FALSE(history.undo(density));
+    ASSERT_TRUE(history.redo(density));
+    EXPECT_EQ(density, second);
+
+    // A new edit after an undo drops what could have been redone.
+    std::vector<double> other = {1.0, 2.5, 7.0, 4.0 / 3.0};
+    history.record(DensityEdit::between(density, other));
+    density = other;
+    EXPECT_FALSE(history.can_redo());
+    ASSERT_TRUE(history.undo(density));
+    EXPECT_EQ(density, second);
+}
+
+TEST(EditHistory, PastItsLimitTheOldestEditIsForgotten) {
+    EditHistory history(3);
+    std::vector<double> density = {0.0};
+    for (int k = 1; k <= 5; ++k) {
+        history.record(DensityEdit::between(density, {double(k)}));
+        density = {double(k)};
+    }
+    EXPECT_EQ(history.size(), 3u);
+    while (history.undo(density)) {
+    }
+    EXPECT_EQ(density, std::vector<double>{2.0}) << "edits 3, 4 and 5 undone; 1 and 2 forgotten";
+    history.record(DensityEdit::between(density, density));
+    EXPECT_TRUE(history.can_redo()) << "an empty edit is not recorded";
+}
+
+}  // namespace
+}  // namespace ccbn

@@ -1,6 +1,7 @@
 // The density brush against values computed here from its definition, on
 // meshes whose reached vertices are known; and the edit history's undo and
-// redo, which must give back the earlier densities bit for bit.
+// redo, which must give back the earlier densities bit for bit; and the
+// editor's strokes and density files.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +9,10 @@
 #include <random>
 
 #include "density/density_painter.h"
+#include "edit/density_editor.h"
 #include "edit/edit_history.h"
+#include "temp_dir.h"
+#include "util/errors.h"
 #include "test_meshes.h"
 
 namespace ccbn {
@@ -167,6 +171,55 @@ TEST(EditHistory, PastItsLimitTheOldestEditIsForgotten) {
     EXPECT_EQ(density, std::vector<double>{2.0}) << "edits 3, 4 and 5 undone; 1 and 2 forgotten";
     history.record(DensityEdit::between(density, density));
     EXPECT_TRUE(history.can_redo()) << "an empty edit is not recorded";
+}
+
+TEST(DensityEditor, AStrokeIsOneEditAndUndoRestoresTheDensityBitForBit) {
+    auto grid = std::make_shared<const SurfaceMesh>(test::bumpy_grid(30));
+    DensityEditor editor(grid);
+    editor.brush = {BrushMode::Raise, 0.1, 0.5};
+    const std::vector<double> start = editor.density();
+    editor.begin_stroke();
+    for (double x = 0.3; x <= 0.7; x += 0.05) EXPECT_TRUE(editor.dab(Vec3(x, 0.5, 0.3)));  // above the surface
+    editor.end_stroke();
+    const std::vector<double> painted = editor.density();
+    EXPECT_NE(painted, start);
+    EXPECT_EQ(editor.painted_mesh()->density, painted);
+    // The dabs landed on the surface under the points: the middle of the
+    // stroke is raised, a far corner is not.
+    EXPECT_GT(painted[15 * 31 + 15], 1.0);
+    EXPECT_EQ(painted[0], 1.0);
+    ASSERT_TRUE(editor.undo());
+    EXPECT_EQ(editor.density(), start);
+    EXPECT_FALSE(editor.undo()) << "the stroke was one edit";
+    ASSERT_TRUE(editor.redo());
+    EXPECT_EQ(editor.density(), painted);
+}
+
+TEST(DensityEditor, ASavedDensityLoadsBackExactlyAndAnotherMeshsIsRefused) {
+    test::TempDir dir;
+    auto grid = std::make_shared<const SurfaceMesh>(test::bumpy_grid(20));
+    DensityEditor editor(grid);
+    editor.brush = {BrushMode::Raise, 0.3, 0.9};
+    editor.dab(Vec3(0.5, 0.5, 0));
+    const std::vector<double> painted = editor.density();
+    const std::string path = dir.path("painted.ply");
+    editor.save(path);
+
+    DensityEditor fresh(grid);
+    fresh.load(path);
+    EXPECT_EQ(fresh.density(), painted);
+    ASSERT_TRUE(fresh.undo()) << "loading is an edit";
+    EXPECT_EQ(fresh.density(), grid->density);
+
+    auto other = std::make_shared<const SurfaceMesh>(test::bumpy_grid(21));
+    DensityEditor elsewhere(other);
+    try {
+        elsewhere.load(path);
+        FAIL() << "a density painted on another mesh was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(path, 0), 0u) << e.what();
+    }
+    EXPECT_EQ(elsewhere.density(), other->density);
 }
 
 }  // namespace

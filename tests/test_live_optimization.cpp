@@ -2,6 +2,7 @@
 // shutdown (also run under ThreadSanitizer by .ci/run).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <tbb/global_control.h>
 #include <thread>
@@ -60,6 +61,50 @@ TEST(LiveOptimization, RunsToTheEndWhileTheReaderPolls) {
     EXPECT_EQ(snap->state.phase, Phase::Done) << snap->state.message;
     EXPECT_TRUE(snap->state.converged);
     EXPECT_FALSE(live.wait_newer(snap->version, 0.5)->running);
+}
+
+/// Polls until the run ends (Done or Failed) or a minute passes.
+std::shared_ptr<const live::Snapshot> run_to_end(live::LiveOptimization& live) {
+    auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    std::shared_ptr<const live::Snapshot> snap = live.latest();
+    while (!(snap->state.phase == Phase::Done || snap->state.phase == Phase::Failed) &&
+           std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        snap = live.latest();
+    }
+    return snap;
+}
+
+TEST(LiveOptimization, APaintedDensityIsTakenUpWarmFromTheCurrentPoints) {
+    auto mesh = sphere();
+    live::LiveOptimization live(mesh, settings(200), scene::SceneStyle{});
+    live.start();
+    auto before = run_to_end(live);
+    ASSERT_EQ(before->state.phase, Phase::Done) << before->state.message;
+
+    // Three times the density on the upper half: its points must own three
+    // times the area each, measured with the new density.
+    auto painted = std::make_shared<SurfaceMesh>(*mesh);
+    for (size_t v = 0; v < painted->positions.size(); ++v)
+        if (painted->positions[v].z() > 0) painted->density[v] = 3.0;
+    live.set_density(painted, true);
+    auto warm = live.wait_newer(before->version, 10);
+    EXPECT_EQ(warm->state.phase, Phase::Weights) << "a warm start goes straight to a weight phase";
+    ASSERT_EQ(warm->points.size(), before->points.size());
+    double moved = 0;  // projected onto the surface again: rounding only
+    for (size_t i = 0; i < warm->points.size(); ++i) moved = std::max(moved, (warm->points[i] - before->points[i]).norm());
+    EXPECT_LT(moved, 1e-12) << "from the points where the run ended";
+    live.start();
+    auto after = run_to_end(live);
+    ASSERT_EQ(after->state.phase, Phase::Done) << after->state.message;
+    EXPECT_TRUE(after->state.converged);
+    const double mass = density_integral(*painted);
+    EXPECT_NEAR(after->diagram.total_capacity(), mass, 1e-9 * mass);
+    for (size_t i = 0; i < after->targets.size(); ++i) EXPECT_NEAR(after->targets[i], mass / 200, 1e-12 * mass);
+    int upper_before = 0, upper_after = 0;
+    for (const Vec3& p : before->points) upper_before += p.z() > 0;
+    for (const Vec3& p : after->points) upper_after += p.z() > 0;
+    EXPECT_GT(upper_after, upper_before + 40) << "the points moved to where the density is higher";
 }
 
 TEST(LiveOptimization, StepPauseResetAndParameters) {

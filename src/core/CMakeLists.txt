@@ -12,6 +12,7 @@ add_library(ccbn_core STATIC
   features/feature_snapping.cpp
   density/density_field.cpp
   density/density_painter.cpp
+  edit/density_editor.cpp
   edit/edit_history.cpp
   density/local_feature_size.cpp
   io/analysis_report.cpp

@@ -22,15 +22,20 @@ static int optimizer_threads(int requested) {
     return std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
 }
 
-std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSettings& settings) const {
+std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSettings& settings,
+                                                                    const CapacityOptimizer* warm_from) const {
     OptimizerSetup setup;
     setup.n = settings.n;
     setup.seed = settings.seed;
     setup.params = settings.params;
     setup.keep_geometry = true;  // the snapshots draw the cells
     setup.features = settings.features;
+    if (warm_from) {
+        setup.initial_points = warm_from->points();
+        setup.initial_weights = warm_from->weights();
+    }
     if (!settings.classes.ratios.empty()) {
-        setup.point_class = assign_classes(settings.n, settings.classes.shares);
+        setup.point_class = warm_from ? warm_from->point_class() : assign_classes(settings.n, settings.classes.shares);
         for (int c : setup.point_class) setup.target_ratio.push_back(settings.classes.ratios[c]);
     }
     return std::make_unique<CapacityOptimizer>(mesh_, setup);
@@ -104,6 +109,13 @@ void LiveOptimization::set_params(const OptimizerParams& params) {
     changed_.notify_all();
 }
 
+void LiveOptimization::set_density(std::shared_ptr<const SurfaceMesh> mesh, bool warm) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.density_mesh = std::move(mesh);
+    pending_.warm = warm;
+    changed_.notify_all();
+}
+
 void LiveOptimization::set_style(const scene::SceneStyle& style) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.style = style;
@@ -128,11 +140,16 @@ void LiveOptimization::thread_main() {
             pending_.reset.reset();
             pending_.params.reset();
             pending_.style.reset();
+            pending_.density_mesh.reset();
         }
         if (work.quit) return;
         std::string error;
         try {
             arena_->execute([&] {
+                if (work.density_mesh) {
+                    mesh_ = work.density_mesh;
+                    if (work.warm && !work.reset) optimizer_ = make_optimizer(settings_, optimizer_.get());
+                }
                 if (work.reset) {
                     optimizer_ = make_optimizer(*work.reset);
                     settings_ = *work.reset;

@@ -62,6 +62,10 @@ public:
     void step_vertices();///< one vertex iteration, then pause
     void reset(int n, std::uint64_t seed, const PointClasses& classes = {});
     void set_params(const OptimizerParams& params);
+    /// The same mesh with another density (painted). `warm`: the run goes on
+    /// from its points and weights towards the new targets, with a weight
+    /// phase; otherwise the new density waits for the next reset.
+    void set_density(std::shared_ptr<const SurfaceMesh> mesh, bool warm);
     void set_style(const scene::SceneStyle& style);
 
     /// The newest snapshot (never null after construction); lock-free for the caller.
@@ -78,11 +82,18 @@ private:
         std::optional<RunSettings> reset;
         std::optional<OptimizerParams> params;
         std::optional<scene::SceneStyle> style;
-        bool has_work() const { return quit || running || manual != Manual::None || reset || params || style; }
+        std::shared_ptr<const SurfaceMesh> density_mesh;
+        bool warm = false;
+        bool has_work() const {
+            return quit || running || manual != Manual::None || reset || params || style || density_mesh;
+        }
     };
 
     void request_manual(Manual manual);
-    std::unique_ptr<CapacityOptimizer> make_optimizer(const RunSettings& settings) const;
+    /// A new run of `settings`; from the points, weights and classes of
+    /// `warm_from` if given (same n).
+    std::unique_ptr<CapacityOptimizer> make_optimizer(const RunSettings& settings,
+                                                      const CapacityOptimizer* warm_from = nullptr) const;
     void thread_main();
     void publish(const std::string& error = "");
 

@@ -57,6 +57,10 @@ CapacityOptimizer::CapacityOptimizer(std::shared_ptr<const SurfaceMesh> mesh_ptr
         if (!(r > 0) || !std::isfinite(r)) throw InputError("targets", "target ratios must be positive");
     if (!setup_.point_class.empty() && static_cast<int>(setup_.point_class.size()) != n)
         throw InputError("classes", "one class per point is needed");
+    if (!setup_.initial_weights.empty() && static_cast<int>(setup_.initial_weights.size()) != n)
+        throw InputError("weights", "one initial weight per initial point is needed");
+    for (double w : setup_.initial_weights)
+        if (!std::isfinite(w)) throw InputError("weights", "initial weights must be finite numbers");
     total_mass_ = density_integral(mesh);
     mean_cell_area_ = surface_area(mesh) / n;
     start();
@@ -74,6 +78,7 @@ void CapacityOptimizer::set_params(const OptimizerParams& params) {
 void CapacityOptimizer::reset(std::uint64_t seed) {
     setup_.seed = seed;
     setup_.initial_points.clear();
+    setup_.initial_weights.clear();
     start();
 }
 
@@ -91,7 +96,9 @@ void CapacityOptimizer::start() {
         points_.push_back(p.position);
         point_triangle_.push_back(p.triangle);
     }
-    weights_.assign(n, 0.0);
+    const bool warm = !setup_.initial_weights.empty();
+    if (warm) weights_ = setup_.initial_weights;
+    else weights_.assign(n, 0.0);
     double ratio_sum = 0;
     for (int i = 0; i < n; ++i) ratio_sum += setup_.target_ratio.empty() ? 1.0 : setup_.target_ratio[i];
     targets_.resize(n);
@@ -99,7 +106,7 @@ void CapacityOptimizer::start() {
         targets_[i] = (setup_.target_ratio.empty() ? 1.0 : setup_.target_ratio[i]) * total_mass_ / ratio_sum;
     lbfgs_.clear();
     update_diagram();
-    if (setup_.params.init_lloyd_iterations == 0) start_weight_phase(Phase::Weights);
+    if (warm || setup_.params.init_lloyd_iterations == 0) start_weight_phase(Phase::Weights, warm);
     record_history();
 }
 
@@ -189,8 +196,8 @@ void CapacityOptimizer::step_initializing() {
     if (state_.init_iterations >= setup_.params.init_lloyd_iterations) start_weight_phase(Phase::Weights);
 }
 
-void CapacityOptimizer::start_weight_phase(Phase phase) {
-    // Algorithm 1, line 6. The final phase keeps the weights unless a
+void CapacityOptimizer::start_weight_phase(Phase phase, bool keep_weights) {
+    // Algorithm 1, line 6. The final phase (and a warm start) keeps the weights unless a
     // vertex step has hidden a cell or blown one up: the damped Newton step
     // cannot start from an empty cell, and may not get back from a cell many
     // times its target, while the Voronoi cells of distinct points are
@@ -199,7 +206,7 @@ void CapacityOptimizer::start_weight_phase(Phase phase) {
     // zero already, as after the initial Lloyd steps, there is nothing to redo.)
     const bool zero = std::all_of(weights_.begin(), weights_.end(), [](double w) { return w == 0; });
     const bool blown_up = rpd_.empty_cells() > 0 || state_.capacity_max_rel_err > blow_up_error();
-    if ((phase == Phase::Weights || blown_up) && !zero) {
+    if (((phase == Phase::Weights && !keep_weights) || blown_up) && !zero) {
         std::fill(weights_.begin(), weights_.end(), 0.0);
         update_diagram();
     }

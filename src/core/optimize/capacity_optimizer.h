@@ -29,6 +29,10 @@ struct OptimizerSetup {
     std::vector<double> target_ratio;  ///< theta_i per point (multi-capacity); empty: uniform
     std::vector<int> point_class;      ///< optional class per point: each class is initialized separately
     std::vector<Vec3> initial_points;  ///< optional: start here instead of random points
+    /// Optional, with initial_points: their weights, a warm start that goes
+    /// straight to the weight phase (no initial Lloyd iterations), as after
+    /// the density changes under points that are already well spread.
+    std::vector<double> initial_weights;
     bool keep_geometry = false;        ///< keep cell polygons in diagram() (for drawing)
     /// Sharp feature curves the points whose cells they cut move onto; none if null.
     std::shared_ptr<const FeatureCurves> features;
@@ -82,7 +86,8 @@ private:
     std::vector<SurfacePoint> initial_points() const;
     /// Built on first use: a weights-only run never projects a point.
     const SurfaceProjector& projector();
-    void start_weight_phase(Phase phase);
+    /// Phase::Weights starts from zero weights (Algorithm 1), unless `keep_weights` (a warm start).
+    void start_weight_phase(Phase phase, bool keep_weights = false);
     void step_initializing();
     void step_weights();
     void step_vertices();

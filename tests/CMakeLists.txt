@@ -52,6 +52,13 @@ if(TARGET ccbn-viewer)
   add_test(NAME viewer_window_under_xvfb
     COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:ccbn-viewer> -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_window.png -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_window.cmake)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME viewer_script_paints_the_density
+      COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:ccbn-viewer> -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off
+              -DWORK=${CMAKE_CURRENT_BINARY_DIR}/viewer_script_work -DPYTHON=${Python3_EXECUTABLE}
+              -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/points_near.py -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_script.cmake)
+  endif()
   add_test(NAME viewer_headless_fallback
     COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:ccbn-viewer> -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fallback_work -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_headless_fallback.cmake)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "util/interruption.h"
 #include "util/memory_reuse.h"
 #include "viewer_app.h"
+#include "viewer_script.h"
 
 namespace {
 
@@ -36,6 +38,7 @@ struct Arguments {
     std::pair<int, int> screenshot_pixels{0, 0};  ///< the one of the two sizes given, parsed; 0 x 0: the window's
     std::vector<double> pick;  ///< x, y: a click after the last frame
     float orbit = 0;           ///< radians the camera turns each frame of the second half
+    std::string script;        ///< UI actions to replay (viewer_script.h)
 };
 
 std::string glfw_error_text;
@@ -59,7 +62,7 @@ GLFWwindow* open_window(const Arguments& args) {
         return nullptr;
     }
     glfwMakeContextCurrent(window);
-    glfwSwapInterval(args.frames > 0 ? 0 : 1);
+    glfwSwapInterval(args.frames > 0 || !args.script.empty() ? 0 : 1);
     return window;
 }
 
@@ -121,6 +124,7 @@ ccbn::viewer::HeadlessRequest headless_request(const Arguments& args) {
     if (args.paused) throw ccbn::InputError("--paused", "without a display there is no window to pause in");
     if (!args.pick.empty()) throw ccbn::InputError("--pick", "without a display there is no window to click in");
     if (args.orbit != 0) throw ccbn::InputError("--orbit", "without a display there is no window to turn");
+    if (!args.script.empty()) throw ccbn::InputError(args.script, "a viewer script needs a display (run it under xvfb-run)");
     if (args.frames > 0 && args.screenshot.empty())
         throw ccbn::InputError("--frames", "without a display the run goes to its end; add --screenshot FILE for its picture");
     ccbn::viewer::HeadlessRequest request;
@@ -134,7 +138,26 @@ ccbn::viewer::HeadlessRequest headless_request(const Arguments& args) {
     return request;
 }
 
-int run_window(GLFWwindow* window, const Arguments& args) {
+/// One round of a script after a frame; false once it has ended (its last
+/// screenshot written) or failed (`status` set to 1).
+bool advance_script(ccbn::viewer::ViewerScript& script, ccbn::viewer::ViewerApp& app, int& status) {
+    try {
+        if (script.advance(app, std::cout)) return true;
+    } catch (const std::exception& e) {
+        std::cerr << "ccbn-viewer: " << e.what() << '\n';
+        status = 1;
+        return false;
+    }
+    if (auto shot = app.take_panel_screenshot(); shot && !write_panel_screenshot(app, *shot)) {
+        std::cerr << "ccbn-viewer: " << app.message() << '\n';
+        status = 1;
+        return false;
+    }
+    print_frame_times(app);
+    return false;
+}
+
+int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerScript* script) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
@@ -148,6 +171,7 @@ int run_window(GLFWwindow* window, const Arguments& args) {
         app.set_features(args.features);
         if (!args.mesh.empty() && !app.load_mesh(args.mesh)) std::cerr << "ccbn-viewer: " << app.last_error() << '\n';
         if (args.frames > 0 && !args.paused) app.start_optimizer();  // scripted runs watch the optimizer work
+        if (script) app.set_screenshot_size(args.width, args.height);
         for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
             glfwPollEvents();
             int width = 0, height = 0;
@@ -155,6 +179,7 @@ int run_window(GLFWwindow* window, const Arguments& args) {
             if (args.frames > 0 && args.orbit != 0 && 2 * frame >= args.frames) app.orbit_camera(args.orbit);
             draw_frame(app, width, height);
             if (auto shot = app.take_panel_screenshot()) write_panel_screenshot(app, *shot);
+            if (script && !advance_script(*script, app, status)) break;
             if (args.frames > 0 && frame + 1 >= args.frames) {
                 print_frame_times(app);  // before the screenshot's own frame
                 if (!args.pick.empty()) print_pick(app, args.pick[0], args.pick[1]);
@@ -205,6 +230,7 @@ int main(int argc, char** argv) {
         ->expected(2);
     cli.add_option("--orbit", args.orbit, "With --frames: turn the camera by this many radians each frame of the second half");
     cli.add_flag("--paused", args.paused, "With --frames: do not start the optimizer");
+    cli.add_option("--script", args.script, "Replay the UI actions in this file (see viewer_script.h), then exit");
     cli.add_option("--width", args.width, "Window width");
     cli.add_option("--height", args.height, "Window height");
     CLI11_PARSE(cli, argc, argv);
@@ -212,6 +238,8 @@ int main(int argc, char** argv) {
         if (!args.screenshot_size.empty())
             args.screenshot_pixels = ccbn::render::parse_image_size(args.screenshot_size, "--screenshot-size");
         if (!args.view_size.empty()) args.screenshot_pixels = ccbn::render::parse_image_size(args.view_size, "--view-size");
+        std::optional<ccbn::viewer::ViewerScript> script;
+        if (!args.script.empty()) script.emplace(args.script);  // its errors before any window opens
         GLFWwindow* window = open_window(args);
         if (!window) {
             if (args.mesh.empty()) {
@@ -220,7 +248,7 @@ int main(int argc, char** argv) {
             }
             return ccbn::viewer::run_headless_fallback(headless_request(args), glfw_error_text);
         }
-        return run_window(window, args);
+        return run_window(window, args, script ? &*script : nullptr);
     } catch (const std::exception& e) {
         std::cerr << "ccbn-viewer: " << e.what() << '\n';
         return 1;

@@ -64,6 +64,7 @@ bool ViewerApp::load_mesh(const std::string& path) {
         staged_.reset();
         picked_ = -1;
         error_ = note.empty() ? "" : "note: " + note;
+        density_tool_.attach(mesh);
         const render::Scene& scene = *live_->latest()->scene;
         camera_.fit(scene.bounds_min, scene.bounds_max);
         return true;
@@ -122,6 +123,7 @@ void ViewerApp::frame(int width, int height) {
     }
     if (live_) take_latest_snapshot();
     handle_input();
+    send_density_changes();
     view_cache_.draw(renderer_, camera_, width, height, draw_);  // redrawn only when something changed
     draw_panels();
 }
@@ -155,8 +157,18 @@ void ViewerApp::handle_input() {
     bool left = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     bool right = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
-    if (ImGui::IsMouseClicked(0)) press_x_ = x, press_y_ = y;
-    if (ImGui::IsMouseReleased(0) && std::abs(x - press_x_) + std::abs(y - press_y_) < 3) pick(x, y);
+    const bool ctrl = io.KeyCtrl;
+    if (!io.WantCaptureKeyboard && ctrl && ImGui::IsKeyPressed(ImGuiKey_Z)) {
+        if (io.KeyShift) density_tool_.redo();
+        else density_tool_.undo();
+    }
+    if (density_tool_.painting() && !shift) {
+        painting_input(left, ImGui::IsMouseClicked(0), ImGui::IsMouseReleased(0), x, y);
+        left = false;  // the left button paints; the camera stays
+    } else {
+        if (ImGui::IsMouseClicked(0)) press_x_ = x, press_y_ = y;
+        if (ImGui::IsMouseReleased(0) && std::abs(x - press_x_) + std::abs(y - press_y_) < 3) pick(x, y);
+    }
     if (left && !shift) camera_.orbit(float(3.0 * dx / w), float(3.0 * dy / h));
     if (right || (left && shift)) camera_.pan(float(dx / h), float(dy / h));
     if (io.MouseWheel != 0) camera_.zoom(io.MouseWheel > 0 ? 0.9f : 1.0f / 0.9f);
@@ -164,16 +176,66 @@ void ViewerApp::handle_input() {
         camera_.fit(shown_->scene->bounds_min, shown_->scene->bounds_max);
 }
 
-int ViewerApp::pick(double x, double y) {
-    // The depth under the cursor gives the surface point; the nearest site wins.
-    picked_ = -1;
-    if (!shown_) return picked_;
+void ViewerApp::painting_input(bool left, bool pressed, bool released, double x, double y) {
+    // A dab where the stroke starts, then one per 2 pixels of movement: a
+    // cursor held still does not keep raising the density.
+    if (released) density_tool_.release();
+    if (!left) return;
+    const bool moved = std::abs(x - press_x_) + std::abs(y - press_y_) >= 2;
+    if (!pressed && !moved) return;
+    press_x_ = x, press_y_ = y;
+    const std::optional<Vec3> p = surface_point_at(x, y);
+    if (!p) return;
+    if (pressed) density_tool_.press(*p);
+    else density_tool_.drag(*p);
+}
+
+std::optional<Vec3> ViewerApp::surface_point_at(double x, double y) {
+    // The depth of the drawn picture under the cursor.
     int w = 1, h = 1, fw = 1, fh = 1;
     glfwGetWindowSize(window_, &w, &h);
     glfwGetFramebufferSize(window_, &fw, &fh);
     const std::optional<glm::vec3> world = view_cache_.surface_point(int(x * fw / w), fh - 1 - int(y * fh / h));
-    if (!world) return picked_;
-    Vec3 p(world->x, world->y, world->z);
+    if (!world) return std::nullopt;
+    return Vec3(world->x, world->y, world->z);
+}
+
+std::vector<Vec3> ViewerApp::paint_stroke(const std::vector<std::pair<double, double>>& window_points) {
+    std::vector<Vec3> painted;
+    for (const auto& [x, y] : window_points) {
+        const std::optional<Vec3> p = surface_point_at(x, y);
+        if (!p) continue;
+        if (painted.empty()) density_tool_.press(*p);
+        else density_tool_.drag(*p);
+        painted.push_back(*p);
+    }
+    density_tool_.release();
+    return painted;
+}
+
+void ViewerApp::send_density_changes() {
+    if (!live_) return;
+    if (auto mesh = density_tool_.take_change()) live_->set_density(mesh, density_tool_.warm());
+}
+
+bool ViewerApp::finished() const {
+    if (!live_) return true;
+    const Phase phase = live_->latest()->state.phase;
+    return phase == Phase::Done || phase == Phase::Failed;
+}
+
+void ViewerApp::set_coloring(scene::CellColoring coloring) {
+    style_.coloring = coloring;
+    if (live_) live_->set_style(style_);
+}
+
+int ViewerApp::pick(double x, double y) {
+    // The surface point under the cursor; the power-nearest site wins.
+    picked_ = -1;
+    if (!shown_) return picked_;
+    const std::optional<Vec3> at = surface_point_at(x, y);
+    if (!at) return picked_;
+    const Vec3& p = *at;
     double best = INFINITY;
     for (size_t i = 0; i < shown_->points.size(); ++i) {
         const Vec3& q = shown_->points[i];
@@ -191,6 +253,7 @@ void ViewerApp::draw_panels() {
     optimizer_panel();
     parameters_panel();
     statistics_panel();
+    if (density_tool_.panel()) set_coloring(scene::CellColoring::Density);  // painting shows what is painted
     view_panel();
     export_panel();
     picked_panel();
@@ -339,15 +402,7 @@ void ViewerApp::export_panel() {
     ImGui::InputInt2("size", screenshot_size_);
     if (ImGui::Button("Save PNG")) report_errors(message_, [&] { save_screenshot(screenshot_field_, screenshot_with_panels_); });
     ImGui::InputText("points", points_field_, sizeof points_field_);
-    if (ImGui::Button("Save points"))
-        report_errors(message_, [&] {
-            // The columns of ccbn sample's output: faces and barycentric coordinates too.
-            const std::vector<Vec3> barycentric = barycentric_coordinates(*mesh_, shown_->faces, shown_->points);
-            const SampleTable table{shown_->points, shown_->weights, shown_->diagram.capacity, shown_->targets,
-                                    shown_->faces,  barycentric,     shown_->point_class};
-            const PointFileFormat format = point_format_for(points_field_, false);
-            write_file_atomically(points_field_, [&](std::ostream& out) { write_sample_points(out, format, table); });
-        });
+    if (ImGui::Button("Save points")) report_errors(message_, [&] { save_points(points_field_); });
     ImGui::InputText("report", report_field_, sizeof report_field_);
     if (ImGui::Button("Save report"))
         report_errors(message_, [&] {
@@ -366,6 +421,16 @@ void ViewerApp::picked_panel() {
     ImGui::Text("index %d   valence %d", i, shown_->diagram.valence[i]);
     ImGui::Text("capacity %.6g   target %.6g", m, t);
     ImGui::Text("relative error %.3e   weight %.4g", (m - t) / t, shown_->weights[i]);
+}
+
+void ViewerApp::save_points(const std::string& path) const {
+    if (!shown_) throw InputError(path, "no points to save yet");
+    // The columns of ccbn sample's output: faces and barycentric coordinates too.
+    const std::vector<Vec3> barycentric = barycentric_coordinates(*mesh_, shown_->faces, shown_->points);
+    const SampleTable table{shown_->points, shown_->weights, shown_->diagram.capacity, shown_->targets,
+                            shown_->faces,  barycentric,     shown_->point_class};
+    const PointFileFormat format = point_format_for(path, false);
+    write_file_atomically(path, [&](std::ostream& out) { write_sample_points(out, format, table); });
 }
 
 void ViewerApp::save_screenshot(const std::string& path, bool with_panels) {

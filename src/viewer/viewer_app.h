@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "density/density_field.h"
+#include "density_tool.h"
 #include "live/background_release.h"
 #include "live/live_optimization.h"
 #include "mesh/mesh_loader.h"
@@ -57,6 +58,24 @@ public:
     /// Turns the camera about the up axis, as a drag would (scripted runs).
     void orbit_camera(float radians) { camera_.orbit(radians, 0); }
 
+    /// The surface point under window point (x, y), if any.
+    std::optional<Vec3> surface_point_at(double x, double y);
+    /// A brush stroke through window points (scripted runs); the surface
+    /// points it painted at (the points off the surface paint nothing).
+    std::vector<Vec3> paint_stroke(const std::vector<std::pair<double, double>>& window_points);
+    DensityTool& density_tool() { return density_tool_; }
+    /// The shown points in ccbn sample's columns. 	hrow OutputError / InputError.
+    void save_points(const std::string& path) const;
+    /// Sends a changed density to the optimizer; done each frame, and by scripts before they wait.
+    void send_density_changes();
+    std::uint64_t latest_version() const { return live_ ? live_->latest()->version : 0; }
+    /// The latest run's phase is Done or Failed.
+    bool finished() const;
+    void pause_optimizer() {
+        if (live_) live_->pause();
+    }
+    void set_coloring(scene::CellColoring coloring);
+
 private:
     void take_latest_snapshot();
     void handle_input();
@@ -68,6 +87,7 @@ private:
     void statistics_panel();
     void export_panel();
     void picked_panel();
+    void painting_input(bool left, bool pressed, bool released, double x, double y);
     /// The density and classes chosen in the panels. \throw InputError.
     DensitySpec density_spec() const;
     PointClasses point_classes() const;
@@ -87,6 +107,7 @@ private:
     std::shared_ptr<const live::Snapshot> shown_;   ///< its scene is the one drawn
     std::shared_ptr<const live::Snapshot> staged_;  ///< the next, or shown_
     live::RunSettings settings_;
+    DensityTool density_tool_;
 
     std::string error_, message_;
     std::string pending_load_;

@@ -1,0 +1,112 @@
+#include "density_tool.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace ccbn::viewer {
+
+void DensityTool::attach(std::shared_ptr<const SurfaceMesh> mesh) {
+    Vec3 lo = mesh->positions.front(), hi = lo;
+    for (const Vec3& p : mesh->positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    diagonal_ = std::max((hi - lo).norm(), 1e-300);
+    editor_ = std::make_unique<DensityEditor>(std::move(mesh));
+    sent_version_ = editor_->version();
+    message_.clear();
+    apply_brush_fields();
+}
+
+void DensityTool::set_brush(BrushMode mode, double radius_fraction, double strength) {
+    mode_ = static_cast<int>(mode);
+    radius_fraction_ = static_cast<float>(radius_fraction);
+    strength_ = static_cast<float>(strength);
+    apply_brush_fields();
+}
+
+void DensityTool::apply_brush_fields() {
+    if (!editor_) return;
+    editor_->brush = {static_cast<BrushMode>(mode_), radius_fraction_ * diagonal_, strength_};
+}
+
+void DensityTool::press(const Vec3& p) {
+    if (!editor_) return;
+    editor_->begin_stroke();
+    editor_->dab(p);
+}
+
+void DensityTool::drag(const Vec3& p) {
+    if (editor_ && editor_->in_stroke()) editor_->dab(p);
+}
+
+void DensityTool::release() {
+    if (editor_) editor_->end_stroke();
+}
+
+bool DensityTool::undo() { return editor_ && editor_->undo(); }
+bool DensityTool::redo() { return editor_ && editor_->redo(); }
+
+void DensityTool::save(const std::string& path) const {
+    if (editor_) editor_->save(path);
+}
+
+void DensityTool::load(const std::string& path) {
+    if (editor_) editor_->load(path);
+}
+
+std::shared_ptr<const SurfaceMesh> DensityTool::take_change() {
+    if (!editor_ || editor_->version() == sent_version_) return nullptr;
+    sent_version_ = editor_->version();
+    return editor_->painted_mesh();
+}
+
+bool DensityTool::panel() {
+    if (!editor_ || !ImGui::CollapsingHeader("Density brush")) return false;
+    const bool was_painting = painting_;
+    ImGui::Checkbox("paint with the left button", &painting_);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Shift+drag or the right button still move the camera; Ctrl+Z undoes, Ctrl+Shift+Z redoes");
+    static const char* kModes[] = {"raise", "lower", "smooth", "erase"};
+    bool changed = ImGui::Combo("brush", &mode_, kModes, IM_ARRAYSIZE(kModes));
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("raise: rho * (1 + f); lower: rho / (1 + f); smooth: towards the one-ring mean; "
+                          "erase: back to the loaded density. f = strength (1 - (d/r)^2)^2");
+    changed |= ImGui::SliderFloat("radius", &radius_fraction_, 0.002f, 0.5f, "%.3f of the diagonal",
+                                  ImGuiSliderFlags_Logarithmic);
+    ImGui::SameLine();
+    ImGui::TextDisabled("= %.3g", radius_fraction_ * diagonal_);
+    changed |= ImGui::SliderFloat("strength", &strength_, 0.01f, 1.0f, "%.2f");
+    if (changed) apply_brush_fields();
+    ImGui::Checkbox("optimizer follows at once", &warm_);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("On: a weight phase from the current points and weights takes the new targets.\n"
+                          "Off: the new density is used at the next Reset.");
+    ImGui::BeginDisabled(!editor_->can_undo());
+    if (ImGui::Button("Undo")) undo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!editor_->can_redo());
+    if (ImGui::Button("Redo")) redo();
+    ImGui::EndDisabled();
+    ImGui::InputText("density file", file_field_, sizeof file_field_);
+    if (ImGui::Button("Save density")) {
+        try {
+            save(file_field_);
+            message_ = std::string("saved ") + file_field_;
+        } catch (const std::exception& e) {
+            message_ = e.what();
+        }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Load density")) {
+        try {
+            load(file_field_);
+            message_ = std::string("loaded ") + file_field_;
+        } catch (const std::exception& e) {
+            message_ = e.what();
+        }
+    }
+    if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
+    return painting_ && !was_painting;
+}
+
+}  // namespace ccbn::viewer

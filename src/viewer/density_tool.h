@@ -1,0 +1,58 @@
+#pragma once
+// The viewer's density brush: its panel, and the strokes the mouse (or a
+// script) paints through the core's DensityEditor. The app sends each
+// changed density to the optimizer thread (take_change).
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "edit/density_editor.h"
+
+namespace ccbn::viewer {
+
+class DensityTool {
+public:
+    /// A new mesh: a new editor on its density, an empty history.
+    void attach(std::shared_ptr<const SurfaceMesh> mesh);
+    /// Whether the left button paints (instead of turning the camera).
+    bool painting() const { return painting_ && editor_; }
+    void set_painting(bool on) { painting_ = on; }
+    /// Whether a new density reaches the running optimizer at once (warm),
+    /// or waits for Reset.
+    bool warm() const { return warm_; }
+    void set_warm(bool warm) { warm_ = warm; }
+    /// radius as a fraction of the mesh's bounding-box diagonal.
+    void set_brush(BrushMode mode, double radius_fraction, double strength);
+
+    /// A stroke through surface points: press, drags, release.
+    void press(const Vec3& p);
+    void drag(const Vec3& p);
+    void release();
+    bool undo();
+    bool redo();
+    /// \throw OutputError / InputError naming the file.
+    void save(const std::string& path) const;
+    void load(const std::string& path);
+
+    /// The painted mesh if the density changed since the last call.
+    std::shared_ptr<const SurfaceMesh> take_change();
+    /// The panel's widgets, inside the app's window. True if painting was just switched on.
+    bool panel();
+    DensityEditor* editor() { return editor_.get(); }
+
+private:
+    void apply_brush_fields();
+
+    std::unique_ptr<DensityEditor> editor_;
+    double diagonal_ = 1;
+    std::uint64_t sent_version_ = 0;
+    bool painting_ = false;
+    bool warm_ = true;
+    int mode_ = 0;                 ///< BrushMode
+    float radius_fraction_ = 0.05f;
+    float strength_ = 0.3f;
+    char file_field_[1024] = "ccbn-density.ply";
+    std::string message_;
+};
+
+}  // namespace ccbn::viewer

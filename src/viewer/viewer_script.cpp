@@ -1,0 +1,167 @@
+#include "viewer_script.h"
+
+#include <GLFW/glfw3.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "density/density_painter.h"
+#include "io/input_file.h"
+#include "io/text_lines.h"
+#include "scene/scene_builder.h"
+#include "util/errors.h"
+#include "viewer_app.h"
+
+namespace ccbn::viewer {
+namespace {
+
+constexpr double kDefaultRunSeconds = 300;
+
+/// A finite number, or throws naming what it is.
+double number(const std::string& text, const std::string& what) {
+    size_t used = 0;
+    double value = NAN;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+    }
+    if (used != text.size() || !std::isfinite(value)) throw std::invalid_argument(what + " '" + text + "' is not a number");
+    return value;
+}
+
+}  // namespace
+
+ViewerScript::ViewerScript(const std::string& path) : path_(path) {
+    InputBytes bytes(path);
+    TextLines lines(bytes.view(), '#');
+    std::string_view line;
+    while (lines.next(line)) {
+        LineTokens tokens(line);
+        Action action{lines.line_number(), std::string(tokens.next()), {}};
+        while (!tokens.at_end()) action.args.emplace_back(tokens.next());
+        try {
+            check(action);
+        } catch (const std::exception& e) {
+            throw InputError(path, "line " + std::to_string(action.line) + ": " + e.what());
+        }
+        actions_.push_back(std::move(action));
+    }
+}
+
+void ViewerScript::check(const Action& a) const {
+    auto arity = [&](size_t lo, size_t hi) {
+        if (a.args.size() < lo || a.args.size() > hi)
+            throw std::invalid_argument(a.verb + " takes " + (lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi)) +
+                                        " argument" + (hi == 1 ? "" : "s") + ", not " + std::to_string(a.args.size()));
+    };
+    const std::string& v = a.verb;
+    if (v == "frames") {
+        arity(1, 1);
+        const double n = number(a.args[0], "the frame count");
+        if (n < 0 || n > 1e7 || n != std::floor(n)) throw std::invalid_argument("the frame count must be a whole number from 0 to 1e7");
+    } else if (v == "start" || v == "pause" || v == "undo" || v == "redo") {
+        arity(0, 0);
+    } else if (v == "run-to-end") {
+        arity(0, 1);
+        if (!a.args.empty() && !(number(a.args[0], "the time limit") > 0)) throw std::invalid_argument("the time limit must be positive");
+    } else if (v == "brush") {
+        arity(3, 3);
+        parse_brush_mode(a.args[0]);
+        const double radius = number(a.args[1], "the radius"), strength = number(a.args[2], "the strength");
+        if (!(radius > 0 && radius <= 10)) throw std::invalid_argument("the radius must be in (0, 10] diagonals");
+        if (!(strength > 0 && strength <= 1)) throw std::invalid_argument("the strength must be in (0, 1]");
+    } else if (v == "warm") {
+        arity(1, 1);
+        if (a.args[0] != "on" && a.args[0] != "off") throw std::invalid_argument("warm takes on or off");
+    } else if (v == "paint") {
+        if (a.args.empty() || a.args.size() % 2 != 0) throw std::invalid_argument("paint takes pairs of window coordinates X Y");
+        for (const std::string& c : a.args) number(c, "the coordinate");
+    } else if (v == "pick") {
+        arity(2, 2);
+        number(a.args[0], "the coordinate"), number(a.args[1], "the coordinate");
+    } else if (v == "colour" || v == "color") {
+        arity(1, 1);
+        scene::parse_coloring(a.args[0]);
+    } else if (v == "save-density" || v == "load-density" || v == "save-points" || v == "screenshot") {
+        arity(1, 1);
+    } else {
+        throw std::invalid_argument("unknown action '" + v + "'");
+    }
+}
+
+bool ViewerScript::waiting(ViewerApp& app) {
+    if (frames_left_ > 0) {
+        --frames_left_;
+        return true;
+    }
+    if (!waiting_for_end_) return false;
+    if (app.latest_version() > wait_from_version_ && app.finished()) {
+        waiting_for_end_ = false;
+        return false;
+    }
+    if (glfwGetTime() > wait_until_)
+        throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": the run did not end in time");
+    return true;
+}
+
+bool ViewerScript::advance(ViewerApp& app, std::ostream& log) {
+    while (next_ < actions_.size() || frames_left_ > 0 || waiting_for_end_) {
+        if (waiting(app)) return true;
+        if (next_ == actions_.size()) break;
+        const Action& action = actions_[next_++];
+        try {
+            run(action, app, log);
+        } catch (const std::exception& e) {
+            throw std::runtime_error(path_ + ": line " + std::to_string(action.line) + ": " + e.what());
+        }
+    }
+    return false;
+}
+
+void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
+    const std::string& v = a.verb;
+    if (v == "frames") {
+        frames_left_ = static_cast<int>(number(a.args[0], ""));
+    } else if (v == "start") {
+        app.send_density_changes();
+        app.start_optimizer();
+    } else if (v == "pause") {
+        app.pause_optimizer();
+    } else if (v == "run-to-end") {
+        app.send_density_changes();
+        wait_from_version_ = app.latest_version();
+        app.start_optimizer();
+        waiting_for_end_ = true;
+        wait_until_ = glfwGetTime() + (a.args.empty() ? kDefaultRunSeconds : number(a.args[0], ""));
+        wait_line_ = a.line;
+    } else if (v == "brush") {
+        app.density_tool().set_brush(parse_brush_mode(a.args[0]), number(a.args[1], ""), number(a.args[2], ""));
+    } else if (v == "warm") {
+        app.density_tool().set_warm(a.args[0] == "on");
+    } else if (v == "paint") {
+        std::vector<std::pair<double, double>> points;
+        for (size_t k = 0; k + 1 < a.args.size(); k += 2) points.emplace_back(number(a.args[k], ""), number(a.args[k + 1], ""));
+        const std::vector<Vec3> painted = app.paint_stroke(points);
+        if (painted.empty()) throw std::runtime_error("no point of the stroke lies on the surface");
+        log << "ccbn-viewer: painted " << painted.size() << " dabs, the first at " << painted[0].x() << ' '
+            << painted[0].y() << ' ' << painted[0].z() << '\n';
+    } else if (v == "undo" || v == "redo") {
+        const bool done = v == "undo" ? app.density_tool().undo() : app.density_tool().redo();
+        if (!done) throw std::runtime_error("nothing to " + v);
+    } else if (v == "save-density") {
+        app.density_tool().save(a.args[0]);
+    } else if (v == "load-density") {
+        app.density_tool().load(a.args[0]);
+    } else if (v == "colour" || v == "color") {
+        app.set_coloring(scene::parse_coloring(a.args[0]));
+    } else if (v == "pick") {
+        const int picked = app.pick(number(a.args[0], ""), number(a.args[1], ""));
+        log << "ccbn-viewer: picked " << picked << " at " << a.args[0] << "," << a.args[1] << '\n';
+    } else if (v == "save-points") {
+        app.save_points(a.args[0]);
+    } else if (v == "screenshot") {
+        app.save_screenshot(a.args[0], true);  // main writes it after the next frame
+    }
+}
+
+}  // namespace ccbn::viewer

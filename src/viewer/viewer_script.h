@@ -1,0 +1,58 @@
+#pragma once
+// Scripted UI actions for ccbn-viewer --script FILE: what a user does with
+// the mouse and the panels, replayed between frames so the editor can be
+// tested without a person. One action per line, '#' starts a comment:
+//
+//   frames N                 let N frames pass (the view draws, the optimizer runs)
+//   start | pause            the optimizer
+//   run-to-end [SECONDS]     start, and wait until the run is done (default 300 s)
+//   brush MODE RADIUS STRENGTH   raise|lower|smooth|erase, radius as a fraction
+//                            of the bounding-box diagonal, strength in [0, 1]
+//   warm on|off              the optimizer follows a painted density at once, or at reset
+//   paint X Y [X Y ...]      one stroke through window points (from the top left)
+//   undo | redo
+//   save-density FILE | load-density FILE
+//   colour NAME              plain, cells, error, valence, density, class
+//   pick X Y                 click on the cell there
+//   save-points FILE | screenshot FILE
+//
+// Every line is checked when the script is loaded; an action that fails
+// when it runs stops the script with a one-line error.
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace ccbn::viewer {
+
+class ViewerApp;
+
+class ViewerScript {
+public:
+    /// \throw InputError "FILE: line N: ..." for an unknown action or bad arguments.
+    explicit ViewerScript(const std::string& path);
+
+    /// Runs actions until one waits for frames; false once the script has
+    /// ended. \throw std::runtime_error "FILE: line N: ..." if an action fails.
+    bool advance(ViewerApp& app, std::ostream& log);
+
+private:
+    struct Action {
+        int line;
+        std::string verb;
+        std::vector<std::string> args;
+    };
+    void check(const Action& action) const;
+    void run(const Action& action, ViewerApp& app, std::ostream& log);
+    bool waiting(ViewerApp& app);
+
+    std::string path_;
+    std::vector<Action> actions_;
+    size_t next_ = 0;
+    int frames_left_ = 0;
+    bool waiting_for_end_ = false;
+    std::uint64_t wait_from_version_ = 0;
+    double wait_until_ = 0;
+    int wait_line_ = 0;
+};
+
+}  // namespace ccbn::viewer

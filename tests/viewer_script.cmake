@@ -1,0 +1,78 @@
+# Replays a viewer script under a virtual X display: paint the density at
+# the centre of the view, undo and redo, run to the end, save the points.
+# Checks that undo gives the density back bit for bit, that the painted
+# density differs, and that the sample is denser where it was painted.
+# Arguments: VIEWER, MESH, WORK, PYTHON, CHECKER (points_near.py).
+find_program(XVFB_RUN xvfb-run REQUIRED)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+file(WRITE "${WORK}/paint.txt" "
+frames 20
+save-density ${WORK}/before.ply
+brush raise 0.12 1.0
+paint 640 360 645 360 650 360
+save-density ${WORK}/painted.ply
+undo
+save-density ${WORK}/undone.ply
+redo
+colour density
+run-to-end 120
+frames 30
+save-points ${WORK}/points.xyz
+screenshot ${WORK}/painted.png
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 600 --script ${WORK}/paint.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 300)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ccbn-viewer --script failed (${rc}):\n${out}\n${err}")
+endif()
+foreach(f before painted undone points.xyz painted.png)
+  if(f MATCHES "\\.")
+    set(path "${WORK}/${f}")
+  else()
+    set(path "${WORK}/${f}.ply")
+  endif()
+  if(NOT EXISTS "${path}")
+    message(FATAL_ERROR "the script did not write ${path}:\n${out}\n${err}")
+  endif()
+endforeach()
+file(SHA256 "${WORK}/before.ply" before)
+file(SHA256 "${WORK}/painted.ply" painted)
+file(SHA256 "${WORK}/undone.ply" undone)
+if(before STREQUAL painted)
+  message(FATAL_ERROR "painting left the density as it was")
+endif()
+if(NOT before STREQUAL undone)
+  message(FATAL_ERROR "undo did not give the density back bit for bit")
+endif()
+if(NOT out MATCHES "phase done")
+  message(FATAL_ERROR "the run did not end:\n${out}")
+endif()
+if(NOT out MATCHES "painted 3 dabs, the first at ([-0-9.e]+) ([-0-9.e]+) ([-0-9.e]+)")
+  message(FATAL_ERROR "no stroke painted:\n${out}")
+endif()
+set(p ${CMAKE_MATCH_1} ${CMAKE_MATCH_2} ${CMAKE_MATCH_3})
+# The brush reaches 0.12 of the diagonal (sphere966: radius 10, diagonal
+# 34.6, so about 4.2); count within 3 of its centre and of the far side.
+execute_process(COMMAND ${PYTHON} ${CHECKER} ${WORK}/points.xyz ${p} 3.0
+                RESULT_VARIABLE rc OUTPUT_VARIABLE counts ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT counts MATCHES "near ([0-9]+) mirror ([0-9]+)")
+  message(FATAL_ERROR "points_near.py failed (${rc}): ${counts} ${err}")
+endif()
+set(near ${CMAKE_MATCH_1})
+set(mirror ${CMAKE_MATCH_2})
+math(EXPR needed "${mirror} * 3 / 2")
+if(near LESS_EQUAL needed)
+  message(FATAL_ERROR "the painted region holds ${near} points, the far side ${mirror}: not denser where painted")
+endif()
+message(STATUS "painted region ${near} points, far side ${mirror}; ${out}")
+
+# A script with a mistake is refused before any window opens, in one line
+# that names the file and the line.
+file(WRITE "${WORK}/bad.txt" "frames 2\npaint 10\n")
+execute_process(COMMAND ${VIEWER} ${MESH} --script ${WORK}/bad.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 60)
+string(STRIP "${err}" err)
+if(rc EQUAL 0 OR NOT err MATCHES "^ccbn-viewer: ${WORK}/bad.txt: line 2: paint takes pairs" OR err MATCHES "\n")
+  message(FATAL_ERROR "a bad script gave rc ${rc} and: ${err}")
+endif()

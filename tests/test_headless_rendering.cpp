@@ -10,6 +10,7 @@
 #include "headless/osmesa_context.h"
 #include "render/cached_view.h"
 #include "render/framebuffer.h"
+#include "render/gl.h"
 #include "render/renderer.h"
 #include "optimize/capacity_optimizer.h"
 #include "rpd/restricted_power_diagram.h"
@@ -75,8 +76,8 @@ struct SceneOnScreen {
 std::vector<std::uint8_t> cached_picture(render::Renderer& renderer, const render::Camera& camera, int w, int h,
                                          const render::DrawOptions& draw, bool complete) {
     render::CachedView view;
-    view.draw(renderer, camera, w, h, draw);
-    while (complete && view.busy()) view.draw(renderer, camera, w, h, draw);
+    view.draw(renderer, camera, 0, w, h, draw);
+    while (complete && view.busy()) view.draw(renderer, camera, 0, w, h, draw);
     return renderer.read_pixels(w, h).rgba;
 }
 
@@ -214,7 +215,7 @@ TEST(HeadlessRendering, ThePickedPointLiesOnTheSurfaceUnderThePixel) {
         render::Framebuffer window;  // stands for the window's framebuffer
         window.allocate(w, h, samples);
         render::CachedView view;
-        view.draw(renderer, camera, w, h, draw);
+        view.draw(renderer, camera, 0, w, h, draw);
         EXPECT_FALSE(view.surface_point(2, 2));  // background
         EXPECT_FALSE(view.surface_point(-1, 50));
         EXPECT_FALSE(view.surface_point(w, 50));
@@ -229,6 +230,33 @@ TEST(HeadlessRendering, ThePickedPointLiesOnTheSurfaceUnderThePixel) {
             EXPECT_NEAR(back.y, y + 0.5, 0.6);
         }
     }
+}
+
+TEST(HeadlessRendering, AViewBesideThePanelsLandsInItsRectangleOnly) {
+    // The viewer draws its 3D view right of the panels: the same picture,
+    // shifted, and the columns left of it as they were.
+    SurfaceMesh sphere = test::icosphere(3);
+    const int w = 120, h = 100, offset = 80;
+    SceneOnScreen on_screen(std::make_shared<render::Scene>(sphere_cells(sphere, 60, 1, false)), offset + w, h);
+    auto& [context, renderer, camera, draw] = on_screen;
+    const std::vector<std::uint8_t> alone = cached_picture(renderer, camera, w, h, draw, true);
+    glClearColor(1, 0, 1, 1);  // a colour no scene has
+    glClear(GL_COLOR_BUFFER_BIT);
+    render::CachedView view;
+    view.draw(renderer, camera, offset, w, h, draw);
+    while (view.busy()) view.draw(renderer, camera, offset, w, h, draw);
+    const render::Image both = renderer.read_pixels(offset + w, h);
+    int differing = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < offset; ++x) {
+            const std::uint8_t* p = &both.rgba[4 * (y * (offset + w) + x)];
+            ASSERT_TRUE(p[0] == 255 && p[1] == 0 && p[2] == 255) << "column " << x << " was drawn over";
+        }
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 4; ++c)
+                differing += both.rgba[4 * (y * (offset + w) + offset + x) + c] != alone[4 * (y * w + x) + c];
+    }
+    EXPECT_EQ(differing, 0) << "the view's rectangle holds the picture drawn alone";
 }
 
 TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
@@ -255,7 +283,7 @@ TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
 
     render::CachedView view;
     renderer.set_scene(old_scene);
-    while (view.draw(renderer, camera, w, h, draw), view.busy()) {
+    while (view.draw(renderer, camera, 0, w, h, draw), view.busy()) {
     }
     EXPECT_EQ(renderer.read_pixels(w, h).rgba, old_picture);
     // The new scene is copied to the GPU over some frames, then drawn over some more.
@@ -263,7 +291,7 @@ TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
     view.set_bytes_per_upload(50000);
     int uploads = 0;
     for (; renderer.uploading(); ++uploads) {
-        view.draw(renderer, camera, w, h, draw);
+        view.draw(renderer, camera, 0, w, h, draw);
         EXPECT_FALSE(view.busy());
         EXPECT_EQ(renderer.read_pixels(w, h).rgba, old_picture);
     }
@@ -271,11 +299,11 @@ TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
     const int pieces = renderer.piece_count(draw);
     ASSERT_GT(pieces, 3);
     for (int k = 0; k + 1 < pieces; ++k) {
-        view.draw(renderer, camera, w, h, draw);
+        view.draw(renderer, camera, 0, w, h, draw);
         EXPECT_TRUE(view.busy());
         EXPECT_EQ(renderer.read_pixels(w, h).rgba, old_picture);
     }
-    view.draw(renderer, camera, w, h, draw);
+    view.draw(renderer, camera, 0, w, h, draw);
     EXPECT_FALSE(view.busy());
     EXPECT_EQ(renderer.read_pixels(w, h).rgba, new_picture);
 }
@@ -299,7 +327,7 @@ TEST(HeadlessRendering, AMovingCameraShowsThePreviewThenTheWholeScene) {
         camera.orbit(0.4f, 0.1f);
         const auto whole = cached_picture(renderer, camera, w, h, draw, true);
         const auto first_frame = cached_picture(renderer, camera, w, h, draw, false);
-        view.draw(renderer, camera, w, h, draw);
+        view.draw(renderer, camera, 0, w, h, draw);
         if (small) {  // drawn at once
             EXPECT_FALSE(view.busy());
             EXPECT_EQ(renderer.read_pixels(w, h).rgba, whole);
@@ -313,7 +341,7 @@ TEST(HeadlessRendering, AMovingCameraShowsThePreviewThenTheWholeScene) {
         EXPECT_EQ(renderer.read_pixels(w, h).rgba, preview);
         int frames = 1;
         for (; view.busy(); ++frames) {
-            view.draw(renderer, camera, w, h, draw);
+            view.draw(renderer, camera, 0, w, h, draw);
             if (view.busy()) {
                 EXPECT_EQ(renderer.read_pixels(w, h).rgba, preview);
             }

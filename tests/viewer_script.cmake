@@ -10,7 +10,7 @@ file(WRITE "${WORK}/paint.txt" "
 frames 20
 save-density ${WORK}/before.ply
 brush raise 0.12 1.0
-paint 640 360 645 360 650 360
+paint 830 360 835 360 840 360
 save-density ${WORK}/painted.ply
 undo
 save-density ${WORK}/undone.ply

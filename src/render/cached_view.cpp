@@ -37,7 +37,7 @@ void CachedView::finish_redraw(const Renderer& renderer, const Camera& camera, c
     ++redraws_;
 }
 
-void CachedView::draw(Renderer& renderer, const Camera& camera, int width, int height, const DrawOptions& options) {
+void CachedView::draw(Renderer& renderer, const Camera& camera, int x, int width, int height, const DrawOptions& options) {
     if (width <= 0 || height <= 0) return;
     GLint target = 0, samples = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
@@ -73,7 +73,7 @@ void CachedView::draw(Renderer& renderer, const Camera& camera, int width, int h
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, front_.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, width, height, x, 0, x + width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
 }
 

@@ -29,14 +29,15 @@ namespace ccbn::render {
 
 class CachedView {
 public:
-    /// Draws into the currently bound framebuffer (samples must match the
+    /// Draws into the currently bound framebuffer, in the width x height
+    /// rectangle whose left edge is at column x (samples must match the
     /// window's; they are read from it). \throw GLError if the buffer cannot be made.
-    void draw(Renderer& renderer, const Camera& camera, int width, int height, const DrawOptions& options);
+    void draw(Renderer& renderer, const Camera& camera, int x, int width, int height, const DrawOptions& options);
     /// True while a new scene is being drawn: keep the renderer's scene until then.
     bool busy() const { return next_piece_ >= 0; }
     int redraws() const { return redraws_; }
-    /// The surface point under framebuffer pixel (x, y) (rows from the
-    /// bottom) of the picture on screen, from its depth; none where the
+    /// The surface point under pixel (x, y) of the view's rectangle (rows
+    /// from the bottom) of the picture on screen, from its depth; none where the
     /// background shows. Drawing leaves the window's own depth unwritten.
     std::optional<glm::vec3> surface_point(int x, int y);
     void set_bytes_per_upload(size_t bytes) { bytes_per_upload_ = bytes > 0 ? bytes : 1; }

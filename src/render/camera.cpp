@@ -38,11 +38,13 @@ void Camera::pan(float dx, float dy) {
 
 void Camera::zoom(float factor) { distance = std::max(1e-5f, distance * factor); }
 
-void Camera::fit(const Float3& lo, const Float3& hi) {
+void Camera::fit(const Float3& lo, const Float3& hi, float aspect) {
     glm::vec3 a(lo[0], lo[1], lo[2]), b(hi[0], hi[1], hi[2]);
     target = 0.5f * (a + b);
     float radius = std::max(1e-6f, 0.5f * glm::length(b - a));
-    distance = radius / std::sin(fov_y / 2) * 0.9f;  // bounding spheres are loose: fill the view
+    // A view narrower than high is limited by its horizontal angle.
+    const float half_angle = std::min(fov_y / 2, std::atan(std::tan(fov_y / 2) * std::max(aspect, 1e-3f)));
+    distance = radius / std::sin(half_angle) * 0.9f;  // bounding spheres are loose: fill the view
 }
 
 Camera load_camera(const std::string& path) {

@@ -24,7 +24,9 @@ struct Camera {
     void orbit(float dx, float dy);          ///< angles in radians
     void pan(float dx, float dy);            ///< in units of the view height
     void zoom(float factor);                 ///< distance *= factor
-    void fit(const Float3& lo, const Float3& hi);
+    /// Frames the box in a view of this width / height (the narrower side
+    /// holds the box's bounding sphere).
+    void fit(const Float3& lo, const Float3& hi, float aspect = 1.0f);
 };
 
 /// \throw std::runtime_error naming the file on malformed JSON.

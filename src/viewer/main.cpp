@@ -6,6 +6,8 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -157,10 +159,31 @@ bool advance_script(ccbn::viewer::ViewerScript& script, ccbn::viewer::ViewerApp&
     return false;
 }
 
+/// Where the panels' layout is kept between runs: $XDG_CONFIG_HOME/ccbn/imgui.ini
+/// (default ~/.config), never the working folder; "" if there is no such
+/// folder and it cannot be made.
+std::string layout_file() {
+    namespace fs = std::filesystem;
+    const char* config = std::getenv("XDG_CONFIG_HOME");
+    const char* home = std::getenv("HOME");
+    fs::path folder;
+    if (config && *config) folder = fs::path(config) / "ccbn";
+    else if (home && *home) folder = fs::path(home) / ".config" / "ccbn";
+    else return "";
+    std::error_code error;
+    fs::create_directories(folder, error);
+    if (error || !fs::is_directory(folder, error)) return "";
+    return (folder / "imgui.ini").string();
+}
+
 int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerScript* script) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
+    // Scripted runs start from the default layout and leave none behind.
+    const bool scripted = args.frames > 0 || script;
+    static std::string layout;  // ImGui keeps the pointer
+    layout = scripted ? "" : layout_file();
+    ImGui::GetIO().IniFilename = layout.empty() ? nullptr : layout.c_str();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     int status = 0;

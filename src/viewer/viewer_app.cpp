@@ -66,7 +66,7 @@ bool ViewerApp::load_mesh(const std::string& path) {
         error_ = note.empty() ? "" : "note: " + note;
         density_tool_.attach(mesh);
         const render::Scene& scene = *live_->latest()->scene;
-        camera_.fit(scene.bounds_min, scene.bounds_max);
+        fit_camera(scene);
         return true;
     } catch (const std::exception& e) {
         error_ = e.what();
@@ -122,10 +122,57 @@ void ViewerApp::frame(int width, int height) {
         pending_load_.clear();
     }
     if (live_) take_latest_snapshot();
+    place_view(width, height);
     handle_input();
     send_density_changes();
-    view_cache_.draw(renderer_, camera_, width, height, draw_);  // redrawn only when something changed
-    draw_panels();
+    glViewport(0, 0, width, height);
+    glClearColor(0.12f, 0.12f, 0.13f, 1.0f);  // under the panels
+    glClear(GL_COLOR_BUFFER_BIT);
+    view_cache_.draw(renderer_, camera_, view_x_, view_width_, view_height_, draw_);  // redrawn only when something changed
+    draw_panels(height);
+}
+
+void ViewerApp::place_view(int width, int height) {
+    // Right of the panels, unless the window is too narrow for both.
+    view_x_ = static_cast<int>(panel_width_);
+    if (width - view_x_ < 64) view_x_ = 0;
+    view_width_ = width - view_x_;
+    view_height_ = height;
+}
+
+void ViewerApp::fit_camera(const render::Scene& scene) {
+    const float aspect = view_height_ > 0 ? float(view_width_) / float(view_height_) : 1.0f;
+    camera_.fit(scene.bounds_min, scene.bounds_max, aspect);
+}
+
+void ViewerApp::keyboard_shortcuts() {
+    // Space: start or pause; S: one step; R: reset; F: fit; Ctrl+Z and
+    // Ctrl+Shift+Z: undo and redo the last edit.
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureKeyboard) return;
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
+        if (io.KeyShift) density_tool_.redo();
+        else density_tool_.undo();
+        return;
+    }
+    if (io.KeyCtrl || io.KeyAlt) return;
+    if (ImGui::IsKeyPressed(GLFW_KEY_F) && shown_) fit_camera(*shown_->scene);
+    if (!live_) return;
+    if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) {
+        if (shown_ && shown_->running) live_->pause();
+        else live_->start();
+    }
+    if (ImGui::IsKeyPressed(GLFW_KEY_S)) live_->step();
+    if (ImGui::IsKeyPressed(GLFW_KEY_R)) reset_run();
+}
+
+void ViewerApp::reset_run() {
+    try {
+        live_->reset(n_field_, static_cast<std::uint64_t>(seed_field_), point_classes());
+        error_.clear();
+    } catch (const std::exception& e) {
+        error_ = e.what();
+    }
 }
 
 void ViewerApp::take_latest_snapshot() {
@@ -150,6 +197,7 @@ void ViewerApp::handle_input() {
     double dx = x - last_mouse_x_, dy = y - last_mouse_y_;
     last_mouse_x_ = x;
     last_mouse_y_ = y;
+    keyboard_shortcuts();
     ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureMouse) return;
     int w = 1, h = 1;
@@ -157,11 +205,6 @@ void ViewerApp::handle_input() {
     bool left = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     bool right = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
-    const bool ctrl = io.KeyCtrl;
-    if (!io.WantCaptureKeyboard && ctrl && ImGui::IsKeyPressed(ImGuiKey_Z)) {
-        if (io.KeyShift) density_tool_.redo();
-        else density_tool_.undo();
-    }
     if (density_tool_.painting() && !shift) {
         painting_input(left, ImGui::IsMouseClicked(0), ImGui::IsMouseReleased(0), x, y);
         left = false;  // the left button paints; the camera stays
@@ -172,8 +215,6 @@ void ViewerApp::handle_input() {
     if (left && !shift) camera_.orbit(float(3.0 * dx / w), float(3.0 * dy / h));
     if (right || (left && shift)) camera_.pan(float(dx / h), float(dy / h));
     if (io.MouseWheel != 0) camera_.zoom(io.MouseWheel > 0 ? 0.9f : 1.0f / 0.9f);
-    if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F) && shown_)
-        camera_.fit(shown_->scene->bounds_min, shown_->scene->bounds_max);
 }
 
 void ViewerApp::painting_input(bool left, bool pressed, bool released, double x, double y) {
@@ -195,7 +236,7 @@ std::optional<Vec3> ViewerApp::surface_point_at(double x, double y) {
     int w = 1, h = 1, fw = 1, fh = 1;
     glfwGetWindowSize(window_, &w, &h);
     glfwGetFramebufferSize(window_, &fw, &fh);
-    const std::optional<glm::vec3> world = view_cache_.surface_point(int(x * fw / w), fh - 1 - int(y * fh / h));
+    const std::optional<glm::vec3> world = view_cache_.surface_point(int(x * fw / w) - view_x_, fh - 1 - int(y * fh / h));
     if (!world) return std::nullopt;
     return Vec3(world->x, world->y, world->z);
 }
@@ -245,10 +286,34 @@ int ViewerApp::pick(double x, double y) {
     return picked_;
 }
 
-void ViewerApp::draw_panels() {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(370, 0), ImGuiCond_FirstUseEver);
-    ImGui::Begin("ccbn");
+void ViewerApp::color_bar_labels() {
+    // The renderer draws the bar (no text); its high, middle and low values
+    // go to its left, where saved pictures have them (report/color_bar_labels).
+    if (!shown_ || !draw_.show_color_bar || !shown_->scene->color_bar.visible) return;
+    const render::ColorBar& bar = shown_->scene->color_bar;
+    const double middle = bar.log_scale && bar.low > 0 ? std::sqrt(bar.low * bar.high) : 0.5 * (bar.low + bar.high);
+    const float mid_y = 0.5f * (render::kColorBarBottom + render::kColorBarTop);
+    const float right = view_x_ + (render::kColorBarLeft + 1) / 2 * view_width_ - 6;
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    for (const auto& [value, ndc_y] : {std::pair{bar.high, render::kColorBarTop}, std::pair{middle, mid_y},
+                                       std::pair{bar.low, render::kColorBarBottom}}) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.3g", value);
+        const ImVec2 size = ImGui::CalcTextSize(text);
+        const float y = (1 - ndc_y) / 2 * view_height_ - size.y / 2;
+        list->AddText(ImVec2(right - size.x, y), IM_COL32(20, 20, 20, 255), text);
+    }
+}
+
+void ViewerApp::draw_panels(int height) {
+    color_bar_labels();
+    // A sidebar the height of the window, its width the user's (kept in
+    // imgui.ini); the 3D view takes the rest (place_view).
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(height)), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(240, float(height)), ImVec2(900, float(height)));
+    ImGui::Begin("ccbn", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+    panel_width_ = ImGui::GetWindowWidth();
     mesh_panel();
     optimizer_panel();
     parameters_panel();
@@ -283,25 +348,20 @@ void ViewerApp::optimizer_panel() {
     ImGui::InputInt("n", &n_field_, 100, 1000);
     ImGui::InputInt("seed", &seed_field_);
     n_field_ = std::clamp(n_field_, 1, 2000000);
-    if (ImGui::Button(shown_ && shown_->running ? "Pause" : "Start")) {
+    if (ImGui::Button(shown_ && shown_->running ? "Pause (space)" : "Start (space)")) {
         if (shown_ && shown_->running) live_->pause();
         else live_->start();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Step")) live_->step();
+    if (ImGui::Button("Step (S)")) live_->step();
     ImGui::SameLine();
+    if (ImGui::Button("Reset (R)")) reset_run();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("New random points with this n, seed, classes and the current density");
     if (ImGui::Button("Step weight")) live_->step_weights();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("One damped Newton iteration on the weights, points fixed");
     ImGui::SameLine();
     if (ImGui::Button("Step vertex")) live_->step_vertices();
-    ImGui::SameLine();
-    if (ImGui::Button("Reset")) {
-        try {
-            live_->reset(n_field_, static_cast<std::uint64_t>(seed_field_), point_classes());
-            error_.clear();
-        } catch (const std::exception& e) {
-            error_ = e.what();
-        }
-    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("One vertex iteration (Lloyd or L-BFGS) on the points, weights fixed");
     ImGui::InputText("classes", classes_field_, sizeof classes_field_);
     ImGui::SameLine();
     ImGui::TextDisabled("(?)");
@@ -383,11 +443,11 @@ void ViewerApp::view_panel() {
     ImGui::Checkbox("boundaries", &draw_.show_cell_boundaries);
     ImGui::SameLine();
     ImGui::Checkbox("wireframe", &draw_.show_wireframe);
-    if (ImGui::Button("Fit (F)") && shown_) camera_.fit(shown_->scene->bounds_min, shown_->scene->bounds_max);
+    if (ImGui::Button("Fit (F)") && shown_) fit_camera(*shown_->scene);
     ImGui::SameLine();
     if (ImGui::Button("Reset view")) {
         camera_ = render::Camera{};
-        if (shown_) camera_.fit(shown_->scene->bounds_min, shown_->scene->bounds_max);
+        if (shown_) fit_camera(*shown_->scene);
     }
     ImGui::InputText("view file", view_field_, sizeof view_field_);
     if (ImGui::Button("Save view")) report_errors(message_, [&] { render::save_camera(camera_, view_field_); });

@@ -79,7 +79,13 @@ public:
 private:
     void take_latest_snapshot();
     void handle_input();
-    void draw_panels();
+    void draw_panels(int height);
+    void color_bar_labels();
+    void place_view(int width, int height);
+    /// Frames the scene in the 3D view's rectangle.
+    void fit_camera(const render::Scene& scene);
+    void keyboard_shortcuts();
+    void reset_run();
     void mesh_panel();
     void view_panel();
     void optimizer_panel();
@@ -130,6 +136,9 @@ private:
     int picked_ = -1;
     double last_mouse_x_ = 0, last_mouse_y_ = 0;
     double press_x_ = 0, press_y_ = 0;
+    static constexpr float kPanelWidth = 380;
+    float panel_width_ = kPanelWidth;  ///< the sidebar's, as last drawn
+    int view_x_ = 0, view_width_ = 1, view_height_ = 1;  ///< the 3D view's rectangle, in framebuffer pixels
     std::vector<double> frame_times_;
     double last_frame_ = 0;
 };

@@ -195,7 +195,10 @@ int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerSc
         if (!args.mesh.empty() && !app.load_mesh(args.mesh)) std::cerr << "ccbn-viewer: " << app.last_error() << '\n';
         if (args.frames > 0 && !args.paused) app.start_optimizer();  // scripted runs watch the optimizer work
         if (script) app.set_screenshot_size(args.width, args.height);
-        for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
+        // Ctrl+C closes the window as its close button does: the optimizer
+        // thread is joined and the panels' layout saved.
+        ccbn::GracefulStop stop_on_signal;
+        for (int frame = 0; !glfwWindowShouldClose(window) && !ccbn::stop_requested(); ++frame) {
             glfwPollEvents();
             int width = 0, height = 0;
             glfwGetFramebufferSize(window, &width, &height);

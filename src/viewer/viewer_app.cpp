@@ -334,6 +334,10 @@ void ViewerApp::mesh_panel() {
     // The order of DensityMode: as loaded, uniform, lfs, curvature, file.
     static const char* kDensityModes[] = {"as loaded", "uniform", "lfs (1/lfs^2)", "curvature", "file"};
     ImGui::Combo("density", &density_mode_, kDensityModes, IM_ARRAYSIZE(kDensityModes));
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The sampling density rho, per vertex and linear over each triangle: each point's cell\n"
+                          "gets an equal share of its integral. lfs: 1/lfs^2 (local feature size); curvature:\n"
+                          "(k1^2 + k2^2) / 2; both bounded by the max/min ratio. Applied at Apply or Load.");
     if (density_mode_ == 2 || density_mode_ == 3) ImGui::InputFloat("max/min ratio", &density_ratio_, 10, 100, "%.0f");
     if (density_mode_ == 4) ImGui::InputText("density file", density_file_, sizeof density_file_);
     ImGui::InputText("features", features_field_, sizeof features_field_);
@@ -374,24 +378,50 @@ void ViewerApp::parameters_panel() {
     if (!live_ || !shown_ || !ImGui::CollapsingHeader("Parameters")) return;
     OptimizerParams p = shown_->settings.params;
     bool changed = false;
+    // Each field with what it does, in the paper's terms (Section 4, NOTES.md).
+    auto tip = [](const char* text) {
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+    };
     changed |= ImGui::InputDouble("alpha1", &p.alpha1, 0.01, 0.1, "%.4g");
+    tip("Weight phase threshold: it ends when |m^c - m| < delta_w = alpha1 / n * m_gamma^theta1\n"
+        "(m_gamma the total mass of the surface). Smaller: more Newton iterations per phase.");
     changed |= ImGui::InputDouble("theta1", &p.theta1, 0.05, 0.2, "%.4g");
+    tip("Exponent of the total mass in delta_w (1: the threshold scales with the area).");
     changed |= ImGui::InputDouble("alpha2", &p.alpha2, 0.01, 0.1, "%.4g");
+    tip("Vertex phase threshold: the loop ends when |grad_x F| < delta_x = alpha2 / n * m_gamma^theta2.");
     changed |= ImGui::InputDouble("theta2", &p.theta2, 0.05, 0.2, "%.4g");
+    tip("Exponent of the total mass in delta_x (1.2 in the paper).");
     changed |= ImGui::InputDouble("capacity tol", &p.capacity_tolerance, 0, 0, "%.3g");
+    tip("The final weight phase runs until the relative std of the cells' capacities is below this\n"
+        "(capacity / target - 1 over all points).");
     changed |= ImGui::InputDouble("max error tol", &p.capacity_max_tolerance, 0, 0, "%.3g");
+    tip("... and until no single cell's relative capacity error exceeds this.");
     changed |= ImGui::InputDouble("vertex drift", &p.max_vertex_drift, 0.01, 0.1, "%.3g");
+    tip("A vertex phase moves the points with the weights fixed, so capacities drift; it ends\n"
+        "early once their relative std exceeds this.");
     changed |= ImGui::InputDouble("noise sigma", &p.noise_sigma, 0.05, 0.1, "%.3g");
+    tip("Randomness improvement (Section 4.4): Gaussian noise of this many mean neighbour distances\n"
+        "on regular points and their one-ring, then one more weight + vertex round. 0: off.");
     changed |= ImGui::InputDouble("regular spread", &p.regularity_spread, 0.01, 0.05, "%.3g");
+    tip("A point is regular (gets noise) when it has 6 neighbours whose distances vary by at most\n"
+        "this (std / mean).");
     changed |= ImGui::InputInt("noise vertex its", &p.noise_vertex_iterations);
+    tip("Vertex iterations of the round after the noise.");
     changed |= ImGui::InputInt("weight its", &p.max_weight_iterations);
+    tip("Newton iterations at most per weight phase of the loop (Algorithm 1).");
     changed |= ImGui::InputInt("vertex its", &p.max_vertex_iterations);
+    tip("Vertex iterations at most per vertex phase.");
     changed |= ImGui::InputInt("final its", &p.max_final_weight_iterations);
+    tip("Newton iterations at most in the final weight phase; it also stops once 10 of them gain less than 1%.");
     int vertex_step = static_cast<int>(p.vertex_step), rule = static_cast<int>(p.step_rule);
     const char* steps[] = {"Lloyd", "L-BFGS"};
     const char* rules[] = {"damped Newton (KMT)", "Armijo"};
     if (ImGui::Combo("vertex step", &vertex_step, steps, 2)) p.vertex_step = static_cast<VertexStep>(vertex_step), changed = true;
+    tip("Lloyd: each point moves to its cell's centroid (projected onto the surface).\n"
+        "L-BFGS: quasi-Newton steps on F in the points, with a line search.");
     if (ImGui::Combo("step rule", &rule, rules, 2)) p.step_rule = static_cast<StepRule>(rule), changed = true;
+    tip("Damped Newton (Kitagawa, Merigot, Thibert): halve the step until every cell keeps half the\n"
+        "smallest cell and the error falls. Armijo: the paper's sufficient increase of F.");
     if (changed) live_->set_params(p);  // the thread applies it before its next step
 }
 
@@ -428,8 +458,12 @@ void ViewerApp::view_panel() {
     if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
     int coloring = static_cast<int>(style_.coloring);
     bool restyle = ImGui::Combo("colour", &coloring, kColorings, IM_ARRAYSIZE(kColorings));
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("cells: one colour per cell; error: capacity / target - 1 per cell; valence: number of\n"
+                          "neighbouring cells; density: rho on the mesh; class: the point's capacity class");
     float range = float(style_.error_range);
     restyle |= ImGui::SliderFloat("error range (0: auto)", &range, 0.0f, 0.5f, "%.4f", ImGuiSliderFlags_Logarithmic);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The relative capacity error at the ends of the error colouring");
     if (restyle && live_) {
         style_.coloring = static_cast<scene::CellColoring>(coloring);
         style_.error_range = range;

@@ -54,7 +54,7 @@ if(TARGET ccbn-viewer)
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_window.png -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_window.cmake)
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
-    add_test(NAME viewer_script_paints_the_density
+    add_test(NAME viewer_scripts_edit_the_sample
       COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:ccbn-viewer> -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off
               -DWORK=${CMAKE_CURRENT_BINARY_DIR}/viewer_script_work -DPYTHON=${Python3_EXECUTABLE}
               -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/points_near.py -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_script.cmake)

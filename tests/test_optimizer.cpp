@@ -82,6 +82,46 @@ TEST(CapacityOptimizer, EveryPointReachesItsClassTarget) {
         EXPECT_NEAR(optimizer.diagram().capacity[i], (setup.point_class[i] + 1) * small, 1e-5 * small);
 }
 
+TEST(CapacityOptimizer, PinnedPointsStayPutWhileTheirCellsReachTheirCapacities) {
+    // Every seventh point pinned where it starts; the whole Algorithm 1 with
+    // the randomness step, then a fresh diagram checks the capacities.
+    const SurfaceMesh sphere = test::icosphere(3);
+    OptimizerSetup setup = setup_for(300, 4);
+    setup.pinned.assign(300, 0);
+    for (int i = 0; i < 300; i += 7) setup.pinned[i] = 1;
+    CapacityOptimizer start(sphere, setup);
+    const std::vector<Vec3> initial = start.points();
+    const OptimizerState s = expect_converges(sphere, setup);
+    EXPECT_GT(s.vertex_iterations, 0);
+    CapacityOptimizer optimizer(sphere, setup);
+    while (optimizer.step()) {
+    }
+    int free_moved = 0, free_count = 0;
+    for (int i = 0; i < 300; ++i) {
+        if (setup.pinned[i]) {
+            EXPECT_EQ(optimizer.points()[i], initial[i]) << "pinned point " << i << " moved";
+        } else {
+            ++free_count;
+            free_moved += (optimizer.points()[i] - initial[i]).norm() > 1e-3;
+        }
+    }
+    EXPECT_GT(free_moved, 0.9 * free_count) << "the free points still move";
+}
+
+TEST(CapacityOptimizer, PinsAreOneFlagPerPoint) {
+    OptimizerSetup setup = setup_for(50);
+    setup.pinned.assign(49, 1);
+    EXPECT_THROW(CapacityOptimizer(test::icosphere(2), setup), InputError);
+    setup.pinned.clear();
+    CapacityOptimizer optimizer(test::icosphere(2), setup);
+    EXPECT_THROW(optimizer.set_pinned(std::vector<char>(51, 1)), InputError);
+    optimizer.set_pinned(std::vector<char>(50, 1));
+    optimizer.manual_vertex_step();
+    const std::vector<Vec3> before = optimizer.points();
+    optimizer.manual_vertex_step();
+    EXPECT_EQ(optimizer.points(), before) << "every point pinned: a vertex step moves none";
+}
+
 TEST(PointClasses, ExactCountsAndClearErrors) {
     std::vector<int> classes = assign_classes(10, {1, 1, 1});
     ASSERT_EQ(classes.size(), 10u);

@@ -1,4 +1,4 @@
-# Replays a viewer script under a virtual X display: paint the density at
+# Replays viewer scripts under a virtual X display: paint the density at
 # the centre of the view, undo and redo, run to the end, save the points.
 # Checks that undo gives the density back bit for bit, that the painted
 # density differs, and that the sample is denser where it was painted.
@@ -76,3 +76,44 @@ string(STRIP "${err}" err)
 if(rc EQUAL 0 OR NOT err MATCHES "^ccbn-viewer: ${WORK}/bad.txt: line 2: paint takes pairs" OR err MATCHES "\n")
   message(FATAL_ERROR "a bad script gave rc ${rc} and: ${err}")
 endif()
+
+# A pinned point stays where it was through the whole run, bit for bit,
+# while the others move.
+file(WRITE "${WORK}/pin.txt" "
+frames 20
+pin 830 360
+frames 5
+save-points ${WORK}/pin_before.xyz
+run-to-end 120
+save-points ${WORK}/pin_after.xyz
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/pin.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 300)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "pinned ([0-9]+)" OR NOT out MATCHES "phase done")
+  message(FATAL_ERROR "the pin script failed (${rc}):\n${out}\n${err}")
+endif()
+string(REGEX MATCH "pinned ([0-9]+)" _ "${out}")
+set(pinned ${CMAKE_MATCH_1})
+file(STRINGS "${WORK}/pin_before.xyz" before_lines)
+file(STRINGS "${WORK}/pin_after.xyz" after_lines)
+list(GET before_lines ${pinned} before_line)
+list(GET after_lines ${pinned} after_line)
+string(REGEX MATCH "^[^ ]+ [^ ]+ [^ ]+" before_xyz "${before_line}")
+string(REGEX MATCH "^[^ ]+ [^ ]+ [^ ]+" after_xyz "${after_line}")
+if(NOT before_xyz STREQUAL after_xyz)
+  message(FATAL_ERROR "pinned point ${pinned} moved: ${before_xyz} -> ${after_xyz}")
+endif()
+set(moved 0)
+foreach(i RANGE 0 299)
+  list(GET before_lines ${i} b)
+  list(GET after_lines ${i} a)
+  string(REGEX MATCH "^[^ ]+ [^ ]+ [^ ]+" b "${b}")
+  string(REGEX MATCH "^[^ ]+ [^ ]+ [^ ]+" a "${a}")
+  if(NOT a STREQUAL b)
+    math(EXPR moved "${moved} + 1")
+  endif()
+endforeach()
+if(moved LESS 290)
+  message(FATAL_ERROR "only ${moved} of the 299 free points moved")
+endif()
+message(STATUS "pinned point ${pinned} stayed; ${moved} others moved")

@@ -33,6 +33,7 @@ std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSet
     if (warm_from) {
         setup.initial_points = warm_from->points();
         setup.initial_weights = warm_from->weights();
+        setup.pinned = warm_from->pinned();
     }
     if (!settings.classes.ratios.empty()) {
         setup.point_class = warm_from ? warm_from->point_class() : assign_classes(settings.n, settings.classes.shares);
@@ -116,6 +117,12 @@ void LiveOptimization::set_density(std::shared_ptr<const SurfaceMesh> mesh, bool
     changed_.notify_all();
 }
 
+void LiveOptimization::set_pinned(std::vector<char> pinned) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.pinned = std::move(pinned);
+    changed_.notify_all();
+}
+
 void LiveOptimization::set_style(const scene::SceneStyle& style) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.style = style;
@@ -141,6 +148,7 @@ void LiveOptimization::thread_main() {
             pending_.params.reset();
             pending_.style.reset();
             pending_.density_mesh.reset();
+            pending_.pinned.reset();
         }
         if (work.quit) return;
         std::string error;
@@ -154,6 +162,7 @@ void LiveOptimization::thread_main() {
                     optimizer_ = make_optimizer(*work.reset);
                     settings_ = *work.reset;
                 }
+                if (work.pinned && !work.reset) optimizer_->set_pinned(*work.pinned);
                 if (work.params) {
                     optimizer_->set_params(*work.params);
                     settings_.params = *work.params;
@@ -195,6 +204,7 @@ void LiveOptimization::publish(const std::string& error) {
     snapshot->weights = optimizer_->weights();
     snapshot->targets = optimizer_->targets();
     snapshot->point_class = optimizer_->point_class();
+    snapshot->pinned = optimizer_->pinned();
     snapshot->diagram = optimizer_->diagram();
     snapshot->state = optimizer_->state();
     snapshot->running = running_;
@@ -206,6 +216,7 @@ void LiveOptimization::publish(const std::string& error) {
     data.rpd = &snapshot->diagram;
     data.target_capacity = &snapshot->targets;
     if (!snapshot->point_class.empty()) data.site_class = &snapshot->point_class;
+    if (!snapshot->pinned.empty()) data.pinned = &snapshot->pinned;
     auto scene = std::make_shared<render::Scene>(scene::build_scene(data, style_));
     scene->version = snapshot->version;
     snapshot->scene = std::move(scene);

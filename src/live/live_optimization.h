@@ -40,6 +40,7 @@ struct Snapshot {
     std::vector<double> weights;
     std::vector<double> targets;
     std::vector<int> point_class;    ///< empty with one class
+    std::vector<char> pinned;        ///< empty when none is pinned
     RestrictedPowerDiagram diagram;  ///< with cell polygons
     OptimizerState state;
     bool running = false;
@@ -66,6 +67,8 @@ public:
     /// from its points and weights towards the new targets, with a weight
     /// phase; otherwise the new density waits for the next reset.
     void set_density(std::shared_ptr<const SurfaceMesh> mesh, bool warm);
+    /// One flag per point (or empty): pinned points stay put in vertex phases.
+    void set_pinned(std::vector<char> pinned);
     void set_style(const scene::SceneStyle& style);
 
     /// The newest snapshot (never null after construction); lock-free for the caller.
@@ -84,8 +87,9 @@ private:
         std::optional<scene::SceneStyle> style;
         std::shared_ptr<const SurfaceMesh> density_mesh;
         bool warm = false;
+        std::optional<std::vector<char>> pinned;
         bool has_work() const {
-            return quit || running || manual != Manual::None || reset || params || style || density_mesh;
+            return quit || running || manual != Manual::None || reset || params || style || density_mesh || pinned;
         }
     };
 

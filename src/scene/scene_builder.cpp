@@ -179,7 +179,8 @@ render::Scene build_scene(const SceneData& data, const SceneStyle& style) {
     if (data.sites)
         for (size_t i = 0; i < data.sites->size(); ++i) {
             scene.points.positions.push_back(to_float((*data.sites)[i]));
-            scene.points.colors.push_back({0.12f, 0.12f, 0.14f});
+            const bool pinned = data.pinned && i < data.pinned->size() && (*data.pinned)[i];
+            scene.points.colors.push_back(pinned ? render::Rgb{0.85f, 0.1f, 0.1f} : render::Rgb{0.12f, 0.12f, 0.14f});
         }
     return scene;
 }

@@ -28,6 +28,7 @@ struct SceneData {
     const RestrictedPowerDiagram* rpd = nullptr;          ///< optional; needs keep_geometry for cells
     const std::vector<double>* target_capacity = nullptr; ///< optional; uniform if absent
     const std::vector<int>* site_class = nullptr;         ///< optional
+    const std::vector<char>* pinned = nullptr;            ///< optional: pinned sites are drawn red
 };
 
 render::Scene build_scene(const SceneData& data, const SceneStyle& style);

@@ -65,6 +65,7 @@ bool ViewerApp::load_mesh(const std::string& path) {
         picked_ = -1;
         error_ = note.empty() ? "" : "note: " + note;
         density_tool_.attach(mesh);
+        pins_.clear();
         const render::Scene& scene = *live_->latest()->scene;
         fit_camera(scene);
         return true;
@@ -146,7 +147,8 @@ void ViewerApp::fit_camera(const render::Scene& scene) {
 }
 
 void ViewerApp::keyboard_shortcuts() {
-    // Space: start or pause; S: one step; R: reset; F: fit; Ctrl+Z and
+    // Space: start or pause; S: one step; R: reset; F: fit; P: pin or free
+    // the picked point; Ctrl+Z and
     // Ctrl+Shift+Z: undo and redo the last edit.
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureKeyboard) return;
@@ -164,9 +166,19 @@ void ViewerApp::keyboard_shortcuts() {
     }
     if (ImGui::IsKeyPressed(GLFW_KEY_S)) live_->step();
     if (ImGui::IsKeyPressed(GLFW_KEY_R)) reset_run();
+    if (ImGui::IsKeyPressed(GLFW_KEY_P) && picked_ >= 0)
+        set_pin(picked_, !(picked_ < static_cast<int>(pins_.size()) && pins_[picked_]));
+}
+
+void ViewerApp::set_pin(int i, bool pinned) {
+    if (!live_ || !shown_ || i < 0 || i >= static_cast<int>(shown_->points.size())) return;
+    pins_.resize(shown_->points.size(), 0);
+    pins_[i] = pinned;
+    live_->set_pinned(pins_);
 }
 
 void ViewerApp::reset_run() {
+    pins_.clear();
     try {
         live_->reset(n_field_, static_cast<std::uint64_t>(seed_field_), point_classes());
         error_.clear();
@@ -515,6 +527,11 @@ void ViewerApp::picked_panel() {
     ImGui::Text("index %d   valence %d", i, shown_->diagram.valence[i]);
     ImGui::Text("capacity %.6g   target %.6g", m, t);
     ImGui::Text("relative error %.3e   weight %.4g", (m - t) / t, shown_->weights[i]);
+    const bool pinned = i < static_cast<int>(pins_.size()) && pins_[i];
+    if (ImGui::Button(pinned ? "Unpin (P)" : "Pin (P)")) set_pin(i, !pinned);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("A pinned point (drawn red) stays where it is in the vertex phases;\n"
+                          "its weight still brings its cell to its capacity");
 }
 
 void ViewerApp::save_points(const std::string& path) const {

@@ -75,6 +75,8 @@ public:
         if (live_) live_->pause();
     }
     void set_coloring(scene::CellColoring coloring);
+    /// Pins (or frees) point i: the vertex phases leave a pinned point where it is.
+    void set_pin(int i, bool pinned);
 
 private:
     void take_latest_snapshot();
@@ -114,6 +116,7 @@ private:
     std::shared_ptr<const live::Snapshot> staged_;  ///< the next, or shown_
     live::RunSettings settings_;
     DensityTool density_tool_;
+    std::vector<char> pins_;  ///< as last sent to the optimizer; cleared by Reset and Load
 
     std::string error_, message_;
     std::string pending_load_;

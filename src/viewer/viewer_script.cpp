@@ -76,7 +76,7 @@ void ViewerScript::check(const Action& a) const {
     } else if (v == "paint") {
         if (a.args.empty() || a.args.size() % 2 != 0) throw std::invalid_argument("paint takes pairs of window coordinates X Y");
         for (const std::string& c : a.args) number(c, "the coordinate");
-    } else if (v == "pick") {
+    } else if (v == "pick" || v == "pin" || v == "unpin") {
         arity(2, 2);
         number(a.args[0], "the coordinate"), number(a.args[1], "the coordinate");
     } else if (v == "colour" || v == "color") {
@@ -157,6 +157,11 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
     } else if (v == "pick") {
         const int picked = app.pick(number(a.args[0], ""), number(a.args[1], ""));
         log << "ccbn-viewer: picked " << picked << " at " << a.args[0] << "," << a.args[1] << '\n';
+    } else if (v == "pin" || v == "unpin") {
+        const int picked = app.pick(number(a.args[0], ""), number(a.args[1], ""));
+        if (picked < 0) throw std::runtime_error("no cell at " + a.args[0] + "," + a.args[1] + " to " + v);
+        app.set_pin(picked, v == "pin");
+        log << "ccbn-viewer: " << v << "ned " << picked << '\n';
     } else if (v == "save-points") {
         app.save_points(a.args[0]);
     } else if (v == "screenshot") {

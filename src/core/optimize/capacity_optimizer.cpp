@@ -57,6 +57,8 @@ CapacityOptimizer::CapacityOptimizer(std::shared_ptr<const SurfaceMesh> mesh_ptr
         if (!(r > 0) || !std::isfinite(r)) throw InputError("targets", "target ratios must be positive");
     if (!setup_.point_class.empty() && static_cast<int>(setup_.point_class.size()) != n)
         throw InputError("classes", "one class per point is needed");
+    if (!setup_.pinned.empty() && static_cast<int>(setup_.pinned.size()) != n)
+        throw InputError("pinned", "one pin flag per point is needed");
     if (!setup_.initial_weights.empty() && static_cast<int>(setup_.initial_weights.size()) != n)
         throw InputError("weights", "one initial weight per initial point is needed");
     for (double w : setup_.initial_weights)
@@ -73,6 +75,13 @@ void CapacityOptimizer::set_params(const OptimizerParams& params) {
     const int n = setup_.n;
     state_.delta_w = params.alpha1 / n * std::pow(total_mass_, params.theta1);
     state_.delta_x = params.alpha2 / n * std::pow(total_mass_, params.theta2);
+}
+
+void CapacityOptimizer::set_pinned(std::vector<char> pinned) {
+    if (!pinned.empty() && static_cast<int>(pinned.size()) != setup_.n)
+        throw InputError("pinned", "one pin flag per point is needed");
+    setup_.pinned = std::move(pinned);
+    lbfgs_.clear();  // its curvature pairs were taken with other points free
 }
 
 void CapacityOptimizer::reset(std::uint64_t seed) {

@@ -33,6 +33,10 @@ struct OptimizerSetup {
     /// straight to the weight phase (no initial Lloyd iterations), as after
     /// the density changes under points that are already well spread.
     std::vector<double> initial_weights;
+    /// Optional, one flag per point: pinned points stay where they are in
+    /// every vertex phase (their weights still bring their cells to their
+    /// capacities). With random initial points they pin where they start.
+    std::vector<char> pinned;
     bool keep_geometry = false;        ///< keep cell polygons in diagram() (for drawing)
     /// Sharp feature curves the points whose cells they cut move onto; none if null.
     std::shared_ptr<const FeatureCurves> features;
@@ -76,6 +80,10 @@ public:
     const std::vector<double>& weights() const { return weights_; }
     const std::vector<double>& targets() const { return targets_; }
     const std::vector<int>& point_class() const { return setup_.point_class; }
+    /// One flag per point, or empty for none pinned.
+    const std::vector<char>& pinned() const { return setup_.pinned; }
+    /// Takes effect at the next vertex step. \throw InputError unless empty or one flag per point.
+    void set_pinned(std::vector<char> pinned);
     /// Per point: 1 if it sits on a feature curve (features only).
     const std::vector<char>& on_feature() const { return on_feature_; }
     const RestrictedPowerDiagram& diagram() const { return rpd_; }

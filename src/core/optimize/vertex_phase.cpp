@@ -30,6 +30,10 @@ Eigen::VectorXd CapacityOptimizer::tangent_gradient() const {
         Vec3 normal = triangle_normal(mesh_, point_triangle_[i]);
         g.segment<3>(3 * i) = gi - gi.dot(normal) * normal;
     }
+    // A pinned point is not a variable: F has no gradient in it, and the
+    // convergence test (|grad_x F| < delta_x) is over the free points.
+    for (size_t i = 0; i < setup_.pinned.size(); ++i)
+        if (setup_.pinned[i]) g.segment<3>(3 * i).setZero();
     return g;
 }
 
@@ -45,6 +49,7 @@ void CapacityOptimizer::move_points(const std::vector<Vec3>& proposed) {
     for (size_t i = 0; i < from.size(); ++i) from[i] = {points_[i], point_triangle_[i]};
     std::vector<SurfacePoint> projected = projector().closest_all(proposed, from);
     for (size_t i = 0; i < projected.size(); ++i) {
+        if (i < setup_.pinned.size() && setup_.pinned[i]) continue;  // every move comes through here
         points_[i] = projected[i].position;
         point_triangle_[i] = projected[i].triangle;
     }

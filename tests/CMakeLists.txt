@@ -12,6 +12,7 @@ add_executable(ccbn_tests
   test_optimizer.cpp
   test_weight_system_solver.cpp
   test_restricted_power_diagram.cpp
+  test_session_file.cpp
   test_rpd_threads.cpp
   test_spatial_order.cpp
   test_surface_projector.cpp)

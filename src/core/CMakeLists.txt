@@ -28,6 +28,7 @@ add_library(ccbn_core STATIC
   io/text_lines.cpp
   io/point_set_io.cpp
   io/sample_output.cpp
+  io/session_file.cpp
   mesh/mesh_edges.cpp
   mesh/mesh_loader.cpp
   mesh/mesh_subdivision.cpp

@@ -58,7 +58,8 @@ if(TARGET ccbn-viewer)
     add_test(NAME viewer_scripts_edit_the_sample
       COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:ccbn-viewer> -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off
               -DWORK=${CMAKE_CURRENT_BINARY_DIR}/viewer_script_work -DPYTHON=${Python3_EXECUTABLE}
-              -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/points_near.py -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_script.cmake)
+              -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/points_near.py -DCCBN=$<TARGET_FILE:ccbn>
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_script.cmake)
   endif()
   add_test(NAME viewer_headless_fallback
     COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:ccbn-viewer> -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off

@@ -117,3 +117,53 @@ if(moved LESS 290)
   message(FATAL_ERROR "only ${moved} of the 299 free points moved")
 endif()
 message(STATUS "pinned point ${pinned} stayed; ${moved} others moved")
+
+# A saved session reopens to the same points, weights and capacities, bit
+# for bit, and ccbn sample --session runs it in batch with the pin held.
+file(WRITE "${WORK}/save.txt" "
+frames 10
+brush raise 0.1 1
+paint 830 360
+pin 900 300
+run-to-end 120
+frames 5
+save-session ${WORK}/session.json
+save-points ${WORK}/saved.xyz
+")
+file(WRITE "${WORK}/open.txt" "
+open-session ${WORK}/session.json
+frames 10
+save-points ${WORK}/reopened.xyz
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/save.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 300)
+string(REGEX MATCH "pinned ([0-9]+)" _ "${out}")
+set(pinned ${CMAKE_MATCH_1})
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/session.json" OR "${pinned}" STREQUAL "")
+  message(FATAL_ERROR "saving a session failed (${rc}):\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} --script ${WORK}/open.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 300)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "reopening the session failed (${rc}):\n${out}\n${err}")
+endif()
+file(SHA256 "${WORK}/saved.xyz" saved)
+file(SHA256 "${WORK}/reopened.xyz" reopened)
+if(NOT saved STREQUAL reopened)
+  message(FATAL_ERROR "the reopened session's points, weights or capacities differ from the saved ones")
+endif()
+execute_process(COMMAND ${CCBN} sample --session ${WORK}/session.json -o ${WORK}/batch.xyz --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 300)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ccbn sample --session failed (${rc}): ${err}")
+endif()
+file(STRINGS "${WORK}/saved.xyz" saved_lines)
+file(STRINGS "${WORK}/batch.xyz" batch_lines)
+list(GET saved_lines ${pinned} a)
+list(GET batch_lines ${pinned} b)
+string(REGEX MATCH "^[^ ]+ [^ ]+ [^ ]+" a "${a}")
+string(REGEX MATCH "^[^ ]+ [^ ]+ [^ ]+" b "${b}")
+if(NOT a STREQUAL b)
+  message(FATAL_ERROR "ccbn sample --session moved pinned point ${pinned}: ${a} -> ${b}")
+endif()
+message(STATUS "the session reopened bit for bit; its batch run kept pin ${pinned}")

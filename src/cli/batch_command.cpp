@@ -85,7 +85,9 @@ nlohmann::json run_item(const BatchItem& item, const SampleOptions& options) {
     try {
         SampleOptions quiet = options;
         quiet.quiet = true;
-        const SampleJobOutcome outcome = run_sample_job({item.mesh, item.output, item.report, false}, quiet);
+        SampleJob job;
+        job.mesh = item.mesh, job.output = item.output, job.report = item.report;
+        const SampleJobOutcome outcome = run_sample_job(job, quiet);
         line["status"] = outcome.result.converged ? "converged" : "stopped short";
         if (!outcome.result.converged) line["message"] = outcome.result.message;
         line["n"] = outcome.result.points.size();

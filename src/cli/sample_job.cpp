@@ -10,6 +10,7 @@
 #include "sampling/point_classes.h"
 #include "util/errors.h"
 #include "util/interruption.h"
+#include "optimize/optimizer_param_table.h"
 #include "util/output_files.h"
 
 namespace ccbn::cli {
@@ -30,10 +31,24 @@ SampleProgress cli_progress(bool quiet) {
     };
 }
 
+/// The session's density on the mesh, and its points, weights and pins as
+/// where the run starts.
+void start_from_session(const Session& session, const std::string& path, SurfaceMesh& mesh, SampleRequest& request) {
+    if (!session.density.empty()) {
+        if (static_cast<int>(session.density.size()) != mesh.vertex_count())
+            throw InputError(path, "its density has " + std::to_string(session.density.size()) + " values for the mesh's " +
+                                       std::to_string(mesh.vertex_count()) + " vertices");
+        mesh.density = session.density;
+    }
+    request.initial_points = session.points;
+    request.initial_weights = session.weights;
+    request.pinned = session.pinned;
+}
+
 }  // namespace
 
 void add_sample_options(CLI::App* cmd, SampleOptions& o) {
-    cmd->add_option("-n", o.n, "Number of points")->required();
+    cmd->add_option("-n", o.n, "Number of points");
     cmd->add_option("--seed", o.seed, "Random seed (same seed, same points)");
     cmd->add_option("--method", o.method, "ccbn (the paper's), cvt, capcvt, poisson or random");
     cmd->add_option(
@@ -57,6 +72,35 @@ SampleRequest sample_request(const SampleOptions& o) {
     return request;
 }
 
+void apply_session(const std::string& path, const CLI::App& cmd, SampleJob& job, SampleOptions& options) {
+    for (const char* option : {"mesh", "-n", "--seed", "--density", "--features", "--classes", "--class-shares", "--method"})
+        if (cmd.count(option) > 0)
+            throw InputError("--session", std::string("the session sets ") + (std::string(option) == "mesh" ? "the mesh" : option) +
+                                              "; leave it out");
+    auto session = std::make_shared<const Session>(read_session(path));
+    job.mesh = session_mesh_path(path, *session);
+    job.session = session;
+    job.session_path = path;
+    options.n = session->n;
+    options.seed = session->seed;
+    options.features = session->features;
+    options.classes = session->classes;
+    options.class_shares = session->shares;
+    options.method = "ccbn";
+    // The session's parameters, with the ones given on the command line.
+    OptimizerOptions& o = options.optimizer;
+    OptimizerParams params = session->params;
+    for (const OptimizerParamField& field : optimizer_param_fields()) {
+        if (cmd.count(std::string("--") + field.name) == 0) continue;
+        if (field.real) params.*field.real = o.params.*field.real;
+        else params.*field.count = o.params.*field.count;
+    }
+    o.params = params;
+    if (cmd.count("--vertex-step") == 0) o.vertex_step = to_string(params.vertex_step);
+    if (cmd.count("--step-rule") == 0) o.step_rule = to_string(params.step_rule);
+    if (cmd.count("--solver") == 0) o.solver = to_string(params.solver);
+}
+
 SampleJobOutcome run_sample_job(const SampleJob& job, const SampleOptions& options) {
     SampleRequest request = sample_request(options);
     const PointFileFormat format = point_format_for(job.output, options.ascii);
@@ -65,6 +109,7 @@ SampleJobOutcome run_sample_job(const SampleJob& job, const SampleOptions& optio
     outputs.add(job.output, "-o");
     if (!job.report.empty()) outputs.add(job.report, "--report");
     LoadedMesh loaded = load_mesh_with_density(job.mesh, options.density);
+    if (job.session) start_from_session(*job.session, job.session_path, loaded.mesh, request);
     request.features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, options.features));
 
     SampleJobOutcome outcome;

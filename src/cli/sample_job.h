@@ -7,6 +7,7 @@
 
 #include "analysis/point_set_analysis.h"
 #include "io/point_set_io.h"
+#include "io/session_file.h"
 #include "optimizer_options.h"
 #include "sampling/surface_sampling.h"
 
@@ -30,7 +31,18 @@ SampleRequest sample_request(const SampleOptions& options);
 struct SampleJob {
     std::string mesh, output, report;  ///< report may be empty
     bool graceful_stop = false;        ///< the first Ctrl-C ends the run with its best state
+    /// A viewer session to run: its density, points, weights and pins (its
+    /// other settings are in the options already, see apply_session).
+    std::shared_ptr<const Session> session;
+    std::string session_path;
 };
+
+/// `ccbn sample --session FILE`: the job and options the session describes.
+/// Optimizer options given on the command line change the session's
+/// parameters; the ones the session sets itself (the mesh, -n, --seed,
+/// --density, --features, --classes, --class-shares, --method) are refused.
+/// \throw InputError naming the option or the file.
+void apply_session(const std::string& path, const CLI::App& cmd, SampleJob& job, SampleOptions& options);
 
 struct SampleJobOutcome {
     SampleResult result;

@@ -22,32 +22,37 @@ static int optimizer_threads(int requested) {
     return std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
 }
 
+WarmStart LiveOptimization::current_state() const {
+    return {optimizer_->points(), optimizer_->weights(), optimizer_->pinned()};
+}
+
 std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSettings& settings,
-                                                                    const CapacityOptimizer* warm_from) const {
+                                                                    const WarmStart* start) const {
     OptimizerSetup setup;
     setup.n = settings.n;
     setup.seed = settings.seed;
     setup.params = settings.params;
     setup.keep_geometry = true;  // the snapshots draw the cells
     setup.features = settings.features;
-    if (warm_from) {
-        setup.initial_points = warm_from->points();
-        setup.initial_weights = warm_from->weights();
-        setup.pinned = warm_from->pinned();
+    if (start) {
+        setup.initial_points = start->points;
+        setup.initial_weights = start->weights;
+        setup.pinned = start->pinned;
     }
     if (!settings.classes.ratios.empty()) {
-        setup.point_class = warm_from ? warm_from->point_class() : assign_classes(settings.n, settings.classes.shares);
+        // The same assignment for the same n and shares: a warm start keeps each point's class.
+        setup.point_class = assign_classes(settings.n, settings.classes.shares);
         for (int c : setup.point_class) setup.target_ratio.push_back(settings.classes.ratios[c]);
     }
     return std::make_unique<CapacityOptimizer>(mesh_, setup);
 }
 
 LiveOptimization::LiveOptimization(std::shared_ptr<const SurfaceMesh> mesh, RunSettings settings,
-                                   scene::SceneStyle style)
+                                   scene::SceneStyle style, const WarmStart* start)
     : mesh_(std::move(mesh)), settings_(settings), style_(style) {
     arena_ = std::make_unique<tbb::task_arena>(optimizer_threads(settings_.threads));
     // The first snapshot is published here, so latest() is never empty.
-    arena_->execute([&] { optimizer_ = make_optimizer(settings_); });
+    arena_->execute([&] { optimizer_ = make_optimizer(settings_, start); });
     publish();
     thread_ = std::thread([this] { thread_main(); });
 }
@@ -156,7 +161,10 @@ void LiveOptimization::thread_main() {
             arena_->execute([&] {
                 if (work.density_mesh) {
                     mesh_ = work.density_mesh;
-                    if (work.warm && !work.reset) optimizer_ = make_optimizer(settings_, optimizer_.get());
+                    if (work.warm && !work.reset) {
+                        const WarmStart state = current_state();
+                        optimizer_ = make_optimizer(settings_, &state);
+                    }
                 }
                 if (work.reset) {
                     optimizer_ = make_optimizer(*work.reset);

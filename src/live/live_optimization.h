@@ -31,6 +31,13 @@ struct RunSettings {
     int threads = 0;
 };
 
+/// Where a run starts instead of random points: a reopened session.
+struct WarmStart {
+    std::vector<Vec3> points;
+    std::vector<double> weights;  ///< one per point
+    std::vector<char> pinned;     ///< one per point, or empty
+};
+
 /// Everything a frame needs, frozen after one step.
 struct Snapshot {
     std::uint64_t version = 0;
@@ -51,7 +58,8 @@ struct Snapshot {
 
 class LiveOptimization {
 public:
-    LiveOptimization(std::shared_ptr<const SurfaceMesh> mesh, RunSettings settings, scene::SceneStyle style);
+    LiveOptimization(std::shared_ptr<const SurfaceMesh> mesh, RunSettings settings, scene::SceneStyle style,
+                     const WarmStart* start = nullptr);
     ~LiveOptimization();  ///< stops the thread and joins it
     LiveOptimization(const LiveOptimization&) = delete;
     LiveOptimization& operator=(const LiveOptimization&) = delete;
@@ -94,10 +102,10 @@ private:
     };
 
     void request_manual(Manual manual);
-    /// A new run of `settings`; from the points, weights and classes of
-    /// `warm_from` if given (same n).
-    std::unique_ptr<CapacityOptimizer> make_optimizer(const RunSettings& settings,
-                                                      const CapacityOptimizer* warm_from = nullptr) const;
+    /// A new run of `settings`, from random points or from `start`.
+    std::unique_ptr<CapacityOptimizer> make_optimizer(const RunSettings& settings, const WarmStart* start = nullptr) const;
+    /// The current run's points, weights and pins.
+    WarmStart current_state() const;
     void thread_main();
     void publish(const std::string& error = "");
 

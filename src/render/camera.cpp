@@ -47,10 +47,8 @@ void Camera::fit(const Float3& lo, const Float3& hi, float aspect) {
     distance = radius / std::sin(half_angle) * 0.9f;  // bounding spheres are loose: fill the view
 }
 
-Camera load_camera(const std::string& path) {
-    const std::string text = read_input_file(path);
+Camera camera_from_json(const nlohmann::json& j, const std::string& source) {
     try {
-        nlohmann::json j = nlohmann::json::parse(text);
         Camera c;
         auto vec = [](const nlohmann::json& v) { return glm::vec3(v.at(0).get<float>(), v.at(1).get<float>(), v.at(2).get<float>()); };
         c.target = vec(j.at("target"));
@@ -59,22 +57,34 @@ Camera load_camera(const std::string& path) {
         c.pitch = j.at("pitch").get<float>();
         c.fov_y = j.value("fov_y", c.fov_y);
         if (j.contains("up")) c.up = vec(j["up"]);
-        if (!(c.distance > 0) || !(c.fov_y > 0 && c.fov_y < 3.1f)) throw InputError(path, "distance or fov_y out of range");
+        if (!(c.distance > 0) || !(c.fov_y > 0 && c.fov_y < 3.1f)) throw InputError(source, "distance or fov_y out of range");
         return c;
     } catch (const nlohmann::json::exception& e) {
-        throw InputError(path, std::string("not a valid view file: ") + e.what());
+        throw InputError(source, std::string("not a valid view: ") + e.what());
     }
 }
 
-void write_camera(const Camera& c, std::ostream& out) {
-    nlohmann::json j = {{"target", {c.target.x, c.target.y, c.target.z}},
-                        {"distance", c.distance},
-                        {"yaw", c.yaw},
-                        {"pitch", c.pitch},
-                        {"fov_y", c.fov_y},
-                        {"up", {c.up.x, c.up.y, c.up.z}}};
-    out << j.dump(2) << '\n';
+nlohmann::json camera_json(const Camera& c) {
+    return {{"target", {c.target.x, c.target.y, c.target.z}},
+            {"distance", c.distance},
+            {"yaw", c.yaw},
+            {"pitch", c.pitch},
+            {"fov_y", c.fov_y},
+            {"up", {c.up.x, c.up.y, c.up.z}}};
 }
+
+Camera load_camera(const std::string& path) {
+    const std::string text = read_input_file(path);
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(path, std::string("not a valid view file: ") + e.what());
+    }
+    return camera_from_json(j, path);
+}
+
+void write_camera(const Camera& c, std::ostream& out) { out << camera_json(c).dump(2) << '\n'; }
 
 void save_camera(const Camera& camera, const std::string& path) {
     write_file_atomically(path, [&](std::ostream& out) { write_camera(camera, out); });

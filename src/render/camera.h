@@ -3,6 +3,7 @@
 // Saved to and loaded from a small JSON file so figures are reproducible.
 #include <glm/glm.hpp>
 #include <ostream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "render/scene.h"
@@ -31,6 +32,10 @@ struct Camera {
 
 /// \throw std::runtime_error naming the file on malformed JSON.
 Camera load_camera(const std::string& path);
+/// The view as JSON (what view files and sessions hold), and back.
+nlohmann::json camera_json(const Camera& camera);
+/// \throw InputError naming `source` for a malformed view.
+Camera camera_from_json(const nlohmann::json& j, const std::string& source);
 /// The view file's text (JSON).
 void write_camera(const Camera& camera, std::ostream& out);
 /// Written atomically. \throw OutputError naming the path.

@@ -39,6 +39,8 @@ public:
     /// The panel's widgets, inside the app's window. True if painting was just switched on.
     bool panel();
     DensityEditor* editor() { return editor_.get(); }
+    /// The painted density (empty without a mesh).
+    std::vector<double> density() const { return editor_ ? editor_->density() : std::vector<double>{}; }
 
 private:
     void apply_brush_fields();

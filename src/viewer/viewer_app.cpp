@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 #include <iomanip>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "io/optimizer_report.h"
 #include "io/point_set_io.h"
 #include "io/sample_output.h"
+#include "io/session_file.h"
 #include "sampling/surface_location.h"
 #include "render/gl.h"
 #include "render/image.h"
@@ -46,33 +48,83 @@ ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_f
 
 bool ViewerApp::load_mesh(const std::string& path) {
     try {
-        std::string note;
-        LoadedMesh loaded = load_mesh_with_density(path, density_spec(), note);
-        settings_.classes = point_classes();
-        auto features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, features_field_));
-        settings_.features = features->empty() ? nullptr : features;
-        auto mesh = std::make_shared<const SurfaceMesh>(std::move(loaded.mesh));
-        settings_.n = n_field_;
-        settings_.seed = static_cast<std::uint64_t>(seed_field_);
-        auto live = std::make_unique<live::LiveOptimization>(mesh, settings_, style_);
-        live_ = std::move(live);  // the previous run (if any) stops and joins here
-        mesh_ = mesh;
-        topology_ = analyze_topology(*mesh);
-        mesh_path_ = path;
-        std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
-        shown_.reset();
-        staged_.reset();
-        picked_ = -1;
-        error_ = note.empty() ? "" : "note: " + note;
-        density_tool_.attach(mesh);
-        pins_.clear();
-        const render::Scene& scene = *live_->latest()->scene;
-        fit_camera(scene);
+        open_mesh(path, nullptr);
         return true;
     } catch (const std::exception& e) {
         error_ = e.what();
         return false;
     }
+}
+
+void ViewerApp::open_mesh(const std::string& path, const Session* session) {
+    // A session brings its density, points, weights and pins; the panels'
+    // fields (density mode, features, n, seed, classes) were set from it.
+    std::string note;
+    const DensitySpec spec = session ? DensitySpec{} : density_spec();
+    LoadedMesh loaded = load_mesh_with_density(path, spec, note);
+    if (session && !session->density.empty()) {
+        if (static_cast<int>(session->density.size()) != loaded.mesh.vertex_count())
+            throw InputError(path, "the session's density has " + std::to_string(session->density.size()) +
+                                       " values for the mesh's " + std::to_string(loaded.mesh.vertex_count()) + " vertices");
+        loaded.mesh.density = session->density;
+    }
+    settings_.classes = point_classes();
+    auto features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, features_field_));
+    settings_.features = features->empty() ? nullptr : features;
+    auto mesh = std::make_shared<const SurfaceMesh>(std::move(loaded.mesh));
+    settings_.n = n_field_;
+    settings_.seed = static_cast<std::uint64_t>(seed_field_);
+    std::optional<live::WarmStart> start;
+    if (session && !session->points.empty()) start = live::WarmStart{session->points, session->weights, session->pinned};
+    auto live = std::make_unique<live::LiveOptimization>(mesh, settings_, style_, start ? &*start : nullptr);
+    live_ = std::move(live);  // the previous run (if any) stops and joins here
+    mesh_ = mesh;
+    topology_ = analyze_topology(*mesh);
+    mesh_path_ = path;
+    std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
+    shown_.reset();
+    staged_.reset();
+    picked_ = -1;
+    error_ = note.empty() ? "" : "note: " + note;
+    // The density as loaded is what erase returns to; a session's painted
+    // density is where painting goes on from.
+    density_tool_.attach(mesh);
+    pins_ = start ? start->pinned : std::vector<char>{};
+    fit_camera(*live_->latest()->scene);
+}
+
+void ViewerApp::save_session(const std::string& path) const {
+    if (!live_ || !mesh_) throw InputError(path, "no mesh open to save a session of");
+    const auto latest = live_->latest();
+    Session s;
+    s.mesh = std::filesystem::absolute(mesh_path_).lexically_normal().string();
+    s.density = density_tool_.density();
+    s.features = features_field_;
+    s.n = static_cast<int>(latest->points.size());
+    s.seed = latest->settings.seed;
+    s.classes = classes_field_;
+    s.shares = shares_field_;
+    s.params = latest->settings.params;
+    s.points = latest->points;
+    s.weights = latest->weights;
+    s.pinned = latest->pinned;
+    s.view = {{"camera", render::camera_json(camera_)}, {"colour", kColorings[static_cast<int>(style_.coloring)]}};
+    write_session(path, s);
+}
+
+void ViewerApp::open_session(const std::string& path) {
+    const Session s = read_session(path);
+    n_field_ = s.n;
+    seed_field_ = static_cast<int>(s.seed);
+    std::snprintf(features_field_, sizeof features_field_, "%s", s.features.c_str());
+    std::snprintf(classes_field_, sizeof classes_field_, "%s", s.classes.c_str());
+    std::snprintf(shares_field_, sizeof shares_field_, "%s", s.shares.c_str());
+    density_mode_ = 0;  // as loaded: the session's density replaces it
+    settings_.params = s.params;
+    if (s.view.contains("colour")) style_.coloring = scene::parse_coloring(s.view["colour"].get<std::string>());
+    open_mesh(session_mesh_path(path, s), &s);
+    if (s.view.contains("camera")) camera_ = render::camera_from_json(s.view["camera"], path);
+    std::snprintf(session_field_, sizeof session_field_, "%s", path.c_str());
 }
 
 DensitySpec ViewerApp::density_spec() const {
@@ -355,6 +407,13 @@ void ViewerApp::mesh_panel() {
     ImGui::InputText("features", features_field_, sizeof features_field_);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
     if (ImGui::Button("Apply density and features") && !mesh_path_.empty()) load_mesh(mesh_path_);
+    ImGui::InputText("session", session_field_, sizeof session_field_);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("One JSON file with the mesh path, density, features, n, seed, classes, parameters,\n"
+                          "points, weights, pins and the view; `ccbn sample --session FILE` runs it in batch");
+    if (ImGui::Button("Save session")) report_errors(error_, [&] { save_session(session_field_); });
+    ImGui::SameLine();
+    if (ImGui::Button("Open session")) report_errors(error_, [&] { open_session(session_field_); });
     if (!error_.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", error_.c_str());
     if (topology_) ImGui::TextWrapped("%s", describe(*topology_).c_str());
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "density/density_field.h"
+#include "io/session_file.h"
 #include "density_tool.h"
 #include "live/background_release.h"
 #include "live/live_optimization.h"
@@ -75,6 +76,12 @@ public:
         if (live_) live_->pause();
     }
     void set_coloring(scene::CellColoring coloring);
+    /// Everything set up and reached, as one session file (io/session_file.h).
+    /// \throw OutputError / InputError naming the file.
+    void save_session(const std::string& path) const;
+    /// Opens the session's mesh with its density, points, weights and pins,
+    /// parameters and view. \throw InputError naming the file.
+    void open_session(const std::string& path);
     /// Pins (or frees) point i: the vertex phases leave a pinned point where it is.
     void set_pin(int i, bool pinned);
 
@@ -96,6 +103,8 @@ private:
     void export_panel();
     void picked_panel();
     void painting_input(bool left, bool pressed, bool released, double x, double y);
+    /// \throw InputError. `session`: its density, points, weights and pins.
+    void open_mesh(const std::string& path, const Session* session);
     /// The density and classes chosen in the panels. \throw InputError.
     DensitySpec density_spec() const;
     PointClasses point_classes() const;
@@ -125,6 +134,7 @@ private:
     char screenshot_field_[1024] = "ccbn-screenshot.png";
     char points_field_[1024] = "ccbn-points.ply";
     char report_field_[1024] = "ccbn-report.json";
+    char session_field_[1024] = "ccbn-session.json";
     bool screenshot_with_panels_ = true;
     int screenshot_size_[2] = {1920, 1080};
     std::optional<PanelScreenshot> pending_panel_screenshot_;

@@ -82,7 +82,8 @@ void ViewerScript::check(const Action& a) const {
     } else if (v == "colour" || v == "color") {
         arity(1, 1);
         scene::parse_coloring(a.args[0]);
-    } else if (v == "save-density" || v == "load-density" || v == "save-points" || v == "screenshot") {
+    } else if (v == "save-density" || v == "load-density" || v == "save-points" || v == "screenshot" ||
+               v == "save-session" || v == "open-session") {
         arity(1, 1);
     } else {
         throw std::invalid_argument("unknown action '" + v + "'");
@@ -162,6 +163,10 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         if (picked < 0) throw std::runtime_error("no cell at " + a.args[0] + "," + a.args[1] + " to " + v);
         app.set_pin(picked, v == "pin");
         log << "ccbn-viewer: " << v << "ned " << picked << '\n';
+    } else if (v == "save-session") {
+        app.save_session(a.args[0]);
+    } else if (v == "open-session") {
+        app.open_session(a.args[0]);
     } else if (v == "save-points") {
         app.save_points(a.args[0]);
     } else if (v == "screenshot") {

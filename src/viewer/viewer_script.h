@@ -15,6 +15,7 @@
 //   colour NAME              plain, cells, error, valence, density, class
 //   pick X Y                 click on the cell there
 //   pin X Y | unpin X Y      pin (or free) the point of the cell there
+//   save-session FILE | open-session FILE
 //   save-points FILE | screenshot FILE
 //
 // Every line is checked when the script is loaded; an action that fails

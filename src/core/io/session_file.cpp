@@ -116,7 +116,7 @@ void write_session(const std::string& path, const Session& s) {
     for (size_t i = 0; i < s.pinned.size(); ++i)
         if (s.pinned[i]) pins.push_back(i);
     j["pinned"] = std::move(pins);
-    write_file_atomically(path, [&](std::ostream& out) { out << j.dump(1) << '\n'; });
+    write_file_atomically(path, [&](std::ostream& out) { out << j.dump() << '\n'; });
 }
 
 Session read_session(const std::string& path) {

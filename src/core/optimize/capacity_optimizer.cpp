@@ -101,9 +101,14 @@ void CapacityOptimizer::start() {
         setup_.initial_points.empty() ? initial_points() : projector().closest_all(setup_.initial_points);
     points_.clear();
     point_triangle_.clear();
-    for (const SurfacePoint& p : initial) {
-        points_.push_back(p.position);
-        point_triangle_.push_back(p.triangle);
+    // Given points already on the surface (a saved session, the viewer's
+    // warm start) are kept bit for bit; the projection names their triangle.
+    const double on_surface = 1e-12 * bounding_diagonal(mesh_);
+    for (size_t i = 0; i < initial.size(); ++i) {
+        const bool keep = i < setup_.initial_points.size() &&
+                          (setup_.initial_points[i] - initial[i].position).norm() <= on_surface;
+        points_.push_back(keep ? setup_.initial_points[i] : initial[i].position);
+        point_triangle_.push_back(initial[i].triangle);
     }
     const bool warm = !setup_.initial_weights.empty();
     if (warm) weights_ = setup_.initial_weights;

@@ -21,6 +21,9 @@ OptimizerSetup optimizer_setup(const SampleRequest& request) {
         for (int c : setup.point_class) setup.target_ratio.push_back(request.classes.ratios[c]);
     }
     if (request.features && !request.features->empty()) setup.features = request.features;
+    setup.initial_points = request.initial_points;
+    setup.initial_weights = request.initial_weights;
+    setup.pinned = request.pinned;
     return setup;
 }
 
@@ -77,6 +80,8 @@ void run_baseline(const SurfaceMesh& mesh, const SampleRequest& request, const S
 SampleResult sample_surface(const SurfaceMesh& mesh, const SampleRequest& request, const SampleProgress& progress) {
     validate_point_count(mesh, request.n);
     validate(request.params);
+    if (request.method != SamplingMethod::Ccbn && !request.initial_points.empty())
+        throw InputError("--method", "only ccbn starts from given points and weights");
     SampleResult result;
     result.method = request.method;
     if (request.method == SamplingMethod::Ccbn) run_optimizer(mesh, request, progress, result);

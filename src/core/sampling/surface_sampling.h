@@ -25,6 +25,11 @@ struct SampleRequest {
     PointClasses classes;  ///< multi-capacity; no ratios: one class
     std::shared_ptr<const FeatureCurves> features;  ///< null or empty: none
     BaselineParams baseline;
+    /// Method ccbn only, optional: where the run starts (a saved session),
+    /// with one weight per point (a warm start) and pins (none if empty).
+    std::vector<Vec3> initial_points;
+    std::vector<double> initial_weights;
+    std::vector<char> pinned;
 };
 
 /// What a progress callback sees after each step (an optimizer step, or an

@@ -81,13 +81,13 @@ TEST(SessionFile, BrokenFilesGiveOneLineNamingTheFileAndTheReason) {
         {"{\"format\": \"ccbn session\"", "parse error"},
         {"[1, 2, 3]", "not a ccbn session"},
         {replaced("\"ccbn session\"", "\"other\""), "not a ccbn session"},
-        {replaced("\"version\": 1", "\"version\": 9"), "version 9"},
-        {replaced("\"n\": 3", "\"n\": 4"), "n is 4 but 3 points"},
-        {replaced("\"n\": 3", "\"n\": 0"), "at least 1"},
+        {replaced("\"version\":1", "\"version\":9"), "version 9"},
+        {replaced("\"n\":3", "\"n\":4"), "n is 4 but 3 points"},
+        {replaced("\"n\":3", "\"n\":0"), "at least 1"},
         {replaced("\"alpha1\"", "\"alpha9\""), "unknown parameter 'alpha9'"},
-        {replaced("\"vertex_step\": \"lbfgs\"", "\"vertex_step\": \"newton\""), "lloyd or lbfgs"},
+        {replaced("\"vertex_step\":\"lbfgs\"", "\"vertex_step\":\"newton\""), "lloyd or lbfgs"},
         {replaced("-0.3", "null"), "null"},
-        {replaced("\"pinned\": [\n  1\n ]", "\"pinned\": [7]"), "pinned index 7"},
+        {replaced("\"pinned\":[1]", "\"pinned\":[7]"), "pinned index 7"},
         {replaced("7.25", "-1.0"), "not positive"},
     };
     for (const auto& [text, reason] : cases) {

@@ -594,11 +594,14 @@ void ViewerApp::picked_panel() {
 }
 
 void ViewerApp::save_points(const std::string& path) const {
-    if (!shown_) throw InputError(path, "no points to save yet");
+    // The run's newest state, as a session saves it (the view may still be
+    // drawing it).
+    if (!live_) throw InputError(path, "no points to save yet");
+    const std::shared_ptr<const live::Snapshot> latest = live_->latest();
     // The columns of ccbn sample's output: faces and barycentric coordinates too.
-    const std::vector<Vec3> barycentric = barycentric_coordinates(*mesh_, shown_->faces, shown_->points);
-    const SampleTable table{shown_->points, shown_->weights, shown_->diagram.capacity, shown_->targets,
-                            shown_->faces,  barycentric,     shown_->point_class};
+    const std::vector<Vec3> barycentric = barycentric_coordinates(*mesh_, latest->faces, latest->points);
+    const SampleTable table{latest->points, latest->weights, latest->diagram.capacity, latest->targets,
+                            latest->faces,  barycentric,     latest->point_class};
     const PointFileFormat format = point_format_for(path, false);
     write_file_atomically(path, [&](std::ostream& out) { write_sample_points(out, format, table); });
 }

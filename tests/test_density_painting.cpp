@@ -130,6 +130,21 @@ TEST(DensityPainter, SmoothPullsEachReachedVertexTowardsItsOneRingMean) {
     }
 }
 
+/// Undoes the history's last edit on `density` (a density edit); false if none.
+bool undo_density(EditHistory& history, std::vector<double>& density) {
+    const Edit* edit = history.undo();
+    if (!edit) return false;
+    std::get<DensityEdit>(*edit).apply(density, true);
+    return true;
+}
+
+bool redo_density(EditHistory& history, std::vector<double>& density) {
+    const Edit* edit = history.redo();
+    if (!edit) return false;
+    std::get<DensityEdit>(*edit).apply(density, false);
+    return true;
+}
+
 TEST(EditHistory, UndoAndRedoGiveBackEachDensityBitForBit) {
     std::vector<double> density = {1.0, 2.0, 3.0, 4.0};
     const std::vector<double> first = density;
@@ -141,12 +156,12 @@ TEST(EditHistory, UndoAndRedoGiveBackEachDensityBitForBit) {
     history.record(DensityEdit::between(density, third));
     density = third;
 
-    ASSERT_TRUE(history.undo(density));
+    ASSERT_TRUE(undo_density(history, density));
     EXPECT_EQ(density, second);
-    ASSERT_TRUE(history.undo(density));
+    ASSERT_TRUE(undo_density(history, density));
     EXPECT_EQ(density, first);
-    EXPECT_FALSE(history.undo(density));
-    ASSERT_TRUE(history.redo(density));
+    EXPECT_FALSE(undo_density(history, density));
+    ASSERT_TRUE(redo_density(history, density));
     EXPECT_EQ(density, second);
 
     // A new edit after an undo drops what could have been redone.
@@ -154,7 +169,7 @@ TEST(EditHistory, UndoAndRedoGiveBackEachDensityBitForBit) {
     history.record(DensityEdit::between(density, other));
     density = other;
     EXPECT_FALSE(history.can_redo());
-    ASSERT_TRUE(history.undo(density));
+    ASSERT_TRUE(undo_density(history, density));
     EXPECT_EQ(density, second);
 }
 
@@ -166,11 +181,32 @@ TEST(EditHistory, PastItsLimitTheOldestEditIsForgotten) {
         density = {double(k)};
     }
     EXPECT_EQ(history.size(), 3u);
-    while (history.undo(density)) {
+    while (undo_density(history, density)) {
     }
     EXPECT_EQ(density, std::vector<double>{2.0}) << "edits 3, 4 and 5 undone; 1 and 2 forgotten";
     history.record(DensityEdit::between(density, density));
     EXPECT_TRUE(history.can_redo()) << "an empty edit is not recorded";
+}
+
+TEST(EditHistory, PinsAndDensityStrokesUndoInTheOrderTheyWereMade) {
+    EditHistory history;
+    std::vector<double> density = {1.0, 1.0};
+    std::vector<char> pins;
+    history.record(DensityEdit::between(density, {1.0, 3.0}));
+    density = {1.0, 3.0};
+    history.record(PinEdit::between(pins, {0, 0, 1}));
+    pins = {0, 0, 1};
+    const Edit* last = history.undo();
+    ASSERT_TRUE(last && std::holds_alternative<PinEdit>(*last));
+    std::get<PinEdit>(*last).apply(pins, true);
+    EXPECT_EQ(pins, (std::vector<char>{0, 0, 0}));
+    ASSERT_TRUE(undo_density(history, density));
+    EXPECT_EQ(density, (std::vector<double>{1.0, 1.0}));
+    // A reset brings new points: its pin edits go, the density's stay.
+    ASSERT_TRUE(history.redo() && history.redo());
+    history.forget<PinEdit>();
+    EXPECT_EQ(history.size(), 1u);
+    EXPECT_TRUE(std::holds_alternative<DensityEdit>(*history.undo()));
 }
 
 TEST(DensityEditor, AStrokeIsOneEditAndUndoRestoresTheDensityBitForBit) {
@@ -180,19 +216,22 @@ TEST(DensityEditor, AStrokeIsOneEditAndUndoRestoresTheDensityBitForBit) {
     const std::vector<double> start = editor.density();
     editor.begin_stroke();
     for (double x = 0.3; x <= 0.7; x += 0.05) EXPECT_TRUE(editor.dab(Vec3(x, 0.5, 0.3)));  // above the surface
-    editor.end_stroke();
+    const DensityEdit stroke = editor.end_stroke();
     const std::vector<double> painted = editor.density();
     EXPECT_NE(painted, start);
     EXPECT_EQ(editor.painted_mesh()->density, painted);
+    EXPECT_EQ(DensityEdit::between(start, painted).vertices, stroke.vertices) << "the stroke is the whole change";
     // The dabs landed on the surface under the points: the middle of the
     // stroke is raised, a far corner is not.
     EXPECT_GT(painted[15 * 31 + 15], 1.0);
     EXPECT_EQ(painted[0], 1.0);
-    ASSERT_TRUE(editor.undo());
+    const auto version = editor.version();
+    editor.apply(stroke, true);
     EXPECT_EQ(editor.density(), start);
-    EXPECT_FALSE(editor.undo()) << "the stroke was one edit";
-    ASSERT_TRUE(editor.redo());
+    EXPECT_GT(editor.version(), version);
+    editor.apply(stroke, false);
     EXPECT_EQ(editor.density(), painted);
+    EXPECT_FALSE(editor.dab(Vec3(0.5, 0.5, 0))) << "no dab outside a stroke";
 }
 
 TEST(DensityEditor, ASavedDensityLoadsBackExactlyAndAnotherMeshsIsRefused) {
@@ -200,15 +239,17 @@ TEST(DensityEditor, ASavedDensityLoadsBackExactlyAndAnotherMeshsIsRefused) {
     auto grid = std::make_shared<const SurfaceMesh>(test::bumpy_grid(20));
     DensityEditor editor(grid);
     editor.brush = {BrushMode::Raise, 0.3, 0.9};
+    editor.begin_stroke();
     editor.dab(Vec3(0.5, 0.5, 0));
+    editor.end_stroke();
     const std::vector<double> painted = editor.density();
     const std::string path = dir.path("painted.ply");
     editor.save(path);
 
     DensityEditor fresh(grid);
-    fresh.load(path);
+    const DensityEdit loaded = fresh.load(path);
     EXPECT_EQ(fresh.density(), painted);
-    ASSERT_TRUE(fresh.undo()) << "loading is an edit";
+    fresh.apply(loaded, true);  // loading is an edit
     EXPECT_EQ(fresh.density(), grid->density);
 
     auto other = std::make_shared<const SurfaceMesh>(test::bumpy_grid(21));

@@ -78,10 +78,14 @@ if(rc EQUAL 0 OR NOT err MATCHES "^ccbn-viewer: ${WORK}/bad.txt: line 2: paint t
 endif()
 
 # A pinned point stays where it was through the whole run, bit for bit,
-# while the others move.
+# while the others move; undo takes back an unpin and a second pin.
 file(WRITE "${WORK}/pin.txt" "
 frames 20
 pin 830 360
+unpin 830 360
+undo
+pin 1000 250
+undo
 frames 5
 save-points ${WORK}/pin_before.xyz
 run-to-end 120
@@ -94,6 +98,9 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "pinned ([0-9]+)" OR NOT out MATCHES "phase
 endif()
 string(REGEX MATCH "pinned ([0-9]+)" _ "${out}")
 set(pinned ${CMAKE_MATCH_1})
+string(REGEX MATCHALL "viewer: pinned [0-9]+" pins "${out}")
+list(GET pins 1 second)
+string(REPLACE "viewer: pinned " "" second "${second}")
 file(STRINGS "${WORK}/pin_before.xyz" before_lines)
 file(STRINGS "${WORK}/pin_after.xyz" after_lines)
 list(GET before_lines ${pinned} before_line)
@@ -116,7 +123,14 @@ endforeach()
 if(moved LESS 290)
   message(FATAL_ERROR "only ${moved} of the 299 free points moved")
 endif()
-message(STATUS "pinned point ${pinned} stayed; ${moved} others moved")
+list(GET before_lines ${second} b)
+list(GET after_lines ${second} a)
+string(REGEX MATCH "^[^ ]+ [^ ]+ [^ ]+" b "${b}")
+string(REGEX MATCH "^[^ ]+ [^ ]+ [^ ]+" a "${a}")
+if(a STREQUAL b)
+  message(FATAL_ERROR "point ${second}, pinned and then undone, did not move")
+endif()
+message(STATUS "pinned point ${pinned} stayed; ${moved} others moved, ${second} among them (its pin undone)")
 
 # A saved session reopens to the same points, weights and capacities, bit
 # for bit, and ccbn sample --session runs it in batch with the pin held.

@@ -6,7 +6,8 @@
 
 namespace ccbn::viewer {
 
-void DensityTool::attach(std::shared_ptr<const SurfaceMesh> mesh) {
+void DensityTool::attach(std::shared_ptr<const SurfaceMesh> mesh, EditHistory* history) {
+    history_ = history;
     Vec3 lo = mesh->positions.front(), hi = lo;
     for (const Vec3& p : mesh->positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     diagonal_ = std::max((hi - lo).norm(), 1e-300);
@@ -39,18 +40,23 @@ void DensityTool::drag(const Vec3& p) {
 }
 
 void DensityTool::release() {
-    if (editor_) editor_->end_stroke();
+    if (!editor_) return;
+    DensityEdit stroke = editor_->end_stroke();
+    if (history_) history_->record(std::move(stroke));
 }
 
-bool DensityTool::undo() { return editor_ && editor_->undo(); }
-bool DensityTool::redo() { return editor_ && editor_->redo(); }
+void DensityTool::apply(const DensityEdit& edit, bool undo) {
+    if (editor_) editor_->apply(edit, undo);
+}
 
 void DensityTool::save(const std::string& path) const {
     if (editor_) editor_->save(path);
 }
 
 void DensityTool::load(const std::string& path) {
-    if (editor_) editor_->load(path);
+    if (!editor_) return;
+    DensityEdit change = editor_->load(path);
+    if (history_) history_->record(std::move(change));
 }
 
 std::shared_ptr<const SurfaceMesh> DensityTool::take_change() {
@@ -64,7 +70,8 @@ bool DensityTool::panel() {
     const bool was_painting = painting_;
     ImGui::Checkbox("paint with the left button", &painting_);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Shift+drag or the right button still move the camera; Ctrl+Z undoes, Ctrl+Shift+Z redoes");
+        ImGui::SetTooltip("Shift+drag or the right button still move the camera; a stroke is one edit for\n"
+                          "Undo (Ctrl+Z) and Redo (Ctrl+Shift+Z) at the top of the panels");
     static const char* kModes[] = {"raise", "lower", "smooth", "erase"};
     bool changed = ImGui::Combo("brush", &mode_, kModes, IM_ARRAYSIZE(kModes));
     if (ImGui::IsItemHovered())
@@ -80,13 +87,6 @@ bool DensityTool::panel() {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("On: a weight phase from the current points and weights takes the new targets.\n"
                           "Off: the new density is used at the next Reset.");
-    ImGui::BeginDisabled(!editor_->can_undo());
-    if (ImGui::Button("Undo")) undo();
-    ImGui::EndDisabled();
-    ImGui::SameLine();
-    ImGui::BeginDisabled(!editor_->can_redo());
-    if (ImGui::Button("Redo")) redo();
-    ImGui::EndDisabled();
     ImGui::InputText("density file", file_field_, sizeof file_field_);
     if (ImGui::Button("Save density")) {
         try {

@@ -12,8 +12,9 @@ namespace ccbn::viewer {
 
 class DensityTool {
 public:
-    /// A new mesh: a new editor on its density, an empty history.
-    void attach(std::shared_ptr<const SurfaceMesh> mesh);
+    /// A new mesh: a new editor on its density; strokes and loads are
+    /// recorded in `history` (the app's, shared with its other edits).
+    void attach(std::shared_ptr<const SurfaceMesh> mesh, EditHistory* history);
     /// Whether the left button paints (instead of turning the camera).
     bool painting() const { return painting_ && editor_; }
     void set_painting(bool on) { painting_ = on; }
@@ -28,8 +29,8 @@ public:
     void press(const Vec3& p);
     void drag(const Vec3& p);
     void release();
-    bool undo();
-    bool redo();
+    /// An edit of the density taken back (undo) or done again.
+    void apply(const DensityEdit& edit, bool undo);
     /// \throw OutputError / InputError naming the file.
     void save(const std::string& path) const;
     void load(const std::string& path);
@@ -46,6 +47,7 @@ private:
     void apply_brush_fields();
 
     std::unique_ptr<DensityEditor> editor_;
+    EditHistory* history_ = nullptr;
     double diagonal_ = 1;
     std::uint64_t sent_version_ = 0;
     bool painting_ = false;

@@ -88,7 +88,8 @@ void ViewerApp::open_mesh(const std::string& path, const Session* session) {
     error_ = note.empty() ? "" : "note: " + note;
     // The density as loaded is what erase returns to; a session's painted
     // density is where painting goes on from.
-    density_tool_.attach(mesh);
+    history_.clear();
+    density_tool_.attach(mesh, &history_);
     pins_ = start ? start->pinned : std::vector<char>{};
     fit_camera(*live_->latest()->scene);
 }
@@ -205,8 +206,8 @@ void ViewerApp::keyboard_shortcuts() {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureKeyboard) return;
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
-        if (io.KeyShift) density_tool_.redo();
-        else density_tool_.undo();
+        if (io.KeyShift) redo_edit();
+        else undo_edit();
         return;
     }
     if (io.KeyCtrl || io.KeyAlt) return;
@@ -223,14 +224,31 @@ void ViewerApp::keyboard_shortcuts() {
 }
 
 void ViewerApp::set_pin(int i, bool pinned) {
-    if (!live_ || !shown_ || i < 0 || i >= static_cast<int>(shown_->points.size())) return;
-    pins_.resize(shown_->points.size(), 0);
+    if (!live_ || i < 0 || i >= static_cast<int>(live_->latest()->points.size())) return;
+    const std::vector<char> before = pins_;
+    pins_.resize(live_->latest()->points.size(), 0);
     pins_[i] = pinned;
+    history_.record(PinEdit::between(before, pins_));
     live_->set_pinned(pins_);
+}
+
+bool ViewerApp::undo_edit() { return take_edit(history_.undo(), true); }
+bool ViewerApp::redo_edit() { return take_edit(history_.redo(), false); }
+
+bool ViewerApp::take_edit(const Edit* edit, bool undo) {
+    if (!edit) return false;
+    if (const auto* density = std::get_if<DensityEdit>(edit)) {
+        density_tool_.apply(*density, undo);  // reaches the optimizer with the frame's density changes
+    } else if (const auto* pins = std::get_if<PinEdit>(edit)) {
+        pins->apply(pins_, undo);
+        if (live_) live_->set_pinned(pins_);
+    }
+    return true;
 }
 
 void ViewerApp::reset_run() {
     pins_.clear();
+    history_.forget<PinEdit>();  // the pins were of the points a reset replaces
     try {
         live_->reset(n_field_, static_cast<std::uint64_t>(seed_field_), point_classes());
         error_.clear();
@@ -378,6 +396,15 @@ void ViewerApp::draw_panels(int height) {
     ImGui::SetNextWindowSizeConstraints(ImVec2(240, float(height)), ImVec2(900, float(height)));
     ImGui::Begin("ccbn", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
     panel_width_ = ImGui::GetWindowWidth();
+    ImGui::BeginDisabled(!history_.can_undo());
+    if (ImGui::Button("Undo (Ctrl+Z)")) undo_edit();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!history_.can_redo());
+    if (ImGui::Button("Redo (Ctrl+Shift+Z)")) redo_edit();
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("Density strokes, loaded densities and pins; %d edits kept", static_cast<int>(EditHistory::kDefaultLimit));
     mesh_panel();
     optimizer_panel();
     parameters_panel();

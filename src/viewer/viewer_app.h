@@ -11,6 +11,7 @@
 #include "density/density_field.h"
 #include "io/session_file.h"
 #include "density_tool.h"
+#include "edit/edit_history.h"
 #include "live/background_release.h"
 #include "live/live_optimization.h"
 #include "mesh/mesh_loader.h"
@@ -84,6 +85,10 @@ public:
     void open_session(const std::string& path);
     /// Pins (or frees) point i: the vertex phases leave a pinned point where it is.
     void set_pin(int i, bool pinned);
+    /// Takes back (or does again) the last edit: a density stroke or load, a
+    /// pin. False if there is none.
+    bool undo_edit();
+    bool redo_edit();
 
 private:
     void take_latest_snapshot();
@@ -105,6 +110,7 @@ private:
     void painting_input(bool left, bool pressed, bool released, double x, double y);
     /// \throw InputError. `session`: its density, points, weights and pins.
     void open_mesh(const std::string& path, const Session* session);
+    bool take_edit(const Edit* edit, bool undo);
     /// The density and classes chosen in the panels. \throw InputError.
     DensitySpec density_spec() const;
     PointClasses point_classes() const;
@@ -126,6 +132,7 @@ private:
     live::RunSettings settings_;
     DensityTool density_tool_;
     std::vector<char> pins_;  ///< as last sent to the optimizer; cleared by Reset and Load
+    EditHistory history_;     ///< every edit: density strokes and loads, pins
 
     std::string error_, message_;
     std::string pending_load_;

@@ -147,7 +147,7 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         log << "ccbn-viewer: painted " << painted.size() << " dabs, the first at " << painted[0].x() << ' '
             << painted[0].y() << ' ' << painted[0].z() << '\n';
     } else if (v == "undo" || v == "redo") {
-        const bool done = v == "undo" ? app.density_tool().undo() : app.density_tool().redo();
+        const bool done = v == "undo" ? app.undo_edit() : app.redo_edit();
         if (!done) throw std::runtime_error("nothing to " + v);
     } else if (v == "save-density") {
         app.density_tool().save(a.args[0]);

@@ -11,42 +11,29 @@ DensityEditor::DensityEditor(std::shared_ptr<const SurfaceMesh> mesh)
     : mesh_(std::move(mesh)), original_(mesh_->density), density_(original_), painter_(*mesh_), projector_(*mesh_) {}
 
 void DensityEditor::begin_stroke() {
-    if (stroke_active_) end_stroke();
     stroke_active_ = true;
     stroke_before_ = density_;
 }
 
 bool DensityEditor::dab(const Vec3& p) {
-    const bool own_stroke = !stroke_active_;
-    if (own_stroke) begin_stroke();
+    if (!stroke_active_) return false;
     const SurfacePoint at = projector_.closest(p);
     const bool changed = !painter_.paint(brush, at.position, at.triangle, original_, density_).empty();
     if (changed) ++version_;
-    if (own_stroke) end_stroke();
     return changed;
 }
 
-void DensityEditor::end_stroke() {
-    if (!stroke_active_) return;
+DensityEdit DensityEditor::end_stroke() {
+    if (!stroke_active_) return {};
     stroke_active_ = false;
-    record(stroke_before_);
+    DensityEdit edit = DensityEdit::between(stroke_before_, density_);
     stroke_before_.clear();
+    return edit;
 }
 
-void DensityEditor::record(const std::vector<double>& before) { history_.record(DensityEdit::between(before, density_)); }
-
-bool DensityEditor::undo() {
-    end_stroke();
-    if (!history_.undo(density_)) return false;
+void DensityEditor::apply(const DensityEdit& edit, bool undo) {
+    edit.apply(density_, undo);
     ++version_;
-    return true;
-}
-
-bool DensityEditor::redo() {
-    end_stroke();
-    if (!history_.redo(density_)) return false;
-    ++version_;
-    return true;
 }
 
 void DensityEditor::save(const std::string& path) const {
@@ -57,7 +44,7 @@ void DensityEditor::save(const std::string& path) const {
     outputs.commit();
 }
 
-void DensityEditor::load(const std::string& path) {
+DensityEdit DensityEditor::load(const std::string& path) {
     std::vector<double> loaded;
     const bool ply = path.size() >= 4 && path.compare(path.size() - 4, 4, ".ply") == 0;
     if (ply) {
@@ -70,11 +57,10 @@ void DensityEditor::load(const std::string& path) {
     } else {
         loaded = load_density_file(path, mesh_->vertex_count());
     }
-    end_stroke();
-    const std::vector<double> before = density_;
+    DensityEdit edit = DensityEdit::between(density_, loaded);
     density_ = std::move(loaded);
-    record(before);
     ++version_;
+    return edit;
 }
 
 std::shared_ptr<const SurfaceMesh> DensityEditor::painted_mesh() const {

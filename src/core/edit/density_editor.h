@@ -1,7 +1,8 @@
 #pragma once
 // The density as the user paints it: strokes of brush dabs on the surface,
-// undo and redo, and the density file saved and loaded. The viewer drives
-// it from the mouse or a script; it knows nothing of windows.
+// each ending as one edit for the undo history, and the density file saved
+// and loaded. The viewer drives it from the mouse or a script; it knows
+// nothing of windows.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -20,27 +21,24 @@ public:
 
     DensityBrush brush;
 
-    /// A stroke: the dabs between begin and end are one edit for undo.
+    /// A stroke: the dabs between begin and end are one edit.
     void begin_stroke();
-    /// One dab centred at the surface point closest to p (the point under the
-    /// cursor); true if it changed the density. Outside a stroke, it is a
-    /// stroke of its own.
+    /// One dab centred at the surface point closest to p (the point under
+    /// the cursor); true if it changed the density. Needs a stroke begun.
     bool dab(const Vec3& p);
-    void end_stroke();
+    /// What the stroke changed (empty if nothing, or no stroke).
+    DensityEdit end_stroke();
     bool in_stroke() const { return stroke_active_; }
-
-    bool undo();
-    bool redo();
-    bool can_undo() const { return history_.can_undo(); }
-    bool can_redo() const { return history_.can_redo(); }
+    /// An edit of this density taken back (undo) or done again.
+    void apply(const DensityEdit& edit, bool undo);
 
     /// The mesh with a PLY vertex property `density` (what `ccbn density`
     /// writes), written atomically. \throw OutputError.
     void save(const std::string& path) const;
     /// A density for this mesh: a PLY mesh with the same vertices (as
-    /// written by save), or a text file of one value per vertex. It is an
-    /// edit, so undo takes it back. \throw InputError naming the file.
-    void load(const std::string& path);
+    /// written by save), or a text file of one value per vertex; returns the
+    /// change as an edit. \throw InputError naming the file.
+    DensityEdit load(const std::string& path);
 
     const std::vector<double>& density() const { return density_; }
     /// The mesh with the painted density (a new copy after each change).
@@ -49,13 +47,10 @@ public:
     std::uint64_t version() const { return version_; }
 
 private:
-    void record(const std::vector<double>& before);
-
     std::shared_ptr<const SurfaceMesh> mesh_;
     std::vector<double> original_, density_;
     DensityPainter painter_;
     SurfaceProjector projector_;
-    EditHistory history_;
     bool stroke_active_ = false;
     std::vector<double> stroke_before_;
     std::uint64_t version_ = 0;

@@ -1,5 +1,7 @@
 #include "edit/edit_history.h"
 
+#include <algorithm>
+
 namespace ccbn {
 
 DensityEdit DensityEdit::between(const std::vector<double>& before, const std::vector<double>& after) {
@@ -13,29 +15,52 @@ DensityEdit DensityEdit::between(const std::vector<double>& before, const std::v
     return edit;
 }
 
-void EditHistory::record(DensityEdit edit) {
-    if (edit.empty()) return;
+void DensityEdit::apply(std::vector<double>& density, bool undo) const {
+    const std::vector<double>& values = undo ? before : after;
+    for (size_t k = 0; k < vertices.size(); ++k) density[vertices[k]] = values[k];
+}
+
+PinEdit PinEdit::between(const std::vector<char>& before, const std::vector<char>& after) {
+    PinEdit edit;
+    const size_t n = std::max(before.size(), after.size());
+    for (size_t i = 0; i < n; ++i) {
+        const char b = i < before.size() ? before[i] : 0, a = i < after.size() ? after[i] : 0;
+        if (b != a) {
+            edit.points.push_back(static_cast<int>(i));
+            edit.before.push_back(b);
+            edit.after.push_back(a);
+        }
+    }
+    return edit;
+}
+
+void PinEdit::apply(std::vector<char>& pinned, bool undo) const {
+    const std::vector<char>& flags = undo ? before : after;
+    for (size_t k = 0; k < points.size(); ++k) {
+        if (static_cast<size_t>(points[k]) >= pinned.size()) pinned.resize(points[k] + 1, 0);
+        pinned[points[k]] = flags[k];
+    }
+}
+
+void EditHistory::record(Edit edit) {
+    if (std::visit([](const auto& e) { return e.empty(); }, edit)) return;
     undone_.clear();
     done_.push_back(std::move(edit));
     while (done_.size() > limit_) done_.pop_front();
 }
 
-bool EditHistory::undo(std::vector<double>& density) {
-    if (done_.empty()) return false;
-    const DensityEdit& edit = done_.back();
-    for (size_t k = 0; k < edit.vertices.size(); ++k) density[edit.vertices[k]] = edit.before[k];
+const Edit* EditHistory::undo() {
+    if (done_.empty()) return nullptr;
     undone_.push_back(std::move(done_.back()));
     done_.pop_back();
-    return true;
+    return &undone_.back();
 }
 
-bool EditHistory::redo(std::vector<double>& density) {
-    if (undone_.empty()) return false;
-    const DensityEdit& edit = undone_.back();
-    for (size_t k = 0; k < edit.vertices.size(); ++k) density[edit.vertices[k]] = edit.after[k];
+const Edit* EditHistory::redo() {
+    if (undone_.empty()) return nullptr;
     done_.push_back(std::move(undone_.back()));
     undone_.pop_back();
-    return true;
+    return &done_.back();
 }
 
 void EditHistory::clear() {

@@ -2,6 +2,7 @@
 add_executable(ccbn-viewer
   density_tool.cpp
   headless_fallback.cpp
+  history_plot.cpp
   main.cpp
   viewer_app.cpp
   viewer_script.cpp)

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <utility>
 
-#include "util/errors.h"
+#include "history_plot.h"
 #include "io/optimizer_report.h"
 #include "io/point_set_io.h"
 #include "io/sample_output.h"
@@ -22,6 +22,7 @@
 #include "render/gl.h"
 #include "render/image.h"
 #include "report/color_bar_labels.h"
+#include "util/errors.h"
 #include "util/output_files.h"
 
 namespace ccbn::viewer {
@@ -541,15 +542,15 @@ void ViewerApp::statistics_panel() {
     if (s.feature_points > 0) ImGui::Text("on feature curves: %d points, %d at corners", s.feature_points, s.corner_points);
     ImGui::Text("last step %.1f ms", 1e3 * s.last_step_seconds);
     if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
-    std::vector<float> log_std, functional;
+    HistoryPlot capacity{"capacity rel std", {}, {}, true}, energy{"F", {}, {}, false};
     for (const HistoryRow& row : s.history) {
-        log_std.push_back(float(std::log10(std::max(row.capacity_rel_std, 1e-16))));
-        functional.push_back(float(row.functional));
+        capacity.steps.push_back(row.step), capacity.values.push_back(row.capacity_rel_std);
+        energy.steps.push_back(row.step), energy.values.push_back(row.functional);
     }
-    if (!log_std.empty()) {
-        ImGui::PlotLines("log10 cap std", log_std.data(), int(log_std.size()), 0, nullptr, FLT_MAX, FLT_MAX, ImVec2(0, 70));
-        ImGui::PlotLines("F", functional.data(), int(functional.size()), 0, nullptr, FLT_MAX, FLT_MAX, ImVec2(0, 70));
-    }
+    ImGui::Checkbox("log scale for F", &energy_log_scale_);
+    energy.log_scale = energy_log_scale_;
+    draw_history_plot(capacity, 70);
+    draw_history_plot(energy, 70);
 }
 
 void ViewerApp::view_panel() {
@@ -560,8 +561,8 @@ void ViewerApp::view_panel() {
         ImGui::SetTooltip("cells: one colour per cell; error: capacity / target - 1 per cell; valence: number of\n"
                           "neighbouring cells; density: rho on the mesh; class: the point's capacity class");
     float range = float(style_.error_range);
-    restyle |= ImGui::SliderFloat("error range (0: auto)", &range, 0.0f, 0.5f, "%.4f", ImGuiSliderFlags_Logarithmic);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The relative capacity error at the ends of the error colouring");
+    restyle |= ImGui::SliderFloat("error range", &range, 0.0f, 0.5f, "%.4f", ImGuiSliderFlags_Logarithmic);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The relative capacity error at the ends of the error colouring (0: automatic)");
     if (restyle && live_) {
         style_.coloring = static_cast<scene::CellColoring>(coloring);
         style_.error_range = range;

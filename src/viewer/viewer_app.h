@@ -131,6 +131,7 @@ private:
     std::shared_ptr<const live::Snapshot> staged_;  ///< the next, or shown_
     live::RunSettings settings_;
     DensityTool density_tool_;
+    bool energy_log_scale_ = false;
     std::vector<char> pins_;  ///< as last sent to the optimizer; cleared by Reset and Load
     EditHistory history_;     ///< every edit: density strokes and loads, pins
 

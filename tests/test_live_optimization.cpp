@@ -107,6 +107,32 @@ TEST(LiveOptimization, APaintedDensityIsTakenUpWarmFromTheCurrentPoints) {
     EXPECT_GT(upper_after, upper_before + 40) << "the points moved to where the density is higher";
 }
 
+TEST(LiveOptimization, PointEditsChangeThePointListAndTheRunGoesOn) {
+    live::LiveOptimization live(sphere(), settings(100), scene::SceneStyle{});
+    auto start = live.latest();
+    const Vec3 moved = start->points[5] * 0.999, added = start->points[7] * 1.001;
+    live.edit_points({PointEdit::Kind::Move, 5, start->points[5], moved});
+    live.edit_points({PointEdit::Kind::Add, 100, added, added});
+    live.edit_points({PointEdit::Kind::Delete, 0, start->points[0], start->points[0]});
+    // Paused: once the three edits are in, no newer snapshot comes.
+    std::shared_ptr<const live::Snapshot> edited = start;
+    for (auto next = live.wait_newer(edited->version, 2); next->version > edited->version;
+         next = live.wait_newer(edited->version, 1))
+        edited = next;
+    ASSERT_EQ(edited->points.size(), 100u) << "100 + 1 added - 1 deleted";
+    // Point 0 is gone: the others moved down one place; the added one is last.
+    // (Back on the faceted sphere: within its facets' depth of where they were put.)
+    EXPECT_LT((edited->points[4] - moved).norm(), 1e-2) << "point 5, moved, is now number 4";
+    EXPECT_NE(edited->points[4], start->points[4]);
+    EXPECT_LT((edited->points[99] - added).norm(), 1e-2);
+    EXPECT_EQ(edited->points[1], start->points[2]);
+    EXPECT_EQ(edited->targets.size(), 100u);
+    live.start();
+    auto done = run_to_end(live);
+    EXPECT_EQ(done->state.phase, Phase::Done) << done->state.message;
+    EXPECT_TRUE(done->state.converged);
+}
+
 TEST(LiveOptimization, StepPauseResetAndParameters) {
     live::LiveOptimization live(sphere(), settings(150), scene::SceneStyle{});
     auto v0 = live.latest()->version;

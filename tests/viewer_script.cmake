@@ -181,3 +181,39 @@ if(NOT a STREQUAL b)
   message(FATAL_ERROR "ccbn sample --session moved pinned point ${pinned}: ${a} -> ${b}")
 endif()
 message(STATUS "the session reopened bit for bit; its batch run kept pin ${pinned}")
+
+# Points moved, added and deleted: n follows, undo puts a deleted point
+# back, and a point dragged and then pinned ends the run where it was put.
+file(WRITE "${WORK}/points.txt" "
+frames 10
+drag 830 360 900 300
+frames 40
+pin 900 300
+add 700 400
+delete 1000 250
+undo
+run-to-end 120
+save-points ${WORK}/edited.xyz
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/points.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 300)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "moved ([0-9]+) to ([-0-9.e]+) ([-0-9.e]+) ([-0-9.e]+)")
+  message(FATAL_ERROR "the point script failed (${rc}):\n${out}\n${err}")
+endif()
+set(dragged ${CMAKE_MATCH_1})
+set(target ${CMAKE_MATCH_2} ${CMAKE_MATCH_3} ${CMAKE_MATCH_4})
+if(NOT out MATCHES "viewer: pinned ${dragged}\n" OR NOT out MATCHES "phase done step [0-9]+ n 301 ")
+  message(FATAL_ERROR "the dragged point ${dragged} was not the one pinned, or n is not 300 + 1 added:\n${out}")
+endif()
+file(STRINGS "${WORK}/edited.xyz" lines)
+list(LENGTH lines count)
+if(NOT count EQUAL 301)
+  message(FATAL_ERROR "${count} points saved, not 301")
+endif()
+# The cursor's surface point comes from the float depth buffer: the point
+# is on the surface within 1e-3 of it.
+execute_process(COMMAND ${PYTHON} ${CHECKER} ${WORK}/edited.xyz ${target} 1e-3 OUTPUT_VARIABLE counts)
+if(NOT counts MATCHES "near 1 ")
+  message(FATAL_ERROR "no point ended where point ${dragged} was dragged and pinned (${target}): ${counts}")
+endif()
+message(STATUS "dragged point ${dragged} stayed where it was put; n 301")

@@ -128,6 +128,33 @@ void LiveOptimization::set_pinned(std::vector<char> pinned) {
     changed_.notify_all();
 }
 
+void LiveOptimization::edit_points(const PointEdit& edit) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.point_edits.push_back(edit);
+    changed_.notify_all();
+}
+
+void LiveOptimization::apply_point_edits(const std::vector<PointEdit>& edits) {
+    WarmStart state = current_state();
+    if (state.pinned.empty()) state.pinned.assign(state.points.size(), 0);
+    for (const PointEdit& e : edits) {
+        const int n = static_cast<int>(state.points.size());
+        if (e.kind == PointEdit::Kind::Move && e.index >= 0 && e.index < n) {
+            state.points[e.index] = e.to;
+        } else if (e.kind == PointEdit::Kind::Add && e.index >= 0 && e.index <= n) {
+            state.points.insert(state.points.begin() + e.index, e.to);
+            state.weights.insert(state.weights.begin() + e.index, e.weight);
+            state.pinned.insert(state.pinned.begin() + e.index, e.pinned);
+        } else if (e.kind == PointEdit::Kind::Delete && e.index >= 0 && e.index < n && n > 1) {
+            state.points.erase(state.points.begin() + e.index);
+            state.weights.erase(state.weights.begin() + e.index);
+            state.pinned.erase(state.pinned.begin() + e.index);
+        }
+    }
+    settings_.n = static_cast<int>(state.points.size());
+    optimizer_ = make_optimizer(settings_, &state);
+}
+
 void LiveOptimization::set_style(const scene::SceneStyle& style) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.style = style;
@@ -154,6 +181,7 @@ void LiveOptimization::thread_main() {
             pending_.style.reset();
             pending_.density_mesh.reset();
             pending_.pinned.reset();
+            pending_.point_edits.clear();
         }
         if (work.quit) return;
         std::string error;
@@ -171,6 +199,7 @@ void LiveOptimization::thread_main() {
                     settings_ = *work.reset;
                 }
                 if (work.pinned && !work.reset) optimizer_->set_pinned(*work.pinned);
+                if (!work.point_edits.empty() && !work.reset) apply_point_edits(work.point_edits);
                 if (work.params) {
                     optimizer_->set_params(*work.params);
                     settings_.params = *work.params;

@@ -13,6 +13,7 @@
 #include <tbb/task_arena.h>
 #include <thread>
 
+#include "edit/edit_history.h"
 #include "optimize/capacity_optimizer.h"
 #include "sampling/point_classes.h"
 #include "render/scene.h"
@@ -77,6 +78,10 @@ public:
     void set_density(std::shared_ptr<const SurfaceMesh> mesh, bool warm);
     /// One flag per point (or empty): pinned points stay put in vertex phases.
     void set_pinned(std::vector<char> pinned);
+    /// A point moved, added or deleted (in the order given): the run goes
+    /// on from the edited points and weights (a new point's weight is 0),
+    /// and n and the targets follow.
+    void edit_points(const PointEdit& edit);
     void set_style(const scene::SceneStyle& style);
 
     /// The newest snapshot (never null after construction); lock-free for the caller.
@@ -96,8 +101,10 @@ private:
         std::shared_ptr<const SurfaceMesh> density_mesh;
         bool warm = false;
         std::optional<std::vector<char>> pinned;
+        std::vector<PointEdit> point_edits;
         bool has_work() const {
-            return quit || running || manual != Manual::None || reset || params || style || density_mesh || pinned;
+            return quit || running || manual != Manual::None || reset || params || style || density_mesh || pinned ||
+                   !point_edits.empty();
         }
     };
 
@@ -106,6 +113,7 @@ private:
     std::unique_ptr<CapacityOptimizer> make_optimizer(const RunSettings& settings, const WarmStart* start = nullptr) const;
     /// The current run's points, weights and pins.
     WarmStart current_state() const;
+    void apply_point_edits(const std::vector<PointEdit>& edits);
     void thread_main();
     void publish(const std::string& error = "");
 

@@ -65,13 +65,13 @@ std::shared_ptr<const SurfaceMesh> DensityTool::take_change() {
     return editor_->painted_mesh();
 }
 
-bool DensityTool::panel() {
-    if (!editor_ || !ImGui::CollapsingHeader("Density brush")) return false;
-    const bool was_painting = painting_;
-    ImGui::Checkbox("paint with the left button", &painting_);
+std::optional<bool> DensityTool::panel() {
+    if (!editor_ || !ImGui::CollapsingHeader("Density brush")) return std::nullopt;
+    bool painting = painting_;
+    const bool switched = ImGui::Checkbox("paint with the left button", &painting);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Shift+drag or the right button still move the camera; a stroke is one edit for\n"
-                          "Undo (Ctrl+Z) and Redo (Ctrl+Shift+Z) at the top of the panels");
+        ImGui::SetTooltip("The same as 'left button: paint the density' at the top. Shift+drag or the right button\n"
+                          "still move the camera; a stroke is one edit for Undo (Ctrl+Z) and Redo (Ctrl+Shift+Z)");
     static const char* kModes[] = {"raise", "lower", "smooth", "erase"};
     bool changed = ImGui::Combo("brush", &mode_, kModes, IM_ARRAYSIZE(kModes));
     if (ImGui::IsItemHovered())
@@ -106,7 +106,7 @@ bool DensityTool::panel() {
         }
     }
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
-    return painting_ && !was_painting;
+    return switched ? std::optional<bool>(painting) : std::nullopt;
 }
 
 }  // namespace ccbn::viewer

@@ -37,8 +37,9 @@ public:
 
     /// The painted mesh if the density changed since the last call.
     std::shared_ptr<const SurfaceMesh> take_change();
-    /// The panel's widgets, inside the app's window. True if painting was just switched on.
-    bool panel();
+    /// The panel's widgets, inside the app's window; the paint checkbox's
+    /// new value when the user switched it.
+    std::optional<bool> panel();
     DensityEditor* editor() { return editor_.get(); }
     /// The painted density (empty without a mesh).
     std::vector<double> density() const { return editor_ ? editor_->density() : std::vector<double>{}; }

@@ -92,6 +92,7 @@ void ViewerApp::open_mesh(const std::string& path, const Session* session) {
     history_.clear();
     density_tool_.attach(mesh, &history_);
     pins_ = start ? start->pinned : std::vector<char>{};
+    point_count_ = static_cast<int>(live_->latest()->points.size());
     fit_camera(*live_->latest()->scene);
 }
 
@@ -243,15 +244,19 @@ bool ViewerApp::take_edit(const Edit* edit, bool undo) {
     } else if (const auto* pins = std::get_if<PinEdit>(edit)) {
         pins->apply(pins_, undo);
         if (live_) live_->set_pinned(pins_);
+    } else if (const auto* point = std::get_if<PointEdit>(edit); point && live_) {
+        edit_points(undo ? point->inverse() : *point);
     }
     return true;
 }
 
 void ViewerApp::reset_run() {
     pins_.clear();
-    history_.forget<PinEdit>();  // the pins were of the points a reset replaces
+    history_.forget<PinEdit>();  // the pins and point edits were of the points a reset replaces
+    history_.forget<PointEdit>();
     try {
         live_->reset(n_field_, static_cast<std::uint64_t>(seed_field_), point_classes());
+        point_count_ = n_field_;
         error_.clear();
     } catch (const std::exception& e) {
         error_ = e.what();
@@ -288,9 +293,12 @@ void ViewerApp::handle_input() {
     bool left = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     bool right = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
-    if (density_tool_.painting() && !shift) {
+    if (tool_ == Tool::Paint && density_tool_.painting() && !shift) {
         painting_input(left, ImGui::IsMouseClicked(0), ImGui::IsMouseReleased(0), x, y);
         left = false;  // the left button paints; the camera stays
+    } else if (tool_ != Tool::Camera && tool_ != Tool::Paint && !shift) {
+        point_tool_input(ImGui::IsMouseClicked(0), ImGui::IsMouseReleased(0), x, y);
+        left = false;
     } else {
         if (ImGui::IsMouseClicked(0)) press_x_ = x, press_y_ = y;
         if (ImGui::IsMouseReleased(0) && std::abs(x - press_x_) + std::abs(y - press_y_) < 3) pick(x, y);
@@ -298,6 +306,63 @@ void ViewerApp::handle_input() {
     if (left && !shift) camera_.orbit(float(3.0 * dx / w), float(3.0 * dy / h));
     if (right || (left && shift)) camera_.pan(float(dx / h), float(dy / h));
     if (io.MouseWheel != 0) camera_.zoom(io.MouseWheel > 0 ? 0.9f : 1.0f / 0.9f);
+}
+
+void ViewerApp::point_tool_input(bool pressed, bool released, double x, double y) {
+    // Move: press on a cell, release where its point goes. Add and delete:
+    // a click.
+    if (pressed) {
+        press_x_ = x, press_y_ = y;
+        drag_from_ = tool_ == Tool::MovePoint ? pick(x, y) : -1;
+    }
+    if (!released) return;
+    if (tool_ == Tool::MovePoint && drag_from_ >= 0) {
+        if (const std::optional<Vec3> to = surface_point_at(x, y)) move_point(drag_from_, *to);
+    } else if (tool_ == Tool::AddPoint) {
+        if (const std::optional<Vec3> at = surface_point_at(x, y)) add_point(*at);
+    } else if (tool_ == Tool::DeletePoint) {
+        const int i = pick(x, y);
+        if (i >= 0) delete_point(i);
+    }
+    drag_from_ = -1;
+}
+
+void ViewerApp::edit_points(const PointEdit& edit) {
+    // The pins follow the point list; the optimizer thread applies the
+    // same edit to its points and weights.
+    if (edit.kind == PointEdit::Kind::Add && !pins_.empty())
+        pins_.insert(pins_.begin() + std::min<size_t>(edit.index, pins_.size()), edit.pinned);
+    if (edit.kind == PointEdit::Kind::Delete && edit.index < static_cast<int>(pins_.size()))
+        pins_.erase(pins_.begin() + edit.index);
+    if (edit.kind == PointEdit::Kind::Add) ++point_count_;
+    if (edit.kind == PointEdit::Kind::Delete) --point_count_;
+    if (picked_ >= 0 && edit.kind != PointEdit::Kind::Move) picked_ = -1;
+    live_->edit_points(edit);
+}
+
+void ViewerApp::move_point(int i, const Vec3& to) {
+    if (!live_ || i < 0 || i >= static_cast<int>(live_->latest()->points.size())) return;
+    PointEdit edit{PointEdit::Kind::Move, i, live_->latest()->points[i], to};
+    history_.record(edit);
+    edit_points(edit);
+}
+
+int ViewerApp::add_point(const Vec3& at) {
+    if (!live_) return -1;
+    PointEdit edit{PointEdit::Kind::Add, point_count_, at, at};
+    history_.record(edit);
+    edit_points(edit);
+    return edit.index;
+}
+
+void ViewerApp::delete_point(int i) {
+    if (!live_) return;
+    const auto latest = live_->latest();
+    if (i < 0 || i >= static_cast<int>(latest->points.size()) || point_count_ < 2) return;
+    PointEdit edit{PointEdit::Kind::Delete, i, latest->points[i], latest->points[i], latest->weights[i],
+                   static_cast<char>(i < static_cast<int>(pins_.size()) && pins_[i])};
+    history_.record(edit);
+    edit_points(edit);
 }
 
 void ViewerApp::painting_input(bool left, bool pressed, bool released, double x, double y) {
@@ -346,6 +411,12 @@ bool ViewerApp::finished() const {
     if (!live_) return true;
     const Phase phase = live_->latest()->state.phase;
     return phase == Phase::Done || phase == Phase::Failed;
+}
+
+void ViewerApp::set_tool(Tool tool) {
+    if (tool == Tool::Paint && tool_ != Tool::Paint) set_coloring(scene::CellColoring::Density);  // shows what is painted
+    tool_ = tool;
+    density_tool_.set_painting(tool == Tool::Paint);
 }
 
 void ViewerApp::set_coloring(scene::CellColoring coloring) {
@@ -405,12 +476,19 @@ void ViewerApp::draw_panels(int height) {
     if (ImGui::Button("Redo (Ctrl+Shift+Z)")) redo_edit();
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-        ImGui::SetTooltip("Density strokes, loaded densities and pins; %d edits kept", static_cast<int>(EditHistory::kDefaultLimit));
+        ImGui::SetTooltip("Density strokes, loaded densities, pins and point edits; %d edits kept",
+                          static_cast<int>(EditHistory::kDefaultLimit));
+    static const char* kTools[] = {"turn the camera", "paint the density", "move a point", "add a point", "delete a point"};
+    int tool = static_cast<int>(tool_);
+    if (ImGui::Combo("left button", &tool, kTools, IM_ARRAYSIZE(kTools))) set_tool(static_cast<Tool>(tool));
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Shift+drag and the right button always move the camera. Move: press on a cell, release\n"
+                          "where its point goes; add and delete: a click. The optimizer goes on from the edit.");
     mesh_panel();
     optimizer_panel();
     parameters_panel();
     statistics_panel();
-    if (density_tool_.panel()) set_coloring(scene::CellColoring::Density);  // painting shows what is painted
+    if (const std::optional<bool> paint = density_tool_.panel()) set_tool(*paint ? Tool::Paint : Tool::Camera);
     view_panel();
     export_panel();
     picked_panel();

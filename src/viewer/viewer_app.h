@@ -85,8 +85,16 @@ public:
     void open_session(const std::string& path);
     /// Pins (or frees) point i: the vertex phases leave a pinned point where it is.
     void set_pin(int i, bool pinned);
+    /// What the left button does in the 3D view.
+    enum class Tool { Camera, Paint, MovePoint, AddPoint, DeletePoint };
+    void set_tool(Tool tool);
+    /// Point edits: the optimizer goes on from the edited points (n and the
+    /// targets follow). add_point returns the new point's index.
+    void move_point(int i, const Vec3& to);
+    int add_point(const Vec3& at);
+    void delete_point(int i);
     /// Takes back (or does again) the last edit: a density stroke or load, a
-    /// pin. False if there is none.
+    /// pin, a point moved, added or deleted. False if there is none.
     bool undo_edit();
     bool redo_edit();
 
@@ -111,6 +119,8 @@ private:
     /// \throw InputError. `session`: its density, points, weights and pins.
     void open_mesh(const std::string& path, const Session* session);
     bool take_edit(const Edit* edit, bool undo);
+    void point_tool_input(bool pressed, bool released, double x, double y);
+    void edit_points(const PointEdit& edit);
     /// The density and classes chosen in the panels. \throw InputError.
     DensitySpec density_spec() const;
     PointClasses point_classes() const;
@@ -132,6 +142,9 @@ private:
     live::RunSettings settings_;
     DensityTool density_tool_;
     bool energy_log_scale_ = false;
+    Tool tool_ = Tool::Camera;
+    int drag_from_ = -1;               ///< the point being moved, or -1
+    int point_count_ = 0;  ///< with the point edits sent, which the snapshots may not show yet
     std::vector<char> pins_;  ///< as last sent to the optimizer; cleared by Reset and Load
     EditHistory history_;     ///< every edit: density strokes and loads, pins
 

@@ -3,6 +3,8 @@
 #include <GLFW/glfw3.h>
 
 #include <cmath>
+#include <iomanip>
+#include <optional>
 #include <stdexcept>
 
 #include "density/density_painter.h"
@@ -76,7 +78,10 @@ void ViewerScript::check(const Action& a) const {
     } else if (v == "paint") {
         if (a.args.empty() || a.args.size() % 2 != 0) throw std::invalid_argument("paint takes pairs of window coordinates X Y");
         for (const std::string& c : a.args) number(c, "the coordinate");
-    } else if (v == "pick" || v == "pin" || v == "unpin") {
+    } else if (v == "drag") {
+        arity(4, 4);
+        for (const std::string& c : a.args) number(c, "the coordinate");
+    } else if (v == "pick" || v == "pin" || v == "unpin" || v == "add" || v == "delete") {
         arity(2, 2);
         number(a.args[0], "the coordinate"), number(a.args[1], "the coordinate");
     } else if (v == "colour" || v == "color") {
@@ -163,6 +168,23 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         if (picked < 0) throw std::runtime_error("no cell at " + a.args[0] + "," + a.args[1] + " to " + v);
         app.set_pin(picked, v == "pin");
         log << "ccbn-viewer: " << v << "ned " << picked << '\n';
+    } else if (v == "drag") {
+        const int i = app.pick(number(a.args[0], ""), number(a.args[1], ""));
+        const std::optional<Vec3> to = app.surface_point_at(number(a.args[2], ""), number(a.args[3], ""));
+        if (i < 0) throw std::runtime_error("no cell at " + a.args[0] + "," + a.args[1] + " to drag");
+        if (!to) throw std::runtime_error("no surface at " + a.args[2] + "," + a.args[3] + " to drag to");
+        app.move_point(i, *to);
+        log << "ccbn-viewer: moved " << i << " to " << std::setprecision(17) << to->x() << ' ' << to->y() << ' '
+            << to->z() << std::setprecision(6) << '\n';
+    } else if (v == "add") {
+        const std::optional<Vec3> at = app.surface_point_at(number(a.args[0], ""), number(a.args[1], ""));
+        if (!at) throw std::runtime_error("no surface at " + a.args[0] + "," + a.args[1] + " to add a point on");
+        log << "ccbn-viewer: added " << app.add_point(*at) << '\n';
+    } else if (v == "delete") {
+        const int i = app.pick(number(a.args[0], ""), number(a.args[1], ""));
+        if (i < 0) throw std::runtime_error("no cell at " + a.args[0] + "," + a.args[1] + " to delete");
+        app.delete_point(i);
+        log << "ccbn-viewer: deleted " << i << '\n';
     } else if (v == "save-session") {
         app.save_session(a.args[0]);
     } else if (v == "open-session") {

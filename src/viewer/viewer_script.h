@@ -15,6 +15,8 @@
 //   colour NAME              plain, cells, error, valence, density, class
 //   pick X Y                 click on the cell there
 //   pin X Y | unpin X Y      pin (or free) the point of the cell there
+//   drag X0 Y0 X1 Y1         move the point of the cell at X0 Y0 to the surface at X1 Y1
+//   add X Y | delete X Y     a new point on the surface there; the point of the cell there
 //   save-session FILE | open-session FILE
 //   save-points FILE | screenshot FILE
 //

@@ -42,6 +42,16 @@ void PinEdit::apply(std::vector<char>& pinned, bool undo) const {
     }
 }
 
+PointEdit PointEdit::inverse() const {
+    PointEdit back = *this;
+    switch (kind) {
+        case Kind::Move: std::swap(back.from, back.to); break;
+        case Kind::Add: back.kind = Kind::Delete, back.from = to; break;
+        case Kind::Delete: back.kind = Kind::Add, back.to = from; break;
+    }
+    return back;
+}
+
 void EditHistory::record(Edit edit) {
     if (std::visit([](const auto& e) { return e.empty(); }, edit)) return;
     undone_.clear();

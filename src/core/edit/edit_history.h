@@ -12,6 +12,8 @@
 #include <variant>
 #include <vector>
 
+#include "mesh/surface_mesh.h"
+
 namespace ccbn {
 
 /// The vertices a density stroke changed, with their values before and after.
@@ -38,7 +40,21 @@ struct PinEdit {
     void apply(std::vector<char>& pinned, bool undo) const;
 };
 
-using Edit = std::variant<DensityEdit, PinEdit>;
+/// One point moved, added or deleted. Undo moves it back, deletes the
+/// added one, or puts the deleted one back where it was in the list.
+struct PointEdit {
+    enum class Kind { Move, Add, Delete };
+    Kind kind = Kind::Move;
+    int index = 0;    ///< in the point list (Add: where the new point goes)
+    Vec3 from, to;    ///< Move: before and after; Add: `to`; Delete: `from`
+    double weight = 0;  ///< Delete: the point's weight, back with it on undo
+    char pinned = 0;    ///< Delete: its pin
+    bool empty() const { return kind == Kind::Move && from == to; }
+    /// The edit that undoes this one.
+    PointEdit inverse() const;
+};
+
+using Edit = std::variant<DensityEdit, PinEdit, PointEdit>;
 
 class EditHistory {
 public:

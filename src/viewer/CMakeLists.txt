@@ -1,9 +1,11 @@
 # The interactive viewer: GLFW window, Dear ImGui panels, libGL.
 add_executable(ccbn-viewer
+  config_folder.cpp
   density_tool.cpp
   headless_fallback.cpp
   history_plot.cpp
   main.cpp
+  recent_files.cpp
   viewer_app.cpp
   viewer_script.cpp)
 target_link_libraries(ccbn-viewer PRIVATE ccbn_core ccbn_render ccbn_scene ccbn_report ccbn_live ccbn_imgui_backends glfw OpenGL::GL CLI11::CLI11)

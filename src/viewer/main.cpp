@@ -6,14 +6,13 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "config_folder.h"
 #include "headless_fallback.h"
 #include "render/image.h"
 #include "render/offscreen_target.h"
@@ -159,36 +158,20 @@ bool advance_script(ccbn::viewer::ViewerScript& script, ccbn::viewer::ViewerApp&
     return false;
 }
 
-/// Where the panels' layout is kept between runs: $XDG_CONFIG_HOME/ccbn/imgui.ini
-/// (default ~/.config), never the working folder; "" if there is no such
-/// folder and it cannot be made.
-std::string layout_file() {
-    namespace fs = std::filesystem;
-    const char* config = std::getenv("XDG_CONFIG_HOME");
-    const char* home = std::getenv("HOME");
-    fs::path folder;
-    if (config && *config) folder = fs::path(config) / "ccbn";
-    else if (home && *home) folder = fs::path(home) / ".config" / "ccbn";
-    else return "";
-    std::error_code error;
-    fs::create_directories(folder, error);
-    if (error || !fs::is_directory(folder, error)) return "";
-    return (folder / "imgui.ini").string();
-}
-
 int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerScript* script) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     // Scripted runs start from the default layout and leave none behind.
     const bool scripted = args.frames > 0 || script;
     static std::string layout;  // ImGui keeps the pointer
-    layout = scripted ? "" : layout_file();
+    layout = scripted ? "" : ccbn::viewer::config_file("imgui.ini");
     ImGui::GetIO().IniFilename = layout.empty() ? nullptr : layout.c_str();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     int status = 0;
     {
         ccbn::viewer::ViewerApp app(window, args.n, args.seed);
+        if (!scripted) app.remember_recent_files(ccbn::viewer::config_file("recent-files.txt"));
         app_for_drop = &app;
         glfwSetDropCallback(window, on_drop);
         app.set_features(args.features);

@@ -50,6 +50,7 @@ ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_f
 bool ViewerApp::load_mesh(const std::string& path) {
     try {
         open_mesh(path, nullptr);
+        recent_.add(path);
         return true;
     } catch (const std::exception& e) {
         error_ = e.what();
@@ -128,6 +129,7 @@ void ViewerApp::open_session(const std::string& path) {
     open_mesh(session_mesh_path(path, s), &s);
     if (s.view.contains("camera")) camera_ = render::camera_from_json(s.view["camera"], path);
     std::snprintf(session_field_, sizeof session_field_, "%s", path.c_str());
+    recent_.add(path);
 }
 
 DensitySpec ViewerApp::density_spec() const {
@@ -501,6 +503,7 @@ void ViewerApp::mesh_panel() {
     if (ImGui::Button("Load")) load_mesh(path_field_);
     ImGui::SameLine();
     ImGui::TextDisabled("(or drop a file on the window)");
+    recent_files_menu();
     // The order of DensityMode: as loaded, uniform, lfs, curvature, file.
     static const char* kDensityModes[] = {"as loaded", "uniform", "lfs (1/lfs^2)", "curvature", "file"};
     ImGui::Combo("density", &density_mode_, kDensityModes, IM_ARRAYSIZE(kDensityModes));
@@ -522,6 +525,19 @@ void ViewerApp::mesh_panel() {
     if (ImGui::Button("Open session")) report_errors(error_, [&] { open_session(session_field_); });
     if (!error_.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", error_.c_str());
     if (topology_) ImGui::TextWrapped("%s", describe(*topology_).c_str());
+}
+
+void ViewerApp::recent_files_menu() {
+    // Sessions (.json) reopen as sessions, anything else loads as a mesh.
+    if (recent_.paths().empty() || !ImGui::BeginCombo("recent", "open a recent file")) return;
+    std::string chosen;
+    for (const std::string& path : recent_.paths())
+        if (ImGui::Selectable(path.c_str())) chosen = path;
+    ImGui::EndCombo();
+    if (chosen.empty()) return;
+    const bool session = chosen.size() > 5 && chosen.compare(chosen.size() - 5, 5, ".json") == 0;
+    if (session) report_errors(error_, [&] { open_session(chosen); });
+    else load_mesh(chosen);
 }
 
 void ViewerApp::optimizer_panel() {

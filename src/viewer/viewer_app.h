@@ -11,6 +11,7 @@
 #include "density/density_field.h"
 #include "io/session_file.h"
 #include "density_tool.h"
+#include "recent_files.h"
 #include "edit/edit_history.h"
 #include "live/background_release.h"
 #include "live/live_optimization.h"
@@ -27,6 +28,8 @@ class ViewerApp {
 public:
     ViewerApp(GLFWwindow* window, int n, int seed);
 
+    /// Keeps the recent files in `store` between runs (scripted runs keep none).
+    void remember_recent_files(const std::string& store) { recent_ = RecentFiles(store); }
     /// Loads a mesh; on failure keeps the current one and shows the error.
     bool load_mesh(const std::string& path);
     void request_load(const std::string& path) { pending_load_ = path; }
@@ -109,6 +112,7 @@ private:
     void keyboard_shortcuts();
     void reset_run();
     void mesh_panel();
+    void recent_files_menu();
     void view_panel();
     void optimizer_panel();
     void parameters_panel();
@@ -147,6 +151,7 @@ private:
     int point_count_ = 0;  ///< with the point edits sent, which the snapshots may not show yet
     std::vector<char> pins_;  ///< as last sent to the optimizer; cleared by Reset and Load
     EditHistory history_;     ///< every edit: density strokes and loads, pins
+    RecentFiles recent_;
 
     std::string error_, message_;
     std::string pending_load_;

@@ -19,24 +19,36 @@ void DensityTool::attach(std::shared_ptr<const SurfaceMesh> mesh, EditHistory* h
 
 void DensityTool::set_brush(BrushMode mode, double radius_fraction, double strength) {
     mode_ = static_cast<int>(mode);
+    radius_in_pixels_ = false;
     radius_fraction_ = static_cast<float>(radius_fraction);
     strength_ = static_cast<float>(strength);
     apply_brush_fields();
 }
 
-void DensityTool::apply_brush_fields() {
-    if (!editor_) return;
-    editor_->brush = {static_cast<BrushMode>(mode_), radius_fraction_ * diagonal_, strength_};
+void DensityTool::set_brush_in_pixels(BrushMode mode, double pixels, double strength) {
+    mode_ = static_cast<int>(mode);
+    radius_in_pixels_ = true;
+    radius_pixels_ = static_cast<float>(pixels);
+    strength_ = static_cast<float>(strength);
+    apply_brush_fields();
 }
 
-void DensityTool::press(const Vec3& p) {
+void DensityTool::apply_brush_fields(double pixel_size) {
+    if (!editor_) return;
+    const double radius = radius_in_pixels_ ? radius_pixels_ * pixel_size : radius_fraction_ * diagonal_;
+    editor_->brush = {static_cast<BrushMode>(mode_), radius, strength_};
+}
+
+void DensityTool::press(const Vec3& p, double pixel_size) {
     if (!editor_) return;
     editor_->begin_stroke();
-    editor_->dab(p);
+    drag(p, pixel_size);
 }
 
-void DensityTool::drag(const Vec3& p) {
-    if (editor_ && editor_->in_stroke()) editor_->dab(p);
+void DensityTool::drag(const Vec3& p, double pixel_size) {
+    if (!editor_ || !editor_->in_stroke()) return;
+    apply_brush_fields(pixel_size);
+    editor_->dab(p);
 }
 
 void DensityTool::release() {
@@ -77,10 +89,17 @@ std::optional<bool> DensityTool::panel() {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("raise: rho * (1 + f); lower: rho / (1 + f); smooth: towards the one-ring mean; "
                           "erase: back to the loaded density. f = strength (1 - (d/r)^2)^2");
-    changed |= ImGui::SliderFloat("radius", &radius_fraction_, 0.002f, 0.5f, "%.3f of the diagonal",
-                                  ImGuiSliderFlags_Logarithmic);
-    ImGui::SameLine();
-    ImGui::TextDisabled("= %.3g", radius_fraction_ * diagonal_);
+    changed |= ImGui::Checkbox("radius in screen pixels", &radius_in_pixels_);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("On: the brush keeps its size on screen as you zoom. Off: a size on the surface.");
+    if (radius_in_pixels_) {
+        changed |= ImGui::SliderFloat("radius", &radius_pixels_, 2.0f, 400.0f, "%.0f pixels", ImGuiSliderFlags_Logarithmic);
+    } else {
+        changed |= ImGui::SliderFloat("radius", &radius_fraction_, 0.002f, 0.5f, "%.3f of the diagonal",
+                                      ImGuiSliderFlags_Logarithmic);
+        ImGui::SameLine();
+        ImGui::TextDisabled("= %.3g", radius_fraction_ * diagonal_);
+    }
     changed |= ImGui::SliderFloat("strength", &strength_, 0.01f, 1.0f, "%.2f");
     if (changed) apply_brush_fields();
     ImGui::Checkbox("optimizer follows at once", &warm_);

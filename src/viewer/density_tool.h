@@ -24,10 +24,14 @@ public:
     void set_warm(bool warm) { warm_ = warm; }
     /// radius as a fraction of the mesh's bounding-box diagonal.
     void set_brush(BrushMode mode, double radius_fraction, double strength);
+    /// The same with the radius in screen pixels: its size on the surface
+    /// follows the zoom (set per dab from the pixel's size there).
+    void set_brush_in_pixels(BrushMode mode, double pixels, double strength);
 
     /// A stroke through surface points: press, drags, release.
-    void press(const Vec3& p);
-    void drag(const Vec3& p);
+    /// `pixel_size`: the size of a screen pixel on the surface at p.
+    void press(const Vec3& p, double pixel_size);
+    void drag(const Vec3& p, double pixel_size);
     void release();
     /// An edit of the density taken back (undo) or done again.
     void apply(const DensityEdit& edit, bool undo);
@@ -45,7 +49,8 @@ public:
     std::vector<double> density() const { return editor_ ? editor_->density() : std::vector<double>{}; }
 
 private:
-    void apply_brush_fields();
+    /// The editor's brush from the panel's fields (radius in the mesh's units at this pixel size).
+    void apply_brush_fields(double pixel_size = 0);
 
     std::unique_ptr<DensityEditor> editor_;
     EditHistory* history_ = nullptr;
@@ -55,6 +60,8 @@ private:
     bool warm_ = true;
     int mode_ = 0;                 ///< BrushMode
     float radius_fraction_ = 0.05f;
+    bool radius_in_pixels_ = false;
+    float radius_pixels_ = 30.0f;
     float strength_ = 0.3f;
     char file_field_[1024] = "ccbn-density.ply";
     std::string message_;

@@ -377,8 +377,8 @@ void ViewerApp::painting_input(bool left, bool pressed, bool released, double x,
     press_x_ = x, press_y_ = y;
     const std::optional<Vec3> p = surface_point_at(x, y);
     if (!p) return;
-    if (pressed) density_tool_.press(*p);
-    else density_tool_.drag(*p);
+    if (pressed) density_tool_.press(*p, pixel_size_at(*p));
+    else density_tool_.drag(*p, pixel_size_at(*p));
 }
 
 std::optional<Vec3> ViewerApp::surface_point_at(double x, double y) {
@@ -396,12 +396,19 @@ std::vector<Vec3> ViewerApp::paint_stroke(const std::vector<std::pair<double, do
     for (const auto& [x, y] : window_points) {
         const std::optional<Vec3> p = surface_point_at(x, y);
         if (!p) continue;
-        if (painted.empty()) density_tool_.press(*p);
-        else density_tool_.drag(*p);
+        if (painted.empty()) density_tool_.press(*p, pixel_size_at(*p));
+        else density_tool_.drag(*p, pixel_size_at(*p));
         painted.push_back(*p);
     }
     density_tool_.release();
     return painted;
+}
+
+double ViewerApp::pixel_size_at(const Vec3& p) const {
+    // The height of the view at p's distance, over the view's pixel rows.
+    const glm::vec3 eye = camera_.eye();
+    const double distance = (p - Vec3(eye.x, eye.y, eye.z)).norm();
+    return 2 * distance * std::tan(camera_.fov_y / 2) / std::max(1, view_height_);
 }
 
 void ViewerApp::send_density_changes() {

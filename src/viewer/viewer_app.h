@@ -124,6 +124,8 @@ private:
     void open_mesh(const std::string& path, const Session* session);
     bool take_edit(const Edit* edit, bool undo);
     void point_tool_input(bool pressed, bool released, double x, double y);
+    /// The size on the surface of one screen pixel at p.
+    double pixel_size_at(const Vec3& p) const;
     void edit_points(const PointEdit& edit);
     /// The density and classes chosen in the panels. \throw InputError.
     DensitySpec density_spec() const;

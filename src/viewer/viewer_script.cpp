@@ -67,10 +67,13 @@ void ViewerScript::check(const Action& a) const {
         arity(0, 1);
         if (!a.args.empty() && !(number(a.args[0], "the time limit") > 0)) throw std::invalid_argument("the time limit must be positive");
     } else if (v == "brush") {
-        arity(3, 3);
+        arity(3, 4);
         parse_brush_mode(a.args[0]);
         const double radius = number(a.args[1], "the radius"), strength = number(a.args[2], "the strength");
-        if (!(radius > 0 && radius <= 10)) throw std::invalid_argument("the radius must be in (0, 10] diagonals");
+        const bool pixels = a.args.size() == 4;
+        if (pixels && a.args[3] != "px") throw std::invalid_argument("the fourth argument of brush is px (a radius in pixels)");
+        if (!pixels && !(radius > 0 && radius <= 10)) throw std::invalid_argument("the radius must be in (0, 10] diagonals");
+        if (pixels && !(radius >= 1 && radius <= 10000)) throw std::invalid_argument("the radius must be 1 to 10000 pixels");
         if (!(strength > 0 && strength <= 1)) throw std::invalid_argument("the strength must be in (0, 1]");
     } else if (v == "warm") {
         arity(1, 1);
@@ -141,7 +144,10 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         wait_until_ = glfwGetTime() + (a.args.empty() ? kDefaultRunSeconds : number(a.args[0], ""));
         wait_line_ = a.line;
     } else if (v == "brush") {
-        app.density_tool().set_brush(parse_brush_mode(a.args[0]), number(a.args[1], ""), number(a.args[2], ""));
+        if (a.args.size() == 4)
+            app.density_tool().set_brush_in_pixels(parse_brush_mode(a.args[0]), number(a.args[1], ""), number(a.args[2], ""));
+        else
+            app.density_tool().set_brush(parse_brush_mode(a.args[0]), number(a.args[1], ""), number(a.args[2], ""));
     } else if (v == "warm") {
         app.density_tool().set_warm(a.args[0] == "on");
     } else if (v == "paint") {

@@ -6,8 +6,9 @@
 //   frames N                 let N frames pass (the view draws, the optimizer runs)
 //   start | pause            the optimizer
 //   run-to-end [SECONDS]     start, and wait until the run is done (default 300 s)
-//   brush MODE RADIUS STRENGTH   raise|lower|smooth|erase, radius as a fraction
-//                            of the bounding-box diagonal, strength in [0, 1]
+//   brush MODE RADIUS STRENGTH [px]   raise|lower|smooth|erase, radius as a
+//                            fraction of the bounding-box diagonal (or in screen
+//                            pixels with px), strength in [0, 1]
 //   warm on|off              the optimizer follows a painted density at once, or at reset
 //   paint X Y [X Y ...]      one stroke through window points (from the top left)
 //   undo | redo

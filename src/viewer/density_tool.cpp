@@ -18,17 +18,18 @@ void DensityTool::attach(std::shared_ptr<const SurfaceMesh> mesh, EditHistory* h
 }
 
 void DensityTool::set_brush(BrushMode mode, double radius_fraction, double strength) {
-    mode_ = static_cast<int>(mode);
-    radius_in_pixels_ = false;
     radius_fraction_ = static_cast<float>(radius_fraction);
-    strength_ = static_cast<float>(strength);
-    apply_brush_fields();
+    set_brush_fields(mode, false, strength);
 }
 
 void DensityTool::set_brush_in_pixels(BrushMode mode, double pixels, double strength) {
-    mode_ = static_cast<int>(mode);
-    radius_in_pixels_ = true;
     radius_pixels_ = static_cast<float>(pixels);
+    set_brush_fields(mode, true, strength);
+}
+
+void DensityTool::set_brush_fields(BrushMode mode, bool in_pixels, double strength) {
+    mode_ = static_cast<int>(mode);
+    radius_in_pixels_ = in_pixels;
     strength_ = static_cast<float>(strength);
     apply_brush_fields();
 }
@@ -107,23 +108,18 @@ std::optional<bool> DensityTool::panel() {
         ImGui::SetTooltip("On: a weight phase from the current points and weights takes the new targets.\n"
                           "Off: the new density is used at the next Reset.");
     ImGui::InputText("density file", file_field_, sizeof file_field_);
-    if (ImGui::Button("Save density")) {
+    // What happened to the file, or why not, under the buttons.
+    auto with_file = [&](const char* done, const auto& action) {
         try {
-            save(file_field_);
-            message_ = std::string("saved ") + file_field_;
+            action(std::string(file_field_));
+            message_ = std::string(done) + " " + file_field_;
         } catch (const std::exception& e) {
             message_ = e.what();
         }
-    }
+    };
+    if (ImGui::Button("Save density")) with_file("saved", [&](const std::string& path) { save(path); });
     ImGui::SameLine();
-    if (ImGui::Button("Load density")) {
-        try {
-            load(file_field_);
-            message_ = std::string("loaded ") + file_field_;
-        } catch (const std::exception& e) {
-            message_ = e.what();
-        }
-    }
+    if (ImGui::Button("Load density")) with_file("loaded", [&](const std::string& path) { load(path); });
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
     return switched ? std::optional<bool>(painting) : std::nullopt;
 }

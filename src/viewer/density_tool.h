@@ -49,6 +49,7 @@ public:
     std::vector<double> density() const { return editor_ ? editor_->density() : std::vector<double>{}; }
 
 private:
+    void set_brush_fields(BrushMode mode, bool in_pixels, double strength);
     /// The editor's brush from the panel's fields (radius in the mesh's units at this pixel size).
     void apply_brush_fields(double pixel_size = 0);
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 
+#include "edit/feature_editor.h"
 #include "features/feature_curves.h"
 #include "features/feature_snapping.h"
 #include "analysis/spacing_statistics.h"
@@ -177,6 +178,59 @@ TEST(FeatureCurves, TheGapSearchAgreesWithBruteForce) {
     const double spacing = 0.05;
     EXPECT_NEAR(largest_feature_gap(fandisk.mesh, curves, points, spacing), brute_force_gap(fandisk.mesh, curves, points, spacing),
                 1e-9);
+}
+
+TEST(FeatureEditor, ToggledDetectedAndClearedEdgesUndoExactly) {
+    auto mesh = std::make_shared<const SurfaceMesh>(cube(4));
+    FeatureEditor editor(mesh, FeatureCurves{});
+    EXPECT_EQ(editor.curves(), nullptr);
+    const FeatureEdit detected = editor.detect(60);
+    ASSERT_EQ(editor.edge_count(), 48u) << "12 cube edges of 4 mesh edges each";
+    EXPECT_EQ(detected.added.size(), 48u);
+    EXPECT_EQ(editor.curves()->curves.size(), 12u);
+    EXPECT_EQ(editor.curves()->corners.size(), 8u);
+
+    // A point just inside a triangle, next to one of its sides: that side is picked.
+    const Triangle& t = mesh->triangles[5];
+    const Vec3 a = mesh->positions[t[0]], b = mesh->positions[t[1]], c = mesh->positions[t[2]];
+    const Vec3 near_ab = 0.49 * a + 0.49 * b + 0.02 * c;
+    const FeatureEditor::Edge ab = {std::min(t[0], t[1]), std::max(t[0], t[1])};
+    EXPECT_EQ(editor.nearest_edge(near_ab, 5), ab);
+    const bool was = editor.has(ab);
+    const FeatureEdit toggled = editor.toggle(ab);
+    EXPECT_NE(editor.has(ab), was);
+    editor.apply(toggled, true);
+    EXPECT_EQ(editor.has(ab), was);
+    EXPECT_EQ(editor.edge_count(), 48u);
+
+    const FeatureEdit cleared = editor.clear();
+    EXPECT_EQ(editor.edge_count(), 0u);
+    EXPECT_EQ(editor.curves(), nullptr);
+    editor.apply(cleared, true);
+    EXPECT_EQ(editor.edge_count(), 48u);
+    EXPECT_EQ(editor.curves()->corners.size(), 8u);
+    EXPECT_TRUE(editor.set(ab, was).empty()) << "setting an edge to what it is changes nothing";
+}
+
+TEST(FeatureEditor, SavedEdgesLoadBackAndABadFileIsRefusedNamingIt) {
+    test::TempDir dir;
+    auto mesh = std::make_shared<const SurfaceMesh>(cube(3));
+    FeatureEditor editor(mesh, detect_feature_curves(*mesh));
+    const std::string path = dir.path("edges.txt");
+    editor.save(path);
+    FeatureEditor fresh(mesh, FeatureCurves{});
+    const FeatureEdit loaded = fresh.load(path);
+    EXPECT_EQ(fresh.edge_count(), editor.edge_count());
+    EXPECT_EQ(loaded.added.size(), editor.edge_count());
+    EXPECT_EQ(fresh.curves()->curves.size(), 12u);
+    const std::string bad = dir.file("bad.txt", "0 1\n5 nine\n");
+    try {
+        fresh.load(bad);
+        FAIL() << "a malformed feature file was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(bad, 0), 0u) << e.what();
+    }
+    EXPECT_EQ(fresh.edge_count(), editor.edge_count()) << "a refused file changes nothing";
 }
 
 }  // namespace

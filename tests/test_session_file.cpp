@@ -16,6 +16,7 @@ Session sample_session() {
     Session s;
     s.mesh = "meshes/bunny.off";
     s.features = "auto:50";
+    s.feature_edges = {{0, 1}, {7, 2}};
     s.n = 3;
     s.seed = 12345678901234ull;
     s.classes = "1:2";
@@ -39,6 +40,7 @@ TEST(SessionFile, ARoundTripGivesBackEveryNumberBitForBit) {
     const Session r = read_session(dir.path("s.json"));
     EXPECT_EQ(r.mesh, s.mesh);
     EXPECT_EQ(r.features, s.features);
+    EXPECT_EQ(r.feature_edges, s.feature_edges);
     EXPECT_EQ(r.n, s.n);
     EXPECT_EQ(r.seed, s.seed);
     EXPECT_EQ(r.classes, s.classes);
@@ -89,6 +91,7 @@ TEST(SessionFile, BrokenFilesGiveOneLineNamingTheFileAndTheReason) {
         {replaced("-0.3", "null"), "null"},
         {replaced("\"pinned\":[1]", "\"pinned\":[7]"), "pinned index 7"},
         {replaced("7.25", "-1.0"), "not positive"},
+        {replaced("[7,2]", "[7,-2]"), "negative vertex index"},
     };
     for (const auto& [text, reason] : cases) {
         const std::string path = dir.file("bad.json", text);

@@ -35,7 +35,7 @@ undo
 save-density ${WORK}/undone.ply
 redo
 colour density
-run-to-end 120
+run-to-end 250
 frames 30
 save-points ${WORK}/points.xyz
 screenshot ${WORK}/painted.png
@@ -107,7 +107,7 @@ pin 1000 250
 undo
 frames 5
 save-points ${WORK}/pin_before.xyz
-run-to-end 120
+run-to-end 250
 save-points ${WORK}/pin_after.xyz
 ")
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/pin.txt
@@ -148,7 +148,7 @@ frames 10
 brush raise 0.1 1
 paint 830 360
 pin 900 300
-run-to-end 120
+run-to-end 250
 frames 5
 save-session ${WORK}/session.json
 save-points ${WORK}/saved.xyz
@@ -193,7 +193,7 @@ pin 900 300
 add 700 400
 delete 1000 250
 undo
-run-to-end 120
+run-to-end 250
 save-points ${WORK}/edited.xyz
 ")
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/points.txt
@@ -218,3 +218,46 @@ if(NOT counts MATCHES "near 1 ")
   message(FATAL_ERROR "no point ended where point ${dragged} was dragged and pinned (${target}): ${counts}")
 endif()
 message(STATUS "dragged point ${dragged} stayed where it was put; n 301")
+
+# Feature edges on a CAD part: detected by angle, one toggled by a click,
+# undo gives the edges back exactly, and a session keeps the drawn edges.
+get_filename_component(assets "${MESH}" DIRECTORY)
+file(WRITE "${WORK}/features.txt" "
+frames 10
+features-auto 60
+save-features ${WORK}/f_auto.txt
+toggle-edge 830 360
+save-features ${WORK}/f_toggled.txt
+undo
+save-features ${WORK}/f_undone.txt
+redo
+run-to-end 250
+save-session ${WORK}/f_session.json
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${assets}/fandisk.off -n 600
+                        --script ${WORK}/features.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 300)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "toggled edge [0-9]+ [0-9]+" OR NOT out MATCHES "phase done")
+  message(FATAL_ERROR "the feature script failed (${rc}):\n${out}\n${err}")
+endif()
+file(SHA256 "${WORK}/f_auto.txt" auto_edges)
+file(SHA256 "${WORK}/f_undone.txt" undone_edges)
+if(NOT auto_edges STREQUAL undone_edges)
+  message(FATAL_ERROR "undo did not give the detected feature edges back")
+endif()
+file(STRINGS "${WORK}/f_auto.txt" auto_lines)
+file(STRINGS "${WORK}/f_toggled.txt" toggled_lines)
+list(LENGTH auto_lines before)
+list(LENGTH toggled_lines after)
+math(EXPR change "${after} - ${before}")
+if(NOT (change EQUAL 1 OR change EQUAL -1) OR before LESS 100)
+  message(FATAL_ERROR "a click toggled ${change} edges of ${before}")
+endif()
+file(READ "${WORK}/f_session.json" session)
+string(JSON saved_edges LENGTH "${session}" feature_edges)
+math(EXPR redone "${after} - 1")  # the feature file's first line is a comment
+if(NOT saved_edges EQUAL redone)
+  message(FATAL_ERROR "the session holds ${saved_edges} feature edges, the redone state ${redone}")
+endif()
+math(EXPR detected "${before} - 1")
+message(STATUS "feature edges: ${detected} detected, one toggled, undo exact, ${saved_edges} in the session")

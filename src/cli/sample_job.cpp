@@ -110,7 +110,11 @@ SampleJobOutcome run_sample_job(const SampleJob& job, const SampleOptions& optio
     if (!job.report.empty()) outputs.add(job.report, "--report");
     LoadedMesh loaded = load_mesh_with_density(job.mesh, options.density);
     if (job.session) start_from_session(*job.session, job.session_path, loaded.mesh, request);
-    request.features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, options.features));
+    request.features = std::make_shared<const FeatureCurves>(
+        job.session && !job.session->feature_edges.empty()
+            ? feature_curves_from_edges(loaded.mesh, job.session->feature_edges, job.session_path,
+                                        [](size_t k) { return "feature edge " + std::to_string(k) + ": "; })
+            : feature_curves_for(loaded.mesh, options.features));
 
     SampleJobOutcome outcome;
     {

@@ -14,6 +14,7 @@ add_library(ccbn_core STATIC
   density/density_painter.cpp
   edit/density_editor.cpp
   edit/edit_history.cpp
+  edit/feature_editor.cpp
   density/local_feature_size.cpp
   io/analysis_report.cpp
   io/mesh_ply_writer.cpp

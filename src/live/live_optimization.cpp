@@ -128,6 +128,12 @@ void LiveOptimization::set_pinned(std::vector<char> pinned) {
     changed_.notify_all();
 }
 
+void LiveOptimization::set_features(std::shared_ptr<const FeatureCurves> features) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.features = std::move(features);
+    changed_.notify_all();
+}
+
 void LiveOptimization::edit_points(const PointEdit& edit) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.point_edits.push_back(edit);
@@ -182,6 +188,7 @@ void LiveOptimization::thread_main() {
             pending_.density_mesh.reset();
             pending_.pinned.reset();
             pending_.point_edits.clear();
+            pending_.features.reset();
         }
         if (work.quit) return;
         std::string error;
@@ -200,6 +207,11 @@ void LiveOptimization::thread_main() {
                 }
                 if (work.pinned && !work.reset) optimizer_->set_pinned(*work.pinned);
                 if (!work.point_edits.empty() && !work.reset) apply_point_edits(work.point_edits);
+                if (work.features) {
+                    settings_.features = *work.features;
+                    const WarmStart state = current_state();  // the reset's new points, if there was one
+                    optimizer_ = make_optimizer(settings_, work.reset ? nullptr : &state);
+                }
                 if (work.params) {
                     optimizer_->set_params(*work.params);
                     settings_.params = *work.params;
@@ -254,6 +266,7 @@ void LiveOptimization::publish(const std::string& error) {
     data.target_capacity = &snapshot->targets;
     if (!snapshot->point_class.empty()) data.site_class = &snapshot->point_class;
     if (!snapshot->pinned.empty()) data.pinned = &snapshot->pinned;
+    data.features = settings_.features.get();
     auto scene = std::make_shared<render::Scene>(scene::build_scene(data, style_));
     scene->version = snapshot->version;
     snapshot->scene = std::move(scene);

@@ -78,6 +78,9 @@ public:
     void set_density(std::shared_ptr<const SurfaceMesh> mesh, bool warm);
     /// One flag per point (or empty): pinned points stay put in vertex phases.
     void set_pinned(std::vector<char> pinned);
+    /// New sharp feature curves (null: none): the run goes on from its
+    /// points and weights, holding points on the new curves.
+    void set_features(std::shared_ptr<const FeatureCurves> features);
     /// A point moved, added or deleted (in the order given): the run goes
     /// on from the edited points and weights (a new point's weight is 0),
     /// and n and the targets follow.
@@ -102,9 +105,10 @@ private:
         bool warm = false;
         std::optional<std::vector<char>> pinned;
         std::vector<PointEdit> point_edits;
+        std::optional<std::shared_ptr<const FeatureCurves>> features;
         bool has_work() const {
             return quit || running || manual != Manual::None || reset || params || style || density_mesh || pinned ||
-                   !point_edits.empty();
+                   !point_edits.empty() || features;
         }
     };
 

@@ -102,13 +102,14 @@ private:
 
 /// The GPU copy of one scene.
 struct GpuScene {
-    GpuArray surface, preview, boundaries, wireframe, points, color_bar;
+    GpuArray surface, preview, boundaries, wireframe, features, points, color_bar;
     std::vector<std::array<float, 2>> bar_corners;  ///< kept until uploaded
     std::vector<Rgb> bar_colors;
 
     void reserve_like(const GpuScene& other) {
         surface.reserve_like(other.surface), preview.reserve_like(other.preview);
         boundaries.reserve_like(other.boundaries), wireframe.reserve_like(other.wireframe);
+        features.reserve_like(other.features);
         points.reserve_like(other.points), color_bar.reserve_like(other.color_bar);
     }
 };
@@ -116,8 +117,8 @@ struct GpuScene {
 namespace {
 
 /// The layers in draw order, with their vertex counts per primitive.
-enum Layer { kSurface, kWireframe, kBoundaries, kPoints, kLayers };
-constexpr GLsizei kVerticesPerPrimitive[kLayers] = {3, 2, 2, 1};
+enum Layer { kSurface, kWireframe, kBoundaries, kFeatures, kPoints, kLayers };
+constexpr GLsizei kVerticesPerPrimitive[kLayers] = {3, 2, 2, 2, 1};
 
 GLsizei pieces_of(GLsizei elements, GLsizei per_primitive, GLsizei per_piece) {
     const GLsizei primitives = elements / per_primitive;
@@ -176,6 +177,8 @@ void Renderer::stage(SceneHandle scene) {
     gpu.boundaries.count = static_cast<GLsizei>(s.cell_boundaries.endpoints.size());
     gpu.wireframe.attribute(0, s.wireframe.endpoints, 3, g.uploads);
     gpu.wireframe.count = static_cast<GLsizei>(s.wireframe.endpoints.size());
+    gpu.features.attribute(0, s.feature_curves.endpoints, 3, g.uploads);
+    gpu.features.count = static_cast<GLsizei>(s.feature_curves.endpoints.size());
     gpu.points.attribute(0, s.points.positions, 3, g.uploads);
     gpu.points.attribute(2, s.points.colors, 3, g.uploads);
     gpu.points.count = static_cast<GLsizei>(s.points.positions.size());
@@ -229,6 +232,7 @@ const GpuArray* Renderer::layer_array(int layer, const DrawOptions& options) con
         case kSurface: return options.show_surface ? &g.surface : nullptr;
         case kWireframe: return options.show_wireframe ? &g.wireframe : nullptr;
         case kBoundaries: return options.show_cell_boundaries ? &g.boundaries : nullptr;
+        case kFeatures: return options.show_features ? &g.features : nullptr;
         default: return options.show_points ? &g.points : nullptr;
     }
 }
@@ -309,9 +313,13 @@ void Renderer::draw_piece(const Camera& camera, int width, int height, const Dra
             glUniform1f(g.points.uniform("point_size"), options.point_size);
             glUniform1f(g.points.uniform("eye_offset"), offset);
         } else {
-            const Rgb& color = layer == kWireframe ? options.wireframe_color : options.boundary_color;
+            const Rgb& color = layer == kWireframe  ? options.wireframe_color
+                               : layer == kFeatures ? options.feature_color
+                                                    : options.boundary_color;
             use_program(g.lines, camera, width, height);
-            glUniform1f(g.lines.uniform("eye_offset"), layer == kWireframe ? 0.5f * offset : offset);
+            // Feature curves in front of the cell boundaries that run along them.
+            const float shift = layer == kWireframe ? 0.5f : layer == kFeatures ? 1.5f : 1.0f;
+            glUniform1f(g.lines.uniform("eye_offset"), shift * offset);
             glUniform3f(g.lines.uniform("line_color"), color[0], color[1], color[2]);
         }
         array->draw_range(mode, first, n);

@@ -20,10 +20,12 @@ struct DrawOptions {
     bool show_points = true;
     bool show_wireframe = false;
     bool show_color_bar = true;
+    bool show_features = true;
     float point_size = 5;  ///< pixels
     Rgb background{1, 1, 1};
     Rgb boundary_color{0.08f, 0.08f, 0.08f};
     Rgb wireframe_color{0.35f, 0.35f, 0.4f};
+    Rgb feature_color{0.95f, 0.45f, 0.05f};
 };
 
 class Renderer {

@@ -48,6 +48,7 @@ struct Scene {
     TriangleMesh preview;
     LineSet cell_boundaries;
     LineSet wireframe;
+    LineSet feature_curves;  ///< the sharp feature edges the points are held on
     PointCloud points;
     ColorBar color_bar;
     Float3 bounds_min{0, 0, 0}, bounds_max{0, 0, 0};

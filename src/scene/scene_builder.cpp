@@ -149,6 +149,18 @@ void add_wireframe(const SurfaceMesh& mesh, render::Scene& scene) {
         }
 }
 
+/// Feature edges as lines; their corners as orange points, among the sites.
+void add_features(const SurfaceMesh& mesh, const FeatureCurves& features, render::Scene& scene) {
+    for (const auto& [a, b] : features.edges) {
+        scene.feature_curves.endpoints.push_back(to_float(mesh.positions[a]));
+        scene.feature_curves.endpoints.push_back(to_float(mesh.positions[b]));
+    }
+    for (int v : features.corners) {
+        scene.points.positions.push_back(to_float(mesh.positions[v]));
+        scene.points.colors.push_back({0.95f, 0.45f, 0.05f});
+    }
+}
+
 }  // namespace
 
 CellColoring parse_coloring(const std::string& name) {
@@ -176,6 +188,7 @@ render::Scene build_scene(const SceneData& data, const SceneStyle& style) {
     else add_mesh_surface(mesh, style.coloring == CellColoring::Density, scene);
     if (data.rpd) add_cell_boundaries(*data.rpd, scene);
     add_wireframe(mesh, scene);
+    if (data.features) add_features(mesh, *data.features, scene);
     if (data.sites)
         for (size_t i = 0; i < data.sites->size(); ++i) {
             scene.points.positions.push_back(to_float((*data.sites)[i]));

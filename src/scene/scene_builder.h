@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mesh/surface_mesh.h"
+#include "features/feature_curves.h"
 #include "render/scene.h"
 #include "rpd/restricted_power_diagram.h"
 
@@ -29,6 +30,7 @@ struct SceneData {
     const std::vector<double>* target_capacity = nullptr; ///< optional; uniform if absent
     const std::vector<int>* site_class = nullptr;         ///< optional
     const std::vector<char>* pinned = nullptr;            ///< optional: pinned sites are drawn red
+    const FeatureCurves* features = nullptr;              ///< optional: curves as lines, corners as points
 };
 
 render::Scene build_scene(const SceneData& data, const SceneStyle& style);

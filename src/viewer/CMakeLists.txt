@@ -2,6 +2,7 @@
 add_executable(ccbn-viewer
   config_folder.cpp
   density_tool.cpp
+  feature_tool.cpp
   headless_fallback.cpp
   history_plot.cpp
   main.cpp

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "file_action.h"
+
 #include <algorithm>
 
 namespace ccbn::viewer {
@@ -108,18 +110,11 @@ std::optional<bool> DensityTool::panel() {
         ImGui::SetTooltip("On: a weight phase from the current points and weights takes the new targets.\n"
                           "Off: the new density is used at the next Reset.");
     ImGui::InputText("density file", file_field_, sizeof file_field_);
-    // What happened to the file, or why not, under the buttons.
-    auto with_file = [&](const char* done, const auto& action) {
-        try {
-            action(std::string(file_field_));
-            message_ = std::string(done) + " " + file_field_;
-        } catch (const std::exception& e) {
-            message_ = e.what();
-        }
-    };
-    if (ImGui::Button("Save density")) with_file("saved", [&](const std::string& path) { save(path); });
+    if (ImGui::Button("Save density"))
+        run_file_action("saved", file_field_, message_, [&](const std::string& path) { save(path); });
     ImGui::SameLine();
-    if (ImGui::Button("Load density")) with_file("loaded", [&](const std::string& path) { load(path); });
+    if (ImGui::Button("Load density"))
+        run_file_action("loaded", file_field_, message_, [&](const std::string& path) { load(path); });
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
     return switched ? std::optional<bool>(painting) : std::nullopt;
 }

@@ -71,7 +71,10 @@ void ViewerApp::open_mesh(const std::string& path, const Session* session) {
         loaded.mesh.density = session->density;
     }
     settings_.classes = point_classes();
-    auto features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, features_field_));
+    auto features = std::make_shared<const FeatureCurves>(
+        session && !session->feature_edges.empty()
+            ? feature_curves_from_edges(loaded.mesh, session->feature_edges, path, [](size_t) { return std::string(); })
+            : feature_curves_for(loaded.mesh, features_field_));
     settings_.features = features->empty() ? nullptr : features;
     auto mesh = std::make_shared<const SurfaceMesh>(std::move(loaded.mesh));
     settings_.n = n_field_;
@@ -92,6 +95,7 @@ void ViewerApp::open_mesh(const std::string& path, const Session* session) {
     // density is where painting goes on from.
     history_.clear();
     density_tool_.attach(mesh, &history_);
+    feature_tool_.attach(mesh, *features, &history_);
     pins_ = start ? start->pinned : std::vector<char>{};
     point_count_ = static_cast<int>(live_->latest()->points.size());
     fit_camera(*live_->latest()->scene);
@@ -104,6 +108,7 @@ void ViewerApp::save_session(const std::string& path) const {
     s.mesh = std::filesystem::absolute(mesh_path_).lexically_normal().string();
     s.density = density_tool_.density();
     s.features = features_field_;
+    s.feature_edges = feature_tool_.edges();
     s.n = static_cast<int>(latest->points.size());
     s.seed = latest->settings.seed;
     s.classes = classes_field_;
@@ -248,6 +253,8 @@ bool ViewerApp::take_edit(const Edit* edit, bool undo) {
         if (live_) live_->set_pinned(pins_);
     } else if (const auto* point = std::get_if<PointEdit>(edit); point && live_) {
         edit_points(undo ? point->inverse() : *point);
+    } else if (const auto* features = std::get_if<FeatureEdit>(edit)) {
+        feature_tool_.apply(*features, undo);
     }
     return true;
 }
@@ -298,6 +305,9 @@ void ViewerApp::handle_input() {
     if (tool_ == Tool::Paint && density_tool_.painting() && !shift) {
         painting_input(left, ImGui::IsMouseClicked(0), ImGui::IsMouseReleased(0), x, y);
         left = false;  // the left button paints; the camera stays
+    } else if (tool_ == Tool::Features && !shift) {
+        feature_tool_input(left, ImGui::IsMouseClicked(0), ImGui::IsMouseReleased(0), x, y);
+        left = false;
     } else if (tool_ != Tool::Camera && tool_ != Tool::Paint && !shift) {
         point_tool_input(ImGui::IsMouseClicked(0), ImGui::IsMouseReleased(0), x, y);
         left = false;
@@ -327,6 +337,17 @@ void ViewerApp::point_tool_input(bool pressed, bool released, double x, double y
         if (i >= 0) delete_point(i);
     }
     drag_from_ = -1;
+}
+
+void ViewerApp::feature_tool_input(bool left, bool pressed, bool released, double x, double y) {
+    // The first edge under the cursor decides whether the drag adds or
+    // removes; every edge it passes then gets the same.
+    if (released) feature_tool_.release();
+    if (!left) return;
+    const std::optional<Vec3> p = surface_point_at(x, y);
+    if (!p) return;
+    if (pressed) feature_tool_.press(*p);
+    else feature_tool_.drag(*p);
 }
 
 void ViewerApp::edit_points(const PointEdit& edit) {
@@ -414,6 +435,7 @@ double ViewerApp::pixel_size_at(const Vec3& p) const {
 void ViewerApp::send_density_changes() {
     if (!live_) return;
     if (auto mesh = density_tool_.take_change()) live_->set_density(mesh, density_tool_.warm());
+    if (auto features = feature_tool_.take_change()) live_->set_features(*features);
 }
 
 bool ViewerApp::finished() const {
@@ -434,16 +456,19 @@ void ViewerApp::set_coloring(scene::CellColoring coloring) {
 }
 
 int ViewerApp::pick(double x, double y) {
-    // The surface point under the cursor; the power-nearest site wins.
+    // The surface point under the cursor (the picture on screen); the
+    // power-nearest site of the newest state wins, so a pick right after an
+    // edit sees the edited points even before the view has redrawn them.
     picked_ = -1;
-    if (!shown_) return picked_;
+    if (!shown_ || !live_) return picked_;
     const std::optional<Vec3> at = surface_point_at(x, y);
     if (!at) return picked_;
     const Vec3& p = *at;
+    const std::shared_ptr<const live::Snapshot> latest = live_->latest();
     double best = INFINITY;
-    for (size_t i = 0; i < shown_->points.size(); ++i) {
-        const Vec3& q = shown_->points[i];
-        double d = (q - p).squaredNorm() - shown_->weights[i];  // the power cell under the cursor
+    for (size_t i = 0; i < latest->points.size(); ++i) {
+        const Vec3& q = latest->points[i];
+        double d = (q - p).squaredNorm() - latest->weights[i];  // the power cell under the cursor
         if (d < best) best = d, picked_ = static_cast<int>(i);
     }
     return picked_;
@@ -487,17 +512,20 @@ void ViewerApp::draw_panels(int height) {
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
         ImGui::SetTooltip("Density strokes, loaded densities, pins and point edits; %d edits kept",
                           static_cast<int>(EditHistory::kDefaultLimit));
-    static const char* kTools[] = {"turn the camera", "paint the density", "move a point", "add a point", "delete a point"};
+    static const char* kTools[] = {"turn the camera", "paint the density", "move a point", "add a point",
+                                   "delete a point",  "toggle feature edges"};
     int tool = static_cast<int>(tool_);
     if (ImGui::Combo("left button", &tool, kTools, IM_ARRAYSIZE(kTools))) set_tool(static_cast<Tool>(tool));
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Shift+drag and the right button always move the camera. Move: press on a cell, release\n"
-                          "where its point goes; add and delete: a click. The optimizer goes on from the edit.");
+                          "where its point goes; add and delete: a click; features: a click or a drag along mesh\n"
+                          "edges adds them (or removes them, if the first was one). The optimizer goes on from the edit.");
     mesh_panel();
     optimizer_panel();
     parameters_panel();
     statistics_panel();
     if (const std::optional<bool> paint = density_tool_.panel()) set_tool(*paint ? Tool::Paint : Tool::Camera);
+    feature_tool_.panel();
     view_panel();
     export_panel();
     picked_panel();

@@ -11,6 +11,7 @@
 #include "density/density_field.h"
 #include "io/session_file.h"
 #include "density_tool.h"
+#include "feature_tool.h"
 #include "recent_files.h"
 #include "edit/edit_history.h"
 #include "live/background_release.h"
@@ -69,9 +70,11 @@ public:
     /// points it painted at (the points off the surface paint nothing).
     std::vector<Vec3> paint_stroke(const std::vector<std::pair<double, double>>& window_points);
     DensityTool& density_tool() { return density_tool_; }
+    FeatureTool& feature_tool() { return feature_tool_; }
     /// The shown points in ccbn sample's columns. 	hrow OutputError / InputError.
     void save_points(const std::string& path) const;
-    /// Sends a changed density to the optimizer; done each frame, and by scripts before they wait.
+    /// Sends a changed density or changed features to the optimizer; done
+    /// each frame, and by scripts before they wait.
     void send_density_changes();
     std::uint64_t latest_version() const { return live_ ? live_->latest()->version : 0; }
     /// The latest run's phase is Done or Failed.
@@ -89,7 +92,7 @@ public:
     /// Pins (or frees) point i: the vertex phases leave a pinned point where it is.
     void set_pin(int i, bool pinned);
     /// What the left button does in the 3D view.
-    enum class Tool { Camera, Paint, MovePoint, AddPoint, DeletePoint };
+    enum class Tool { Camera, Paint, MovePoint, AddPoint, DeletePoint, Features };
     void set_tool(Tool tool);
     /// Point edits: the optimizer goes on from the edited points (n and the
     /// targets follow). add_point returns the new point's index.
@@ -124,6 +127,7 @@ private:
     void open_mesh(const std::string& path, const Session* session);
     bool take_edit(const Edit* edit, bool undo);
     void point_tool_input(bool pressed, bool released, double x, double y);
+    void feature_tool_input(bool left, bool pressed, bool released, double x, double y);
     /// The size on the surface of one screen pixel at p.
     double pixel_size_at(const Vec3& p) const;
     void edit_points(const PointEdit& edit);
@@ -147,6 +151,7 @@ private:
     std::shared_ptr<const live::Snapshot> staged_;  ///< the next, or shown_
     live::RunSettings settings_;
     DensityTool density_tool_;
+    FeatureTool feature_tool_;
     bool energy_log_scale_ = false;
     Tool tool_ = Tool::Camera;
     int drag_from_ = -1;               ///< the point being moved, or -1

@@ -81,6 +81,15 @@ void ViewerScript::check(const Action& a) const {
     } else if (v == "paint") {
         if (a.args.empty() || a.args.size() % 2 != 0) throw std::invalid_argument("paint takes pairs of window coordinates X Y");
         for (const std::string& c : a.args) number(c, "the coordinate");
+    } else if (v == "features-auto") {
+        arity(1, 1);
+        const double angle = number(a.args[0], "the angle");
+        if (!(angle > 0 && angle < 180)) throw std::invalid_argument("the angle must be between 0 and 180 degrees");
+    } else if (v == "clear-features") {
+        arity(0, 0);
+    } else if (v == "toggle-edge") {
+        arity(2, 2);
+        number(a.args[0], "the coordinate"), number(a.args[1], "the coordinate");
     } else if (v == "drag") {
         arity(4, 4);
         for (const std::string& c : a.args) number(c, "the coordinate");
@@ -91,7 +100,7 @@ void ViewerScript::check(const Action& a) const {
         arity(1, 1);
         scene::parse_coloring(a.args[0]);
     } else if (v == "save-density" || v == "load-density" || v == "save-points" || v == "screenshot" ||
-               v == "save-session" || v == "open-session") {
+               v == "save-session" || v == "open-session" || v == "save-features" || v == "load-features") {
         arity(1, 1);
     } else {
         throw std::invalid_argument("unknown action '" + v + "'");
@@ -174,6 +183,19 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         if (picked < 0) throw std::runtime_error("no cell at " + a.args[0] + "," + a.args[1] + " to " + v);
         app.set_pin(picked, v == "pin");
         log << "ccbn-viewer: " << v << "ned " << picked << '\n';
+    } else if (v == "features-auto") {
+        app.feature_tool().detect(number(a.args[0], ""));
+    } else if (v == "clear-features") {
+        app.feature_tool().clear();
+    } else if (v == "toggle-edge") {
+        const std::optional<Vec3> at = app.surface_point_at(number(a.args[0], ""), number(a.args[1], ""));
+        if (!at) throw std::runtime_error("no surface at " + a.args[0] + "," + a.args[1] + " to toggle an edge on");
+        const auto edge = app.feature_tool().toggle_at(*at);
+        log << "ccbn-viewer: toggled edge " << edge->first << " " << edge->second << '\n';
+    } else if (v == "save-features") {
+        app.feature_tool().save(a.args[0]);
+    } else if (v == "load-features") {
+        app.feature_tool().load(a.args[0]);
     } else if (v == "drag") {
         const int i = app.pick(number(a.args[0], ""), number(a.args[1], ""));
         const std::optional<Vec3> to = app.surface_point_at(number(a.args[2], ""), number(a.args[3], ""));

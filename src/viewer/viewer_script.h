@@ -18,6 +18,9 @@
 //   pin X Y | unpin X Y      pin (or free) the point of the cell there
 //   drag X0 Y0 X1 Y1         move the point of the cell at X0 Y0 to the surface at X1 Y1
 //   add X Y | delete X Y     a new point on the surface there; the point of the cell there
+//   features-auto ANGLE | clear-features    feature edges by dihedral angle, or none
+//   toggle-edge X Y          the mesh edge nearest the surface there, on or off
+//   save-features FILE | load-features FILE
 //   save-session FILE | open-session FILE
 //   save-points FILE | screenshot FILE
 //

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <deque>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -54,7 +55,13 @@ struct PointEdit {
     PointEdit inverse() const;
 };
 
-using Edit = std::variant<DensityEdit, PinEdit, PointEdit>;
+/// Feature edges added and removed (mesh vertex pairs, lower index first).
+struct FeatureEdit {
+    std::vector<std::pair<int, int>> added, removed;
+    bool empty() const { return added.empty() && removed.empty(); }
+};
+
+using Edit = std::variant<DensityEdit, PinEdit, PointEdit, FeatureEdit>;
 
 class EditHistory {
 public:

@@ -83,6 +83,12 @@ Session session_from(const nlohmann::json& j) {
         s.points.emplace_back(finite(p[0], "points"), finite(p[1], "points"), finite(p[2], "points"));
     }
     for (const auto& w : j.value("weights", nlohmann::json::array())) s.weights.push_back(finite(w, "weights"));
+    for (const auto& e : j.value("feature_edges", nlohmann::json::array())) {
+        if (!e.is_array() || e.size() != 2) throw std::invalid_argument("each feature edge is [i, j]");
+        const int a = e[0].get<int>(), b = e[1].get<int>();
+        if (a < 0 || b < 0) throw std::invalid_argument("a feature edge has a negative vertex index");
+        s.feature_edges.emplace_back(a, b);
+    }
     if (!s.points.empty() && static_cast<int>(s.points.size()) != s.n)
         throw std::invalid_argument("n is " + std::to_string(s.n) + " but " + std::to_string(s.points.size()) + " points are stored");
     if (s.weights.size() != s.points.size())
@@ -112,6 +118,9 @@ void write_session(const std::string& path, const Session& s) {
     for (const Vec3& p : s.points) points.push_back({p.x(), p.y(), p.z()});
     j["points"] = std::move(points);
     j["weights"] = s.weights;
+    nlohmann::json edges = nlohmann::json::array();
+    for (const auto& [a, b] : s.feature_edges) edges.push_back({a, b});
+    j["feature_edges"] = std::move(edges);
     nlohmann::json pins = nlohmann::json::array();
     for (size_t i = 0; i < s.pinned.size(); ++i)
         if (s.pinned[i]) pins.push_back(i);

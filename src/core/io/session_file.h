@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesh/surface_mesh.h"
@@ -20,6 +21,8 @@ struct Session {
     std::string mesh;              ///< as written in the file
     std::vector<double> density;   ///< per vertex; empty: the mesh's own
     std::string features = "none"; ///< as the --features option
+    /// The feature edges as drawn (mesh vertex pairs); when present they are the features.
+    std::vector<std::pair<int, int>> feature_edges;
     int n = 0;
     std::uint64_t seed = 1;
     std::string classes, shares;   ///< as --classes and --class-shares; empty: one class

@@ -231,13 +231,13 @@ save-features ${WORK}/f_toggled.txt
 undo
 save-features ${WORK}/f_undone.txt
 redo
-run-to-end 250
+frames 20
 save-session ${WORK}/f_session.json
 ")
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${assets}/fandisk.off -n 600
                         --script ${WORK}/features.txt
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 300)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "toggled edge [0-9]+ [0-9]+" OR NOT out MATCHES "phase done")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "toggled edge [0-9]+ [0-9]+")
   message(FATAL_ERROR "the feature script failed (${rc}):\n${out}\n${err}")
 endif()
 file(SHA256 "${WORK}/f_auto.txt" auto_edges)

@@ -77,6 +77,8 @@ public:
     /// each frame, and by scripts before they wait.
     void send_density_changes();
     std::uint64_t latest_version() const { return live_ ? live_->latest()->version : 0; }
+    /// The newest snapshot's error (a failed step), or "".
+    std::string latest_error() const { return live_ ? live_->latest()->error : std::string(); }
     /// The latest run's phase is Done or Failed.
     bool finished() const;
     void pause_optimizer() {

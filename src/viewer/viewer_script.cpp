@@ -117,8 +117,11 @@ bool ViewerScript::waiting(ViewerApp& app) {
         waiting_for_end_ = false;
         return false;
     }
-    if (glfwGetTime() > wait_until_)
-        throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": the run did not end in time");
+    // A run that stopped with an error will not end: say so at once.
+    const std::string error = app.latest_version() > wait_from_version_ ? app.latest_error() : "";
+    if (!error.empty() || glfwGetTime() > wait_until_)
+        throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": the run did not end" +
+                                 (error.empty() ? " in time" : ": " + error) + " (" + app.status_line() + ")");
     return true;
 }
 

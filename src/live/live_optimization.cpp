@@ -161,6 +161,11 @@ void LiveOptimization::apply_point_edits(const std::vector<PointEdit>& edits) {
     optimizer_ = make_optimizer(settings_, &state);
 }
 
+void LiveOptimization::restart_warm() {
+    const WarmStart state = current_state();
+    optimizer_ = make_optimizer(settings_, &state);
+}
+
 void LiveOptimization::set_style(const scene::SceneStyle& style) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.style = style;
@@ -196,10 +201,7 @@ void LiveOptimization::thread_main() {
             arena_->execute([&] {
                 if (work.density_mesh) {
                     mesh_ = work.density_mesh;
-                    if (work.warm && !work.reset) {
-                        const WarmStart state = current_state();
-                        optimizer_ = make_optimizer(settings_, &state);
-                    }
+                    if (work.warm && !work.reset) restart_warm();
                 }
                 if (work.reset) {
                     optimizer_ = make_optimizer(*work.reset);
@@ -209,8 +211,8 @@ void LiveOptimization::thread_main() {
                 if (!work.point_edits.empty() && !work.reset) apply_point_edits(work.point_edits);
                 if (work.features) {
                     settings_.features = *work.features;
-                    const WarmStart state = current_state();  // the reset's new points, if there was one
-                    optimizer_ = make_optimizer(settings_, work.reset ? nullptr : &state);
+                    if (work.reset) optimizer_ = make_optimizer(settings_);  // the reset's new points, with the curves
+                    else restart_warm();
                 }
                 if (work.params) {
                     optimizer_->set_params(*work.params);

@@ -118,6 +118,8 @@ private:
     /// The current run's points, weights and pins.
     WarmStart current_state() const;
     void apply_point_edits(const std::vector<PointEdit>& edits);
+    /// A new run of settings_ from the current points, weights and pins.
+    void restart_warm();
     void thread_main();
     void publish(const std::string& error = "");
 

@@ -12,6 +12,7 @@ add_executable(ccbn
   run_messages.cpp
   sample_job.cpp
   optimizer_options.cpp
+  remesh_command.cpp
   rpd_command.cpp
   sample_command.cpp
   snapshot_command.cpp

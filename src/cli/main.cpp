@@ -7,6 +7,7 @@
 #include "bench_command.h"
 #include "compare_command.h"
 #include "density_command.h"
+#include "remesh_command.h"
 #include "rpd_command.h"
 #include "sample_command.h"
 #include "snapshot_command.h"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     ccbn::cli::add_density_command(app);
     ccbn::cli::add_batch_command(app);
     ccbn::cli::add_subdivide_command(app);
+    ccbn::cli::add_remesh_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {

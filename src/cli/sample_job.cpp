@@ -22,15 +22,6 @@ PointClasses classes_from(const SampleOptions& o) {
                          "--class-shares");
 }
 
-/// The progress lines, and the first Ctrl-C as a stop with the best state.
-SampleProgress cli_progress(bool quiet) {
-    return [quiet](const SampleStep& step) -> std::optional<std::string> {
-        if (!quiet) std::cerr << progress_line(step) << '\n';
-        if (stop_requested()) return std::string("interrupted by ") + stop_signal_name();
-        return std::nullopt;
-    };
-}
-
 /// The session's density on the mesh, and its points, weights and pins as
 /// where the run starts.
 void start_from_session(const Session& session, const std::string& path, SurfaceMesh& mesh, SampleRequest& request) {
@@ -46,6 +37,14 @@ void start_from_session(const Session& session, const std::string& path, Surface
 }
 
 }  // namespace
+
+SampleProgress cli_progress(bool quiet) {
+    return [quiet](const SampleStep& step) -> std::optional<std::string> {
+        if (!quiet) std::cerr << progress_line(step) << '\n';
+        if (stop_requested()) return std::string("interrupted by ") + stop_signal_name();
+        return std::nullopt;
+    };
+}
 
 void add_sample_options(CLI::App* cmd, SampleOptions& o) {
     cmd->add_option("-n", o.n, "Number of points");

@@ -24,6 +24,10 @@ struct SampleOptions {
 
 void add_sample_options(CLI::App* cmd, SampleOptions& options);
 
+/// The progress lines on stderr (unless quiet), and the first Ctrl-C as a
+/// stop with the best state.
+SampleProgress cli_progress(bool quiet);
+
 /// The request the options describe (the features come with the mesh).
 /// \throw InputError for bad values.
 SampleRequest sample_request(const SampleOptions& options);

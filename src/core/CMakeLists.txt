@@ -27,8 +27,10 @@ add_library(ccbn_core STATIC
   io/soup_checks.cpp
   io/stl_format.cpp
   io/text_lines.cpp
+  io/triangle_mesh_writer.cpp
   io/point_set_io.cpp
   io/sample_output.cpp
+  io/remesh_report.cpp
   io/session_file.cpp
   mesh/mesh_edges.cpp
   mesh/mesh_loader.cpp
@@ -46,6 +48,12 @@ add_library(ccbn_core STATIC
   optimize/variational_sampler.cpp
   optimize/vertex_phase.cpp
   optimize/weight_phase.cpp
+  remesh/hausdorff_distance.cpp
+  remesh/remesh_measures.cpp
+  remesh/restricted_triangulation.cpp
+  remesh/surface_remeshing.cpp
+  remesh/triangle_mesh_topology.cpp
+  remesh/triangle_quality.cpp
   rpd/clip_polygon.cpp
   rpd/lifted_sites.cpp
   rpd/polygon_integrals.cpp

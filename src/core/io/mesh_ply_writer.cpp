@@ -1,9 +1,9 @@
 #include "io/mesh_ply_writer.h"
 
 #include <cstdint>
-#include <cstdio>
 
 #include "io/binary_writing.h"
+#include "io/triangle_mesh_writer.h"
 
 namespace ccbn {
 
@@ -23,16 +23,7 @@ void write_mesh_with_density(const SurfaceMesh& mesh, std::ostream& out) {
 }
 
 void write_mesh_off(const SurfaceMesh& mesh, std::ostream& out) {
-    char line[128];
-    out << "OFF\n" << mesh.vertex_count() << ' ' << mesh.triangle_count() << " 0\n";
-    for (const Vec3& p : mesh.positions) {
-        const int length = std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
-        out.write(line, length);
-    }
-    for (const Triangle& t : mesh.triangles) {
-        const int length = std::snprintf(line, sizeof line, "3 %d %d %d\n", t[0], t[1], t[2]);
-        out.write(line, length);
-    }
+    write_triangle_mesh(out, MeshFileFormat::Off, mesh.positions, mesh.triangles);
 }
 
 }  // namespace ccbn

@@ -1,0 +1,87 @@
+// ccbn remesh: the restricted regular triangulation of a sample as a mesh.
+#include "remesh_command.h"
+
+#include <iomanip>
+#include <iostream>
+#include <optional>
+
+#include "cli_common.h"
+#include "io/remesh_report.h"
+#include "io/sample_output.h"
+#include "io/triangle_mesh_writer.h"
+#include "sample_job.h"
+#include "util/errors.h"
+#include "util/interruption.h"
+
+namespace ccbn::cli {
+namespace {
+
+struct RemeshArguments {
+    std::string mesh, output, points, report, points_out;
+    SampleOptions options;
+    int threads = 0;
+};
+
+struct WeightedPoints {
+    std::vector<Vec3> points;
+    std::vector<double> weights, targets;
+};
+
+WeightedPoints sample_points(const LoadedMesh& loaded, const RemeshArguments& args, OutputFiles& outputs) {
+    SampleRequest request = sample_request(args.options);
+    request.features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, args.options.features));
+    SampleResult result;
+    {
+        GracefulStop graceful;  // the first Ctrl-C ends the sampling with its best state
+        result = sample_surface(loaded.mesh, request, cli_progress(args.options.quiet));
+    }
+    if (!result.converged) std::cerr << "ccbn: warning: " << result.message << '\n';
+    if (!args.points_out.empty()) {
+        const PointFileFormat format = point_format_for(args.points_out, args.options.ascii);
+        outputs.write(args.points_out, [&](std::ostream& out) { write_sample_points(out, format, sample_table(result)); });
+    }
+    return {std::move(result.points), std::move(result.weights), std::move(result.targets)};
+}
+
+WeightedPoints read_points(const std::string& path) {
+    PointSet set = read_point_set(path);
+    return {std::move(set.points), std::move(set.weights), std::move(set.targets)};
+}
+
+void run_remesh(const RemeshArguments& args) {
+    auto threads = limit_threads(args.threads);
+    const MeshFileFormat format = mesh_format_for(args.output);
+    if (args.points.empty() && args.options.n <= 0) throw InputError("-n", "give the number of points (or --points FILE)");
+    OutputFiles outputs;
+    add_inputs(outputs, args.mesh, args.options.density, args.options.features);
+    outputs.add_input(args.points);
+    outputs.add(args.output, "-o");
+    if (!args.report.empty()) outputs.add(args.report, "--report");
+    if (!args.points_out.empty()) outputs.add(args.points_out, "--points-out");
+    const LoadedMesh loaded = load_mesh_with_density(args.mesh, args.options.density);
+
+    const WeightedPoints sample = args.points.empty() ? sample_points(loaded, args, outputs) : read_points(args.points);
+    const Remesh remesh = remesh_from_points(loaded.mesh, sample.points, sample.weights, sample.targets);
+    outputs.write(args.output, [&](std::ostream& out) { write_triangle_mesh(out, format, remesh.positions, remesh.triangles); });
+    if (!args.report.empty())
+        outputs.write(args.report, [&](std::ostream& out) { out << std::setprecision(17) << remesh_json(remesh).dump(1) << '\n'; });
+    outputs.commit();
+    if (!args.options.quiet) std::cerr << remesh_summary(remesh) << '\n';
+}
+
+}  // namespace
+
+void add_remesh_command(CLI::App& app) {
+    auto args = std::make_shared<RemeshArguments>();
+    CLI::App* cmd = app.add_subcommand("remesh", "The restricted regular triangulation of a sample, as a mesh");
+    cmd->add_option("mesh", args->mesh, "Mesh file")->required();
+    cmd->add_option("-o,--output", args->output, "Remesh: .ply (binary), .off or .obj")->required();
+    cmd->add_option("--points", args->points, "Triangulate these points (PLY with weights, from ccbn sample) instead of sampling");
+    cmd->add_option("--points-out", args->points_out, "Also write the sample (as ccbn sample -o does)");
+    cmd->add_option("--report", args->report, "Write the measures as JSON");
+    cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
+    add_sample_options(cmd, args->options);
+    cmd->callback([args] { run_remesh(*args); });
+}
+
+}  // namespace ccbn::cli

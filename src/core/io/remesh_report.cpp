@@ -1,0 +1,75 @@
+#include "io/remesh_report.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace ccbn {
+
+nlohmann::json topology_json(const SurfaceTopology& t) {
+    return {{"vertices", t.vertices},
+            {"isolated_vertices", t.isolated_vertices},
+            {"triangles", t.triangles},
+            {"edges", t.edges},
+            {"components", t.components},
+            {"boundary_edges", t.boundary_edges},
+            {"boundary_loops", t.boundary_loops},
+            {"genus", t.genus},
+            {"euler_characteristic", t.euler_characteristic()},
+            {"manifold", t.manifold()},
+            {"oriented", t.oriented()},
+            {"watertight", t.watertight()},
+            {"non_manifold_edges", t.non_manifold_edges},
+            {"non_manifold_vertices", t.non_manifold_vertices},
+            {"misoriented_edges", t.misoriented_edges},
+            {"duplicate_triangles", t.duplicate_triangles}};
+}
+
+nlohmann::json remesh_json(const Remesh& remesh) {
+    const RemeshMeasures& m = remesh.measures;
+    const TriangleQuality& q = m.quality;
+    nlohmann::json valence = nlohmann::json::object();
+    for (const auto& [v, count] : q.valence) valence[std::to_string(v)] = count;
+    return {{"input", topology_json(m.input)},
+            {"output", topology_json(m.output)},
+            {"topology_kept", m.topology_kept()},
+            {"angles",
+             {{"min_degrees", q.min_angle},
+              {"max_degrees", q.max_angle},
+              {"mean_min_degrees", q.mean_min_angle},
+              {"share_below_30", q.share_below_30},
+              {"share_below_10", q.share_below_10}}},
+            {"aspect_ratio", {{"max", q.max_aspect_ratio}, {"mean", q.mean_aspect_ratio}}},
+            {"degenerate_triangles", q.degenerate_triangles},
+            {"valence", valence},
+            {"hausdorff",
+             {{"input_to_remesh", m.hausdorff.a_to_b},
+              {"remesh_to_input", m.hausdorff.b_to_a},
+              {"two_sided", m.hausdorff.two_sided()},
+              {"over_diagonal", m.hausdorff.two_sided() / m.diagonal}}},
+            {"share_deviation", {{"max_relative", m.max_share_deviation}, {"mean_relative", m.mean_share_deviation}}},
+            {"dual", {{"outvoted", remesh.outvoted}, {"split_orientation", remesh.split_orientation}}}};
+}
+
+std::string remesh_summary(const Remesh& remesh) {
+    const RemeshMeasures& m = remesh.measures;
+    const SurfaceTopology &in = m.input, &out = m.output;
+    char text[1024];
+    std::snprintf(text, sizeof text,
+                  "remesh:    %d vertices, %d triangles, %s%s, %d component%s, %d boundary loop%s, genus %d\n"
+                  "input:     %d component%s, %d boundary loop%s, genus %d: topology %s\n"
+                  "angles:    min %.2f, max %.2f degrees; %.3f%% under 30, %.3f%% under 10\n"
+                  "aspect:    max %.3g, mean %.4f\n"
+                  "hausdorff: %.4g (%.4f%% of the diagonal)\n"
+                  "shares:    max deviation %.3f%%, mean %.3f%% of the target",
+                  out.vertices, out.triangles, out.manifold() ? "manifold" : "NOT manifold",
+                  out.oriented() ? "" : ", NOT oriented", out.components, out.components == 1 ? "" : "s",
+                  out.boundary_loops, out.boundary_loops == 1 ? "" : "s", out.genus, in.components,
+                  in.components == 1 ? "" : "s", in.boundary_loops, in.boundary_loops == 1 ? "" : "s", in.genus,
+                  m.topology_kept() ? "kept" : "NOT kept", m.quality.min_angle, m.quality.max_angle,
+                  100 * m.quality.share_below_30, 100 * m.quality.share_below_10, m.quality.max_aspect_ratio,
+                  m.quality.mean_aspect_ratio, m.hausdorff.two_sided(), 100 * m.hausdorff.two_sided() / m.diagonal,
+                  100 * m.max_share_deviation, 100 * m.mean_share_deviation);
+    return text;
+}
+
+}  // namespace ccbn

@@ -1,0 +1,60 @@
+#include "remesh/remesh_measures.h"
+
+#include <algorithm>
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "spatial/surface_projector.h"
+
+namespace ccbn {
+namespace {
+
+std::vector<double> density_at_points(const SurfaceMesh& input, const std::vector<Vec3>& points) {
+    const SurfaceProjector projector(input);
+    const std::vector<SurfacePoint> located = projector.closest_all(points);
+    std::vector<double> rho(points.size());
+    for (size_t i = 0; i < points.size(); ++i) rho[i] = density_at(input, located[i].triangle, located[i].position);
+    return rho;
+}
+
+void measure_shares(const SurfaceMesh& input, const std::vector<Vec3>& positions,
+                    const std::vector<Triangle>& triangles, const std::vector<double>& targets, RemeshMeasures& m) {
+    const std::vector<double> rho = density_at_points(input, positions);
+    std::vector<double> share(positions.size(), 0.0);
+    for (const Triangle& t : triangles) {
+        const double third = (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]).norm() / 6;
+        for (int k = 0; k < 3; ++k) share[t[k]] += third * rho[t[k]];
+    }
+    double total_share = 0, total_target = 0;
+    for (size_t i = 0; i < share.size(); ++i) total_share += share[i], total_target += targets.empty() ? 1 : targets[i];
+    double sum = 0;
+    for (size_t i = 0; i < share.size(); ++i) {
+        const double target = (targets.empty() ? 1 : targets[i]) / total_target;
+        const double deviation = std::abs(share[i] / total_share - target) / target;
+        m.max_share_deviation = std::max(m.max_share_deviation, deviation);
+        sum += deviation;
+    }
+    m.mean_share_deviation = share.empty() ? 0 : sum / share.size();
+}
+
+}  // namespace
+
+bool RemeshMeasures::topology_kept() const {
+    return output.manifold() && output.oriented() && input.manifold() == output.manifold() &&
+           output.components == input.components && output.boundary_loops == input.boundary_loops &&
+           output.genus == input.genus && output.isolated_vertices == 0;
+}
+
+RemeshMeasures measure_remesh(const SurfaceMesh& input, const std::vector<Vec3>& positions,
+                              const std::vector<Triangle>& triangles, const std::vector<double>& targets) {
+    RemeshMeasures m;
+    m.input = surface_topology(input.positions, input.triangles);
+    m.output = surface_topology(positions, triangles);
+    m.quality = triangle_quality(positions, triangles);
+    m.diagonal = bounding_diagonal(input);
+    m.hausdorff = hausdorff_distance(input.positions, input.triangles, positions, triangles, 1e-4 * m.diagonal);
+    measure_shares(input, positions, triangles, targets, m);
+    return m;
+}
+
+}  // namespace ccbn

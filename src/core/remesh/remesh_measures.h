@@ -1,0 +1,34 @@
+#pragma once
+// How good a remesh is, against the mesh it came from: the same topology
+// (manifold, components, boundary loops, genus), the shape of its triangles,
+// its distance from the input, and how far each vertex's share of the
+// surface is from the share its point was given.
+#include <vector>
+
+#include "remesh/hausdorff_distance.h"
+#include "remesh/triangle_mesh_topology.h"
+#include "remesh/triangle_quality.h"
+
+namespace ccbn {
+
+struct RemeshMeasures {
+    SurfaceTopology input;
+    SurfaceTopology output;
+    TriangleQuality quality;
+    HausdorffDistance hausdorff;
+    double diagonal = 0;  ///< of the input's bounding box
+    /// Vertex shares: a third of the area of each triangle at the vertex,
+    /// times the input's density there, over the sum of all vertices'.
+    double max_share_deviation = 0;   ///< max over vertices of |share - target| / target
+    double mean_share_deviation = 0;
+
+    /// Same manifold kind, components, boundary loops and genus as the input.
+    bool topology_kept() const;
+};
+
+/// `targets`: each vertex's target capacity (any scale; empty: equal).
+/// \pre the remesh has a triangle.
+RemeshMeasures measure_remesh(const SurfaceMesh& input, const std::vector<Vec3>& positions,
+                              const std::vector<Triangle>& triangles, const std::vector<double>& targets);
+
+}  // namespace ccbn

@@ -29,7 +29,8 @@ struct WeightedPoints {
 
 WeightedPoints sample_points(const LoadedMesh& loaded, const RemeshArguments& args, OutputFiles& outputs) {
     SampleRequest request = sample_request(args.options);
-    request.features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, args.options.features));
+    request.features = std::make_shared<const FeatureCurves>(
+        remesh_features(loaded.mesh, feature_curves_for(loaded.mesh, args.options.features)));
     SampleResult result;
     {
         GracefulStop graceful;  // the first Ctrl-C ends the sampling with its best state

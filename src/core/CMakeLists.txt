@@ -48,8 +48,10 @@ add_library(ccbn_core STATIC
   optimize/variational_sampler.cpp
   optimize/vertex_phase.cpp
   optimize/weight_phase.cpp
+  remesh/facing_power_diagram.cpp
   remesh/hausdorff_distance.cpp
   remesh/remesh_measures.cpp
+  remesh/remesh_repair.cpp
   remesh/restricted_triangulation.cpp
   remesh/surface_remeshing.cpp
   remesh/triangle_mesh_topology.cpp

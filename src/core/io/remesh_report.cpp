@@ -24,6 +24,18 @@ nlohmann::json topology_json(const SurfaceTopology& t) {
             {"duplicate_triangles", t.duplicate_triangles}};
 }
 
+nlohmann::json repairs_json(const RemeshRepairs& r) {
+    nlohmann::json log = nlohmann::json::array();
+    for (const RemeshRepair& entry : r.log) log.push_back({{"what", entry.what}, {"where", {entry.where.x(), entry.where.y(), entry.where.z()}}});
+    return {{"triangles_left_out", r.left_out},
+            {"second_fan_triangles", r.fan_triangles},
+            {"holes_closed", r.holes_closed},
+            {"hole_triangles", r.hole_triangles},
+            {"holes_left_open", r.holes_left_open},
+            {"vertices_inserted", r.vertices_inserted},
+            {"log", log}};
+}
+
 nlohmann::json remesh_json(const Remesh& remesh) {
     const RemeshMeasures& m = remesh.measures;
     const TriangleQuality& q = m.quality;
@@ -46,8 +58,23 @@ nlohmann::json remesh_json(const Remesh& remesh) {
               {"remesh_to_input", m.hausdorff.b_to_a},
               {"two_sided", m.hausdorff.two_sided()},
               {"over_diagonal", m.hausdorff.two_sided() / m.diagonal}}},
-            {"share_deviation", {{"max_relative", m.max_share_deviation}, {"mean_relative", m.mean_share_deviation}}},
-            {"dual", {{"outvoted", remesh.outvoted}, {"split_orientation", remesh.split_orientation}}}};
+            {"cell_share_deviation", {{"max_relative", m.max_cell_deviation}}},
+            {"vertex_area_share_deviation", {{"max_relative", m.max_share_deviation}, {"mean_relative", m.mean_share_deviation}}},
+            {"dual",
+             {{"outvoted", remesh.outvoted},
+              {"split_orientation", remesh.split_orientation},
+              {"cells_in_pieces", remesh.cells_in_pieces},
+              {"off_main_component", remesh.off_main}}},
+            {"repairs", repairs_json(remesh.repairs)}};
+}
+
+std::string repairs_line(const RemeshRepairs& r) {
+    if (r.total() == 0) return "none (the dual is a manifold as it is)";
+    char text[256];
+    std::snprintf(text, sizeof text, "%d triangles left out, %d of second fans, %d holes closed with %d triangles, "
+                  "%d left open, %d vertices put into triangles (where: --report)",
+                  r.left_out, r.fan_triangles, r.holes_closed, r.hole_triangles, r.holes_left_open, r.vertices_inserted);
+    return text;
 }
 
 std::string remesh_summary(const Remesh& remesh) {
@@ -60,7 +87,8 @@ std::string remesh_summary(const Remesh& remesh) {
                   "angles:    min %.2f, max %.2f degrees; %.3f%% under 30, %.3f%% under 10\n"
                   "aspect:    max %.3g, mean %.4f\n"
                   "hausdorff: %.4g (%.4f%% of the diagonal)\n"
-                  "shares:    max deviation %.3f%%, mean %.3f%% of the target",
+                  "shares:    cells within %.2g of their targets; vertex areas within %.1f%% (mean %.1f%%)\n"
+                  "repairs:   %s",
                   out.vertices, out.triangles, out.manifold() ? "manifold" : "NOT manifold",
                   out.oriented() ? "" : ", NOT oriented", out.components, out.components == 1 ? "" : "s",
                   out.boundary_loops, out.boundary_loops == 1 ? "" : "s", out.genus, in.components,
@@ -68,7 +96,8 @@ std::string remesh_summary(const Remesh& remesh) {
                   m.topology_kept() ? "kept" : "NOT kept", m.quality.min_angle, m.quality.max_angle,
                   100 * m.quality.share_below_30, 100 * m.quality.share_below_10, m.quality.max_aspect_ratio,
                   m.quality.mean_aspect_ratio, m.hausdorff.two_sided(), 100 * m.hausdorff.two_sided() / m.diagonal,
-                  100 * m.max_share_deviation, 100 * m.mean_share_deviation);
+                  m.max_cell_deviation, 100 * m.max_share_deviation, 100 * m.mean_share_deviation,
+                  repairs_line(remesh.repairs).c_str());
     return text;
 }
 

@@ -9,6 +9,7 @@
 namespace ccbn {
 
 nlohmann::json topology_json(const SurfaceTopology& topology);
+nlohmann::json repairs_json(const RemeshRepairs& repairs);
 nlohmann::json remesh_json(const Remesh& remesh);
 /// A few lines: counts, the topology against the input's, angles, distance, shares.
 std::string remesh_summary(const Remesh& remesh);

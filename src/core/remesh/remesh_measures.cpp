@@ -37,6 +37,17 @@ void measure_shares(const SurfaceMesh& input, const std::vector<Vec3>& positions
     m.mean_share_deviation = share.empty() ? 0 : sum / share.size();
 }
 
+double max_cell_deviation(const std::vector<double>& capacity, const std::vector<double>& targets) {
+    double total_capacity = 0, total_target = 0;
+    for (size_t i = 0; i < capacity.size(); ++i) total_capacity += capacity[i], total_target += targets.empty() ? 1 : targets[i];
+    double worst = 0;
+    for (size_t i = 0; i < capacity.size(); ++i) {
+        const double target = (targets.empty() ? 1 : targets[i]) * total_capacity / total_target;
+        worst = std::max(worst, std::abs(capacity[i] - target) / target);
+    }
+    return worst;
+}
+
 }  // namespace
 
 bool RemeshMeasures::topology_kept() const {
@@ -46,13 +57,15 @@ bool RemeshMeasures::topology_kept() const {
 }
 
 RemeshMeasures measure_remesh(const SurfaceMesh& input, const std::vector<Vec3>& positions,
-                              const std::vector<Triangle>& triangles, const std::vector<double>& targets) {
+                              const std::vector<Triangle>& triangles, const std::vector<double>& targets,
+                              const std::vector<double>& capacity) {
     RemeshMeasures m;
     m.input = surface_topology(input.positions, input.triangles);
     m.output = surface_topology(positions, triangles);
     m.quality = triangle_quality(positions, triangles);
     m.diagonal = bounding_diagonal(input);
     m.hausdorff = hausdorff_distance(input.positions, input.triangles, positions, triangles, 1e-4 * m.diagonal);
+    m.max_cell_deviation = max_cell_deviation(capacity, targets);
     measure_shares(input, positions, triangles, targets, m);
     return m;
 }

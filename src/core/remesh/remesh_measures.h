@@ -17,18 +17,24 @@ struct RemeshMeasures {
     TriangleQuality quality;
     HausdorffDistance hausdorff;
     double diagonal = 0;  ///< of the input's bounding box
-    /// Vertex shares: a third of the area of each triangle at the vertex,
-    /// times the input's density there, over the sum of all vertices'.
-    double max_share_deviation = 0;   ///< max over vertices of |share - target| / target
+    /// Each vertex's share of the surface is its point's cell: the largest
+    /// |capacity - target| / target, targets scaled to the total capacity.
+    double max_cell_deviation = 0;
+    /// The remesh's own vertex areas (a third of each triangle at the vertex,
+    /// times the input's density there, over their sum), against the same
+    /// targets: how far the triangles are from the cells they stand for.
+    double max_share_deviation = 0;
     double mean_share_deviation = 0;
 
     /// Same manifold kind, components, boundary loops and genus as the input.
     bool topology_kept() const;
 };
 
-/// `targets`: each vertex's target capacity (any scale; empty: equal).
+/// `targets`: each vertex's target capacity (any scale; empty: equal);
+/// `capacity`: of each point's restricted power cell.
 /// \pre the remesh has a triangle.
 RemeshMeasures measure_remesh(const SurfaceMesh& input, const std::vector<Vec3>& positions,
-                              const std::vector<Triangle>& triangles, const std::vector<double>& targets);
+                              const std::vector<Triangle>& triangles, const std::vector<double>& targets,
+                              const std::vector<double>& capacity);
 
 }  // namespace ccbn

@@ -1,10 +1,13 @@
 #pragma once
-// `ccbn remesh`: a sample's restricted regular triangulation as a mesh, with
-// the measures of how good it is (remesh_measures.h).
+// `ccbn remesh`: a sample's restricted regular triangulation as a mesh,
+// made manifold where the cells do not give one (remesh_repair.h), with the
+// measures of how good it is (remesh_measures.h).
+#include <memory>
 #include <vector>
 
 #include "features/feature_curves.h"
 #include "remesh/remesh_measures.h"
+#include "remesh/remesh_repair.h"
 
 namespace ccbn {
 
@@ -13,8 +16,15 @@ struct Remesh {
     std::vector<Triangle> triangles;
     int outvoted = 0;           ///< meeting points seen from one cell only (dropped)
     int split_orientation = 0;  ///< triangles whose meeting points disagreed on the turn
+    int cells_in_pieces = 0;    ///< cells with more than one connected component
+    int off_main = 0;           ///< triangles met on a cell's other component (dropped)
+    RemeshRepairs repairs;
     RemeshMeasures measures;
 };
+
+/// The features a remesh samples with: `curves` and the mesh's boundary
+/// loops, so that points sit on the boundary and the remesh keeps it.
+FeatureCurves remesh_features(const SurfaceMesh& mesh, const FeatureCurves& curves);
 
 /// `targets`: the points' target capacities (empty: equal).
 /// \pre points and weights finite, of one size >= 1; the mesh validated.

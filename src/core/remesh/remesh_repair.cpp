@@ -1,0 +1,243 @@
+#include "remesh/remesh_repair.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "mesh/mesh_topology.h"
+
+namespace ccbn {
+namespace {
+
+std::uint64_t directed_key(int a, int b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); }
+
+Vec3 centroid(const std::vector<Vec3>& p, const Triangle& t) { return (p[t[0]] + p[t[1]] + p[t[2]]) / 3; }
+
+Vec3 normal(const std::vector<Vec3>& p, const Triangle& t) { return (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]); }
+
+double min_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+    auto angle = [](const Vec3& at, const Vec3& u, const Vec3& v) {
+        return std::atan2((u - at).cross(v - at).norm(), (u - at).dot(v - at));
+    };
+    return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+}
+
+/// The triangles by their directed edges: the twin of a -> b is b -> a.
+struct HalfEdges {
+    std::unordered_map<std::uint64_t, int> triangle_of;
+    explicit HalfEdges(const std::vector<Triangle>& triangles) {
+        triangle_of.reserve(3 * triangles.size());
+        for (int t = 0; t < static_cast<int>(triangles.size()); ++t)
+            for (int k = 0; k < 3; ++k) triangle_of[directed_key(triangles[t][k], triangles[t][(k + 1) % 3])] = t;
+    }
+    int find(int a, int b) const {
+        auto it = triangle_of.find(directed_key(a, b));
+        return it == triangle_of.end() ? -1 : it->second;
+    }
+};
+
+// Step 1.
+std::vector<Triangle> trusted_triangles(const std::vector<Vec3>& positions, const std::vector<DualTriangle>& dual,
+                                        RemeshRepairs& repairs) {
+    std::vector<int> order(dual.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+        if (dual[x].agreed != dual[y].agreed) return dual[x].agreed;
+        return dual[x].votes > dual[y].votes;
+    });
+    std::unordered_set<std::uint64_t> directed;
+    std::unordered_map<std::uint64_t, int> uses;
+    std::vector<Triangle> kept;
+    for (int d : order) {
+        const Triangle& t = dual[d].corners;
+        bool fits = true;
+        for (int k = 0; k < 3; ++k) {
+            const int a = t[k], b = t[(k + 1) % 3];
+            if (directed.count(directed_key(a, b)) || uses[undirected_edge_key(a, b)] >= 2) fits = false;
+        }
+        if (!fits) {
+            ++repairs.left_out;
+            repairs.log.push_back({"left out a triangle that would make an edge non-manifold", centroid(positions, t)});
+            continue;
+        }
+        for (int k = 0; k < 3; ++k) {
+            directed.insert(directed_key(t[k], t[(k + 1) % 3]));
+            ++uses[undirected_edge_key(t[k], t[(k + 1) % 3])];
+        }
+        kept.push_back(t);
+    }
+    return kept;
+}
+
+int find_root(std::vector<int>& parent, int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+}
+
+// Step 2, one round: false when every vertex has one fan.
+bool drop_extra_fans(const std::vector<Vec3>& positions, std::vector<Triangle>& triangles, RemeshRepairs& repairs) {
+    const int n = static_cast<int>(triangles.size());
+    const HalfEdges halves(triangles);
+    std::vector<int> parent(3 * n);  // corner 3 t + k
+    std::iota(parent.begin(), parent.end(), 0);
+    auto corner = [&](int t, int v) {
+        for (int k = 0; k < 3; ++k)
+            if (triangles[t][k] == v) return 3 * t + k;
+        return -1;
+    };
+    for (int t = 0; t < n; ++t)
+        for (int k = 0; k < 3; ++k) {
+            const int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+            const int u = halves.find(b, a);
+            if (u < 0) continue;
+            parent[find_root(parent, corner(t, a))] = find_root(parent, corner(u, a));
+            parent[find_root(parent, corner(t, b))] = find_root(parent, corner(u, b));
+        }
+    // Per vertex: its fans' sizes; the largest one (the first on a tie) stays.
+    std::unordered_map<int, std::unordered_map<int, int>> fans;
+    for (int c = 0; c < 3 * n; ++c) ++fans[triangles[c / 3][c % 3]][find_root(parent, c)];
+    std::vector<char> drop(n, 0);
+    for (int c = 0; c < 3 * n; ++c) {
+        const auto& around = fans[triangles[c / 3][c % 3]];
+        if (around.size() < 2) continue;
+        int best = -1, best_size = 0;
+        for (const auto& [root, size] : around)
+            if (size > best_size || (size == best_size && root < best)) best = root, best_size = size;
+        if (find_root(parent, c) != best) drop[c / 3] = 1;
+    }
+    std::vector<Triangle> kept;
+    for (int t = 0; t < n; ++t) {
+        if (!drop[t]) {
+            kept.push_back(triangles[t]);
+            continue;
+        }
+        ++repairs.fan_triangles;
+        repairs.log.push_back({"left out a triangle of a second fan around a vertex", centroid(positions, triangles[t])});
+    }
+    const bool changed = kept.size() != triangles.size();
+    triangles = std::move(kept);
+    return changed;
+}
+
+// Each boundary half-edge a -> b in order around its loop; after step 2 a
+// vertex has at most one boundary edge leaving it.
+std::vector<std::vector<int>> boundary_loops(const std::vector<Triangle>& triangles) {
+    const HalfEdges halves(triangles);
+    std::unordered_map<int, int> next;
+    std::vector<int> starts;
+    for (const Triangle& t : triangles)
+        for (int k = 0; k < 3; ++k) {
+            const int a = t[k], b = t[(k + 1) % 3];
+            if (halves.find(b, a) < 0) next[a] = b, starts.push_back(a);
+        }
+    std::sort(starts.begin(), starts.end());
+    std::unordered_set<int> seen;
+    std::vector<std::vector<int>> loops;
+    for (int s : starts) {
+        if (seen.count(s)) continue;
+        std::vector<int> loop;
+        for (int v = s; !seen.count(v) && next.count(v); v = next[v]) {
+            seen.insert(v);
+            loop.push_back(v);
+        }
+        loops.push_back(loop);
+    }
+    return loops;
+}
+
+// Step 3 for one loop a0 -> a1 -> ...: an ear at b between a and c is the
+// triangle (c, b, a), the other way round from the loop, so that its edges
+// pair with the loop's; it must not duplicate an edge, and should face the
+// way its neighbours do.
+bool close_hole(const std::vector<Vec3>& p, std::vector<int> loop, std::vector<Triangle>& triangles,
+                std::unordered_set<std::uint64_t>& edges, RemeshRepairs& repairs) {
+    const HalfEdges halves(triangles);
+    auto facing = [&](int a, int b) {  // the normal of the triangle on the loop's edge a -> b
+        const int t = halves.find(a, b);
+        return t < 0 ? Vec3(Vec3::Zero()) : normal(p, triangles[t]);
+    };
+    std::vector<Triangle> added;
+    while (loop.size() > 3) {
+        const int m = static_cast<int>(loop.size());
+        int best = -1;
+        double best_score = -INFINITY;
+        for (int i = 0; i < m; ++i) {
+            const int a = loop[(i + m - 1) % m], b = loop[i], c = loop[(i + 1) % m];
+            if (a == c || edges.count(undirected_edge_key(a, c))) continue;
+            const Vec3 n = normal(p, {c, b, a});
+            const bool agrees = n.dot(facing(a, b) + facing(b, c)) > 0;
+            const double score = min_angle(p[a], p[b], p[c]) - (agrees ? 0 : 10);
+            if (score > best_score) best = i, best_score = score;
+        }
+        if (best < 0) return false;
+        const int a = loop[(best + m - 1) % m], b = loop[best], c = loop[(best + 1) % m];
+        added.push_back({c, b, a});
+        edges.insert(undirected_edge_key(a, c));
+        loop.erase(loop.begin() + best);
+    }
+    if (loop.size() == 3) added.push_back({loop[2], loop[1], loop[0]});
+    triangles.insert(triangles.end(), added.begin(), added.end());
+    repairs.hole_triangles += static_cast<int>(added.size());
+    return true;
+}
+
+void close_holes(const std::vector<Vec3>& p, const std::vector<char>& on_boundary, std::vector<Triangle>& triangles,
+                 RemeshRepairs& repairs) {
+    std::unordered_set<std::uint64_t> edges;
+    for (const Triangle& t : triangles)
+        for (int k = 0; k < 3; ++k) edges.insert(undirected_edge_key(t[k], t[(k + 1) % 3]));
+    for (const std::vector<int>& loop : boundary_loops(triangles)) {
+        if (std::all_of(loop.begin(), loop.end(), [&](int v) { return on_boundary[v]; })) continue;
+        Vec3 middle = Vec3::Zero();
+        for (int v : loop) middle += p[v];
+        middle /= static_cast<double>(loop.size());
+        const std::string size = std::to_string(loop.size());
+        if (loop.size() >= 3 && close_hole(p, loop, triangles, edges, repairs)) {
+            ++repairs.holes_closed;
+            repairs.log.push_back({"closed a hole of " + size + " edges", middle});
+        } else {
+            ++repairs.holes_left_open;
+            repairs.log.push_back({"could not close a hole of " + size + " edges", middle});
+        }
+    }
+}
+
+// Step 4: into the triangle with the nearest centroid, split in three.
+void insert_isolated_vertices(const std::vector<Vec3>& p, std::vector<Triangle>& triangles, RemeshRepairs& repairs) {
+    std::vector<char> used(p.size(), 0);
+    for (const Triangle& t : triangles)
+        for (int v : t) used[v] = 1;
+    for (int v = 0; v < static_cast<int>(p.size()); ++v) {
+        if (used[v] || triangles.empty()) continue;
+        int nearest = 0;
+        double best = INFINITY;
+        for (int t = 0; t < static_cast<int>(triangles.size()); ++t) {
+            const double d = (centroid(p, triangles[t]) - p[v]).squaredNorm();
+            if (d < best) best = d, nearest = t;
+        }
+        const Triangle t = triangles[nearest];
+        triangles[nearest] = {t[0], t[1], v};
+        triangles.push_back({t[1], t[2], v});
+        triangles.push_back({t[2], t[0], v});
+        ++repairs.vertices_inserted;
+        repairs.log.push_back({"put a vertex that no triangle had into the nearest triangle", p[v]});
+    }
+}
+
+}  // namespace
+
+std::vector<Triangle> repaired_triangulation(const std::vector<Vec3>& positions,
+                                             const std::vector<DualTriangle>& dual,
+                                             const std::vector<char>& on_boundary, RemeshRepairs& repairs) {
+    std::vector<Triangle> triangles = trusted_triangles(positions, dual, repairs);
+    while (drop_extra_fans(positions, triangles, repairs)) {
+    }
+    close_holes(positions, on_boundary, triangles, repairs);
+    insert_isolated_vertices(positions, triangles, repairs);
+    return triangles;
+}
+
+}  // namespace ccbn

@@ -1,0 +1,43 @@
+#pragma once
+// Makes the restricted regular triangulation a manifold where the cells do
+// not give one: on parts of the surface thinner than the cells (three cells
+// meeting on both sides of a sheet), and where rounding split a point where
+// four cells meet. In four steps, each logged with where it happened:
+//  1. triangles are taken most trusted first (agreed on their turn, then by
+//     votes); one that would give an edge a third triangle, or a second
+//     one running the same way along it, is left out;
+//  2. where a vertex's triangles form more than one fan, all but the largest
+//     fan are left out;
+//  3. holes (boundary loops with a vertex that is not on the input's
+//     boundary) are closed by ears, the best-shaped first;
+//  4. a vertex left on no triangle is put into the nearest triangle.
+#include <string>
+#include <vector>
+
+#include "remesh/restricted_triangulation.h"
+
+namespace ccbn {
+
+struct RemeshRepair {
+    std::string what;
+    Vec3 where;
+};
+
+struct RemeshRepairs {
+    int left_out = 0;           ///< step 1
+    int fan_triangles = 0;      ///< step 2
+    int holes_closed = 0;       ///< step 3
+    int hole_triangles = 0;
+    int holes_left_open = 0;    ///< no ear could close them
+    int vertices_inserted = 0;  ///< step 4
+    std::vector<RemeshRepair> log;  ///< one entry per repair
+    int total() const { return left_out + fan_triangles + holes_closed + holes_left_open + vertices_inserted; }
+};
+
+/// `on_boundary[i]`: point i lies on the input's boundary (its loops are
+/// kept open). \pre on_boundary.size() == positions.size().
+std::vector<Triangle> repaired_triangulation(const std::vector<Vec3>& positions,
+                                             const std::vector<DualTriangle>& dual,
+                                             const std::vector<char>& on_boundary, RemeshRepairs& repairs);
+
+}  // namespace ccbn

@@ -26,7 +26,7 @@ struct OptimizerParams {
     double max_vertex_drift = 0.05;
     int init_lloyd_iterations = 3;      ///< the paper's 3-5
     double capacity_tolerance = 1e-6;   ///< relative capacity std the final weight phase reaches
-    double capacity_max_tolerance = 1e-5;  ///< ... and the largest relative error of a single cell
+    double capacity_max_tolerance = 1e-6;  ///< ... and the largest relative error of a single cell (the promise)
     VertexStep vertex_step = VertexStep::Lloyd;
     StepRule step_rule = StepRule::DampedNewton;
     LinearSolver solver = LinearSolver::Cholesky;

@@ -22,31 +22,30 @@ struct RemeshArguments {
     int threads = 0;
 };
 
-struct WeightedPoints {
-    std::vector<Vec3> points;
-    std::vector<double> weights, targets;
-};
-
-WeightedPoints sample_points(const LoadedMesh& loaded, const RemeshArguments& args, OutputFiles& outputs) {
+/// The remesh of a sample taken here (resampled where too thin, see
+/// remesh_surface), its points written to --points-out if asked.
+RemeshRun sample_and_remesh(const LoadedMesh& loaded, const RemeshArguments& args, OutputFiles& outputs) {
     SampleRequest request = sample_request(args.options);
-    request.features = std::make_shared<const FeatureCurves>(
-        remesh_features(loaded.mesh, feature_curves_for(loaded.mesh, args.options.features)));
-    SampleResult result;
+    request.features = std::make_shared<const FeatureCurves>(feature_curves_for(loaded.mesh, args.options.features));
+    RemeshRun run;
     {
-        GracefulStop graceful;  // the first Ctrl-C ends the sampling with its best state
-        result = sample_surface(loaded.mesh, request, cli_progress(args.options.quiet));
+        GracefulStop graceful;  // the first Ctrl-C ends a sampling with its best state
+        run = remesh_surface(loaded.mesh, request, cli_progress(args.options.quiet));
     }
-    if (!result.converged) std::cerr << "ccbn: warning: " << result.message << '\n';
+    if (!run.sample.converged) std::cerr << "ccbn: warning: " << run.sample.message << '\n';
     if (!args.points_out.empty()) {
         const PointFileFormat format = point_format_for(args.points_out, args.options.ascii);
-        outputs.write(args.points_out, [&](std::ostream& out) { write_sample_points(out, format, sample_table(result)); });
+        outputs.write(args.points_out, [&](std::ostream& out) { write_sample_points(out, format, sample_table(run.sample)); });
     }
-    return {std::move(result.points), std::move(result.weights), std::move(result.targets)};
+    return run;
 }
 
-WeightedPoints read_points(const std::string& path) {
-    PointSet set = read_point_set(path);
-    return {std::move(set.points), std::move(set.weights), std::move(set.targets)};
+RemeshRun remesh_given_points(const LoadedMesh& loaded, const RemeshArguments& args) {
+    const PointSet set = read_point_set(args.points);
+    const FeatureCurves features = remesh_features(loaded.mesh, feature_curves_for(loaded.mesh, args.options.features));
+    RemeshRun run;
+    run.remesh = remesh_from_points(loaded.mesh, set.points, set.weights, set.targets, features);
+    return run;
 }
 
 void run_remesh(const RemeshArguments& args) {
@@ -61,13 +60,13 @@ void run_remesh(const RemeshArguments& args) {
     if (!args.points_out.empty()) outputs.add(args.points_out, "--points-out");
     const LoadedMesh loaded = load_mesh_with_density(args.mesh, args.options.density);
 
-    const WeightedPoints sample = args.points.empty() ? sample_points(loaded, args, outputs) : read_points(args.points);
-    const Remesh remesh = remesh_from_points(loaded.mesh, sample.points, sample.weights, sample.targets);
+    const RemeshRun run = args.points.empty() ? sample_and_remesh(loaded, args, outputs) : remesh_given_points(loaded, args);
+    const Remesh& remesh = run.remesh;
     outputs.write(args.output, [&](std::ostream& out) { write_triangle_mesh(out, format, remesh.positions, remesh.triangles); });
     if (!args.report.empty())
-        outputs.write(args.report, [&](std::ostream& out) { out << std::setprecision(17) << remesh_json(remesh).dump(1) << '\n'; });
+        outputs.write(args.report, [&](std::ostream& out) { out << std::setprecision(17) << remesh_run_json(run).dump(1) << '\n'; });
     outputs.commit();
-    if (!args.options.quiet) std::cerr << remesh_summary(remesh) << '\n';
+    if (!args.options.quiet) std::cerr << remesh_summary(run) << '\n';
 }
 
 }  // namespace

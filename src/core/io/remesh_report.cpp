@@ -58,6 +58,11 @@ nlohmann::json remesh_json(const Remesh& remesh) {
               {"remesh_to_input", m.hausdorff.b_to_a},
               {"two_sided", m.hausdorff.two_sided()},
               {"over_diagonal", m.hausdorff.two_sided() / m.diagonal}}},
+            {"features",
+             {{"segments", m.feature_segments},
+              {"segments_kept", m.feature_segments_kept},
+              {"corners", m.corners},
+              {"corners_kept", m.corners_kept}}},
             {"cell_share_deviation", {{"max_relative", m.max_cell_deviation}}},
             {"vertex_area_share_deviation", {{"max_relative", m.max_share_deviation}, {"mean_relative", m.mean_share_deviation}}},
             {"dual",
@@ -66,6 +71,14 @@ nlohmann::json remesh_json(const Remesh& remesh) {
               {"cells_in_pieces", remesh.cells_in_pieces},
               {"off_main_component", remesh.off_main}}},
             {"repairs", repairs_json(remesh.repairs)}};
+}
+
+std::string raised_line(const std::vector<DensityRaise>& raised) {
+    if (raised.empty()) return "";
+    char text[256];
+    std::snprintf(text, sizeof text, "\nresampled: %d time%s, the density raised %gx around %zu repairs (where: --report)",
+                  raised.back().round, raised.back().round == 1 ? "" : "s", raised.front().factor, raised.size());
+    return text;
 }
 
 std::string repairs_line(const RemeshRepairs& r) {
@@ -77,7 +90,17 @@ std::string repairs_line(const RemeshRepairs& r) {
     return text;
 }
 
-std::string remesh_summary(const Remesh& remesh) {
+nlohmann::json remesh_run_json(const RemeshRun& run) {
+    nlohmann::json j = remesh_json(run.remesh);
+    nlohmann::json raised = nlohmann::json::array();
+    for (const DensityRaise& r : run.raised)
+        raised.push_back({{"round", r.round}, {"where", {r.where.x(), r.where.y(), r.where.z()}}, {"radius", r.radius}, {"factor", r.factor}});
+    j["density_raised"] = raised;
+    return j;
+}
+
+std::string remesh_summary(const RemeshRun& run) {
+    const Remesh& remesh = run.remesh;
     const RemeshMeasures& m = remesh.measures;
     const SurfaceTopology &in = m.input, &out = m.output;
     char text[1024];
@@ -87,8 +110,9 @@ std::string remesh_summary(const Remesh& remesh) {
                   "angles:    min %.2f, max %.2f degrees; %.3f%% under 30, %.3f%% under 10\n"
                   "aspect:    max %.3g, mean %.4f\n"
                   "hausdorff: %.4g (%.4f%% of the diagonal)\n"
+                  "features:  %d of %d curve segments are edges, %d of %d corners are vertices\n"
                   "shares:    cells within %.2g of their targets; vertex areas within %.1f%% (mean %.1f%%)\n"
-                  "repairs:   %s",
+                  "repairs:   %s%s",
                   out.vertices, out.triangles, out.manifold() ? "manifold" : "NOT manifold",
                   out.oriented() ? "" : ", NOT oriented", out.components, out.components == 1 ? "" : "s",
                   out.boundary_loops, out.boundary_loops == 1 ? "" : "s", out.genus, in.components,
@@ -96,8 +120,9 @@ std::string remesh_summary(const Remesh& remesh) {
                   m.topology_kept() ? "kept" : "NOT kept", m.quality.min_angle, m.quality.max_angle,
                   100 * m.quality.share_below_30, 100 * m.quality.share_below_10, m.quality.max_aspect_ratio,
                   m.quality.mean_aspect_ratio, m.hausdorff.two_sided(), 100 * m.hausdorff.two_sided() / m.diagonal,
+                  m.feature_segments_kept, m.feature_segments, m.corners_kept, m.corners,
                   m.max_cell_deviation, 100 * m.max_share_deviation, 100 * m.mean_share_deviation,
-                  repairs_line(remesh.repairs).c_str());
+                  repairs_line(remesh.repairs).c_str(), raised_line(run.raised).c_str());
     return text;
 }
 

@@ -11,7 +11,10 @@ namespace ccbn {
 nlohmann::json topology_json(const SurfaceTopology& topology);
 nlohmann::json repairs_json(const RemeshRepairs& repairs);
 nlohmann::json remesh_json(const Remesh& remesh);
-/// A few lines: counts, the topology against the input's, angles, distance, shares.
-std::string remesh_summary(const Remesh& remesh);
+/// The remesh's measures, and where the density was raised.
+nlohmann::json remesh_run_json(const RemeshRun& run);
+/// A few lines: counts, the topology against the input's, angles, distance,
+/// shares, repairs and raised densities.
+std::string remesh_summary(const RemeshRun& run);
 
 }  // namespace ccbn

@@ -4,7 +4,10 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "mesh/mesh_topology.h"
+#include "remesh/points_on_curves.h"
 #include "spatial/surface_projector.h"
+#include <unordered_set>
 
 namespace ccbn {
 namespace {
@@ -48,6 +51,40 @@ double max_cell_deviation(const std::vector<double>& capacity, const std::vector
     return worst;
 }
 
+void measure_features(const SurfaceMesh& input, const FeatureCurves& features, const std::vector<Vec3>& positions,
+                      const std::vector<Triangle>& triangles, RemeshMeasures& m) {
+    if (features.empty()) return;
+    std::unordered_set<std::uint64_t> edges;
+    for (const Triangle& t : triangles)
+        for (int k = 0; k < 3; ++k) edges.insert(undirected_edge_key(t[k], t[(k + 1) % 3]));
+    // The point at each curve vertex, if one is there (a corner's point is
+    // listed under one of its curves only; the others take it from here).
+    const double tolerance = 1e-9 * bounding_diagonal(input);
+    const std::vector<EdgePoint> on = points_on_edges(input, positions, features.edges);
+    std::vector<int> point_at(input.vertex_count(), -1);
+    for (int i = 0; i < static_cast<int>(positions.size()); ++i)
+        if (on[i].edge >= 0)
+            for (int v : features.edges[on[i].edge])
+                if ((positions[i] - input.positions[v]).norm() <= tolerance) point_at[v] = i;
+    std::vector<std::vector<int>> along = points_along_curves(input, features, positions);
+    for (size_t c = 0; c < along.size(); ++c) {
+        std::vector<int>& list = along[c];
+        const FeatureCurve& curve = features.curves[c];
+        const int first = point_at[curve.vertices.front()], last = point_at[curve.vertices.back()];
+        if (!curve.closed && first >= 0 && (list.empty() || list.front() != first)) list.insert(list.begin(), first);
+        if (!curve.closed && last >= 0 && list.back() != last) list.push_back(last);
+        const size_t pairs = curve.closed ? list.size() : list.size() - (list.empty() ? 0 : 1);
+        for (size_t k = 0; k < pairs && list.size() >= 2; ++k) {
+            ++m.feature_segments;
+            m.feature_segments_kept += edges.count(undirected_edge_key(list[k], list[(k + 1) % list.size()])) > 0;
+        }
+    }
+    for (int corner : features.corners) {
+        ++m.corners;
+        m.corners_kept += point_at[corner] >= 0;
+    }
+}
+
 }  // namespace
 
 bool RemeshMeasures::topology_kept() const {
@@ -58,7 +95,7 @@ bool RemeshMeasures::topology_kept() const {
 
 RemeshMeasures measure_remesh(const SurfaceMesh& input, const std::vector<Vec3>& positions,
                               const std::vector<Triangle>& triangles, const std::vector<double>& targets,
-                              const std::vector<double>& capacity) {
+                              const std::vector<double>& capacity, const FeatureCurves& features) {
     RemeshMeasures m;
     m.input = surface_topology(input.positions, input.triangles);
     m.output = surface_topology(positions, triangles);
@@ -67,6 +104,7 @@ RemeshMeasures measure_remesh(const SurfaceMesh& input, const std::vector<Vec3>&
     m.hausdorff = hausdorff_distance(input.positions, input.triangles, positions, triangles, 1e-4 * m.diagonal);
     m.max_cell_deviation = max_cell_deviation(capacity, targets);
     measure_shares(input, positions, triangles, targets, m);
+    measure_features(input, features, positions, triangles, m);
     return m;
 }
 

@@ -5,6 +5,7 @@
 // surface is from the share its point was given.
 #include <vector>
 
+#include "features/feature_curves.h"
 #include "remesh/hausdorff_distance.h"
 #include "remesh/triangle_mesh_topology.h"
 #include "remesh/triangle_quality.h"
@@ -26,6 +27,13 @@ struct RemeshMeasures {
     double max_share_deviation = 0;
     double mean_share_deviation = 0;
 
+    /// Feature curves (and boundary loops) as remesh edges: consecutive points
+    /// along each curve joined by an edge, and a point at every corner.
+    int feature_segments = 0;
+    int feature_segments_kept = 0;
+    int corners = 0;
+    int corners_kept = 0;
+
     /// Same manifold kind, components, boundary loops and genus as the input.
     bool topology_kept() const;
 };
@@ -35,6 +43,6 @@ struct RemeshMeasures {
 /// \pre the remesh has a triangle.
 RemeshMeasures measure_remesh(const SurfaceMesh& input, const std::vector<Vec3>& positions,
                               const std::vector<Triangle>& triangles, const std::vector<double>& targets,
-                              const std::vector<double>& capacity);
+                              const std::vector<double>& capacity, const FeatureCurves& features = {});
 
 }  // namespace ccbn

@@ -2,37 +2,34 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 
-#include "mesh/mesh_edges.h"
+#include "remesh/points_on_curves.h"
 #include "remesh/restricted_triangulation.h"
-#include "spatial/surface_projector.h"
 
 namespace ccbn {
 namespace {
 
-double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
-    const Vec3 e = b - a;
-    const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    return (p - (a + t * e)).norm();
+// Multiplies the density by `factor` within `radius` of every repair (by
+// straight distance: a thin part's two sides both get it).
+std::vector<DensityRaise> raise_density_at_repairs(SurfaceMesh& mesh, const RemeshRepairs& repairs, int round,
+                                                   double radius, double factor) {
+    std::vector<DensityRaise> raised;
+    std::vector<char> hit(mesh.vertex_count(), 0);
+    for (const RemeshRepair& repair : repairs.log) {
+        raised.push_back({round, repair.where, radius, factor});
+        for (int v = 0; v < mesh.vertex_count(); ++v)
+            if ((mesh.positions[v] - repair.where).norm() <= radius) hit[v] = 1;
+    }
+    for (int v = 0; v < mesh.vertex_count(); ++v)
+        if (hit[v]) mesh.density[v] *= factor;
+    return raised;
 }
 
-// A point is on the boundary when it lies on a boundary edge at a corner of
-// its nearest triangle (the sampler puts boundary points on the edges).
-std::vector<char> points_on_boundary(const SurfaceMesh& mesh, const std::vector<Vec3>& points) {
-    std::vector<std::vector<MeshEdge>> boundary_at(mesh.vertex_count());
-    bool any = false;
-    for (const auto& [edge, triangles] : edge_triangles(mesh))
-        if (triangles.size() == 1) boundary_at[edge.first].push_back(edge), boundary_at[edge.second].push_back(edge), any = true;
-    std::vector<char> on(points.size(), 0);
-    if (!any) return on;
-    const double tolerance = 1e-9 * bounding_diagonal(mesh);
-    const SurfaceProjector projector(mesh);
-    const std::vector<SurfacePoint> nearest = projector.closest_all(points);
-    for (size_t i = 0; i < points.size(); ++i)
-        for (int v : mesh.triangles[nearest[i].triangle])
-            for (const MeshEdge& e : boundary_at[v])
-                if (distance_to_segment(points[i], mesh.positions[e.first], mesh.positions[e.second]) <= tolerance) on[i] = 1;
-    return on;
+// Kept topology first, then fewer repairs.
+bool better(const Remesh& a, const Remesh& b) {
+    if (a.measures.topology_kept() != b.measures.topology_kept()) return a.measures.topology_kept();
+    return a.repairs.total() < b.repairs.total();
 }
 
 }  // namespace
@@ -40,24 +37,44 @@ std::vector<char> points_on_boundary(const SurfaceMesh& mesh, const std::vector<
 FeatureCurves remesh_features(const SurfaceMesh& mesh, const FeatureCurves& curves) {
     std::vector<std::pair<int, int>> edges;
     for (const auto& e : curves.edges) edges.emplace_back(e[0], e[1]);
-    for (const auto& [edge, triangles] : edge_triangles(mesh))
-        if (triangles.size() == 1) edges.push_back(edge);
+    for (const auto& e : boundary_edges(mesh)) edges.emplace_back(e[0], e[1]);
     if (edges.size() == curves.edges.size()) return curves;
     return feature_curves_from_edges(mesh, edges, "remesh", [](size_t) { return std::string(); });
 }
 
 Remesh remesh_from_points(const SurfaceMesh& mesh, const std::vector<Vec3>& points, const std::vector<double>& weights,
-                          const std::vector<double>& targets) {
+                          const std::vector<double>& targets, const FeatureCurves& features) {
     const RestrictedTriangulation rrt = restricted_triangulation(mesh, points, weights);
+    std::vector<char> on_boundary(points.size(), 0);
+    const std::vector<EdgePoint> on = points_on_edges(mesh, points, boundary_edges(mesh));
+    for (size_t i = 0; i < points.size(); ++i) on_boundary[i] = on[i].edge >= 0;
     Remesh remesh;
     remesh.positions = points;
     remesh.outvoted = rrt.outvoted;
     remesh.split_orientation = rrt.split_orientation;
     remesh.cells_in_pieces = rrt.cells_in_pieces;
     remesh.off_main = rrt.off_main;
-    remesh.triangles = repaired_triangulation(points, rrt.triangles, points_on_boundary(mesh, points), remesh.repairs);
-    remesh.measures = measure_remesh(mesh, remesh.positions, remesh.triangles, targets, rrt.capacity);
+    remesh.triangles = repaired_triangulation(points, rrt.triangles, on_boundary, remesh.repairs);
+    remesh.measures = measure_remesh(mesh, remesh.positions, remesh.triangles, targets, rrt.capacity, features);
     return remesh;
+}
+
+
+RemeshRun remesh_surface(const SurfaceMesh& mesh, SampleRequest request, const SampleProgress& progress, int max_rounds) {
+    request.features = std::make_shared<const FeatureCurves>(
+        remesh_features(mesh, request.features ? *request.features : FeatureCurves()));
+    const double spacing = std::sqrt(surface_area(mesh) / std::max(1, request.n));
+    RemeshRun best, run;
+    run.mesh = mesh;
+    for (int round = 0; round <= max_rounds; ++round) {
+        run.sample = sample_surface(run.mesh, request, progress);
+        run.remesh = remesh_from_points(run.mesh, run.sample.points, run.sample.weights, run.sample.targets, *request.features);
+        if (round == 0 || better(run.remesh, best.remesh)) best = run;
+        if (run.remesh.repairs.log.empty()) break;
+        const auto raised = raise_density_at_repairs(run.mesh, run.remesh.repairs, round + 1, 3 * spacing, 2);
+        run.raised.insert(run.raised.end(), raised.begin(), raised.end());
+    }
+    return best;
 }
 
 }  // namespace ccbn

@@ -8,6 +8,7 @@
 #include "features/feature_curves.h"
 #include "remesh/remesh_measures.h"
 #include "remesh/remesh_repair.h"
+#include "sampling/surface_sampling.h"
 
 namespace ccbn {
 
@@ -26,9 +27,34 @@ struct Remesh {
 /// loops, so that points sit on the boundary and the remesh keeps it.
 FeatureCurves remesh_features(const SurfaceMesh& mesh, const FeatureCurves& curves);
 
-/// `targets`: the points' target capacities (empty: equal).
+/// `targets`: the points' target capacities (empty: equal); `features`:
+/// the curves whose edges the measures check (remesh_features).
 /// \pre points and weights finite, of one size >= 1; the mesh validated.
 Remesh remesh_from_points(const SurfaceMesh& mesh, const std::vector<Vec3>& points, const std::vector<double>& weights,
-                          const std::vector<double>& targets);
+                          const std::vector<double>& targets, const FeatureCurves& features = {});
+
+/// Where a remesh sampled again with a higher density, and why.
+struct DensityRaise {
+    int round;       ///< 1 for the first resampling
+    Vec3 where;      ///< a repair of the round before
+    double radius;   ///< mesh vertices this close had their density multiplied
+    double factor;
+};
+
+struct RemeshRun {
+    SampleResult sample;   ///< the last round's
+    Remesh remesh;
+    SurfaceMesh mesh;      ///< the input with the density the last round sampled
+    std::vector<DensityRaise> raised;
+};
+
+/// Samples the mesh with the request (its features and the boundary loops)
+/// and remeshes the sample. Where a part is too thin for the points (the
+/// topology is not the input's), the density is raised around the repairs
+/// and the mesh sampled again, up to `max_rounds` more times; the raised
+/// density is the one the cells then hold their shares of.
+/// \throw what sample_surface throws.
+RemeshRun remesh_surface(const SurfaceMesh& mesh, SampleRequest request, const SampleProgress& progress = {},
+                         int max_rounds = 3);
 
 }  // namespace ccbn

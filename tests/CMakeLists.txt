@@ -11,6 +11,7 @@ add_executable(ccbn_tests
   test_point_set_io.cpp
   test_optimizer.cpp
   test_weight_system_solver.cpp
+  test_remesh.cpp
   test_restricted_power_diagram.cpp
   test_session_file.cpp
   test_rpd_threads.cpp

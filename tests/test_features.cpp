@@ -14,42 +14,13 @@
 #include "mesh/mesh_loader.h"
 #include "optimize/capacity_optimizer.h"
 #include "temp_dir.h"
+#include "test_meshes.h"
 #include "util/errors.h"
 
 namespace ccbn {
 namespace {
 
-/// The unit cube, each face a k x k grid of quads split into triangles.
-SurfaceMesh cube(int k) {
-    SurfaceMesh m;
-    std::map<std::array<long, 3>, int> index;
-    auto vertex = [&](Vec3 p) {
-        std::array<long, 3> key{std::lround(p.x() * 1e6), std::lround(p.y() * 1e6), std::lround(p.z() * 1e6)};
-        auto [it, fresh] = index.emplace(key, m.vertex_count());
-        if (fresh) m.positions.push_back(p);
-        return it->second;
-    };
-    for (int axis = 0; axis < 3; ++axis)
-        for (int side = 0; side < 2; ++side) {
-            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-            auto point = [&](int i, int j) {
-                Vec3 p;
-                p[axis] = side;
-                p[u] = double(i) / k;
-                p[v] = double(j) / k;
-                return vertex(p);
-            };
-            for (int i = 0; i < k; ++i)
-                for (int j = 0; j < k; ++j) {
-                    int a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
-                    if (side == 0) std::swap(b, d);  // outward orientation is irrelevant here, but keep it tidy
-                    m.triangles.push_back({a, b, c});
-                    m.triangles.push_back({a, c, d});
-                }
-        }
-    m.density.assign(m.positions.size(), 1.0);
-    return m;
-}
+using test::cube;
 
 TEST(FeatureCurves, CubeHasTwelveEdgeCurvesBetweenEightCorners) {
     SurfaceMesh m = cube(4);

@@ -24,6 +24,12 @@ nlohmann::json topology_json(const SurfaceTopology& t) {
             {"duplicate_triangles", t.duplicate_triangles}};
 }
 
+nlohmann::json points_json(const std::vector<Vec3>& points) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const Vec3& p : points) list.push_back({p.x(), p.y(), p.z()});
+    return list;
+}
+
 nlohmann::json repairs_json(const RemeshRepairs& r) {
     nlohmann::json log = nlohmann::json::array();
     for (const RemeshRepair& entry : r.log) log.push_back({{"what", entry.what}, {"where", {entry.where.x(), entry.where.y(), entry.where.z()}}});
@@ -62,7 +68,8 @@ nlohmann::json remesh_json(const Remesh& remesh) {
              {{"segments", m.feature_segments},
               {"segments_kept", m.feature_segments_kept},
               {"corners", m.corners},
-              {"corners_kept", m.corners_kept}}},
+              {"corners_kept", m.corners_kept},
+              {"segments_missing", points_json(m.segments_missing)}}},
             {"cell_share_deviation", {{"max_relative", m.max_cell_deviation}}},
             {"vertex_area_share_deviation", {{"max_relative", m.max_share_deviation}, {"mean_relative", m.mean_share_deviation}}},
             {"dual",

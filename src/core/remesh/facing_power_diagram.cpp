@@ -3,8 +3,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <tbb/parallel_for.h>
 
+#include "mesh/mesh_edges.h"
 #include "rpd/clip_polygon.h"
 #include "spatial/point_tree.h"
 #include "spatial/surface_projector.h"
@@ -14,34 +16,54 @@ namespace {
 
 /// The triangles each point lies on: its nearest one, and the others at the
 /// edge or corner it sits on (points on a feature curve face both ways).
-std::vector<std::vector<Vec3>> point_normals(const SurfaceMesh& mesh, const std::vector<Vec3>& points) {
+std::vector<std::vector<int>> triangles_under_points(const SurfaceMesh& mesh, const std::vector<Vec3>& points) {
     std::vector<std::vector<int>> triangles_at(mesh.vertex_count());
     for (int t = 0; t < mesh.triangle_count(); ++t)
         for (int v : mesh.triangles[t]) triangles_at[v].push_back(t);
     const double tolerance = 1e-9 * bounding_diagonal(mesh);
     const SurfaceProjector projector(mesh);
     const std::vector<SurfacePoint> located = projector.closest_all(points);
-    std::vector<std::vector<Vec3>> normals(points.size());
+    std::vector<std::vector<int>> under(points.size());
     for (size_t i = 0; i < points.size(); ++i) {
         const int t = located[i].triangle;
-        normals[i].push_back(triangle_normal(mesh, t));
+        under[i].push_back(t);
         for (int v : mesh.triangles[t]) {
             const Vec3& a = mesh.positions[v];
             for (int u : triangles_at[v]) {
-                if (u == t) continue;
-                // u touches the point when the point lies on an edge or corner u shares.
-                bool touches = (points[i] - a).norm() <= tolerance;
+                if (std::find(under[i].begin(), under[i].end(), u) != under[i].end()) continue;
+                // u holds the point when the point lies on a corner or an edge of u at v.
+                bool holds = (points[i] - a).norm() <= tolerance;
                 for (int w : mesh.triangles[u]) {
-                    if (w == v || touches) continue;
+                    if (w == v || holds) continue;
                     const Vec3 e = mesh.positions[w] - a;
                     const double s = std::clamp((points[i] - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-                    touches = (points[i] - (a + s * e)).norm() <= tolerance;
+                    holds = (points[i] - (a + s * e)).norm() <= tolerance;
                 }
-                if (touches) normals[i].push_back(triangle_normal(mesh, u));
+                if (holds) under[i].push_back(u);
             }
         }
     }
-    return normals;
+    return under;
+}
+
+/// Per triangle, its patch: triangles joined across edges that are not on a curve.
+std::vector<int> feature_patches(const SurfaceMesh& mesh, const FeatureCurves& features) {
+    std::vector<std::array<int, 2>> cut = features.edges;
+    for (auto& e : cut) e = {std::min(e[0], e[1]), std::max(e[0], e[1])};
+    std::sort(cut.begin(), cut.end());
+    std::vector<int> parent(mesh.triangle_count());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto root = [&](int x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    };
+    for (const auto& [edge, triangles] : edge_triangles(mesh)) {
+        if (std::binary_search(cut.begin(), cut.end(), std::array<int, 2>{edge.first, edge.second})) continue;
+        for (size_t k = 1; k < triangles.size(); ++k) parent[root(triangles[k])] = root(triangles[0]);
+    }
+    std::vector<int> patch(mesh.triangle_count());
+    for (int t = 0; t < mesh.triangle_count(); ++t) patch[t] = root(t);
+    return patch;
 }
 
 struct TrianglePieces {
@@ -53,9 +75,10 @@ struct TrianglePieces {
 class FacingClipper {
 public:
     FacingClipper(const SurfaceMesh& mesh, const std::vector<Vec3>& positions, const std::vector<Vec3>& sites,
-                  const std::vector<double>& weights, const std::vector<std::vector<Vec3>>& normals, double min_dot)
-        : mesh_(mesh), positions_(positions), sites_(sites), weights_(weights), normals_(normals), min_dot_(min_dot),
-          tree_(sites), max_weight_(*std::max_element(weights.begin(), weights.end())) {
+                  const std::vector<double>& weights, const std::vector<std::vector<int>>& under,
+                  const std::vector<int>& patch, double min_dot)
+        : mesh_(mesh), positions_(positions), sites_(sites), weights_(weights), under_(under), patch_(patch),
+          min_dot_(min_dot), tree_(sites), max_weight_(*std::max_element(weights.begin(), weights.end())) {
         double area = 0;
         for (int t = 0; t < mesh.triangle_count(); ++t) area += triangle_area(mesh, t);
         spacing_ = std::sqrt(area / static_cast<double>(sites.size()));
@@ -74,7 +97,7 @@ public:
         for (double radius = reach + 3 * spacing_;; radius *= 2) {
             std::vector<int> allowed;
             for (const auto& [j, squared] : tree_.within(centre, radius))
-                if (faces(j, normal)) allowed.push_back(j);
+                if (may_own(j, t, normal)) allowed.push_back(j);
             const bool everything = radius > 1e3 * (reach + spacing_) * static_cast<double>(sites_.size());
             TrianglePieces out;
             if (clip_all(t, centre, radius, allowed, area, out) || everything) return out;
@@ -82,9 +105,10 @@ public:
     }
 
 private:
-    bool faces(int j, const Vec3& normal) const {
-        for (const Vec3& n : normals_[j])
-            if (n.dot(normal) >= min_dot_) return true;
+    /// Point j lies on a triangle of t's patch that faces t's way.
+    bool may_own(int j, int t, const Vec3& normal) const {
+        for (int u : under_[j])
+            if (patch_[u] == patch_[t] && triangle_normal(mesh_, u).dot(normal) >= min_dot_) return true;
         return false;
     }
 
@@ -124,7 +148,8 @@ private:
     const std::vector<Vec3>& positions_;
     const std::vector<Vec3>& sites_;
     const std::vector<double>& weights_;
-    const std::vector<std::vector<Vec3>>& normals_;
+    const std::vector<std::vector<int>>& under_;
+    const std::vector<int>& patch_;
     double min_dot_;
     PointTree tree_;
     double max_weight_;
@@ -134,7 +159,8 @@ private:
 }  // namespace
 
 RestrictedPowerDiagram facing_power_diagram(const SurfaceMesh& mesh, const std::vector<Vec3>& points,
-                                            const std::vector<double>& weights, double max_turn_degrees) {
+                                            const std::vector<double>& weights, const FeatureCurves& features,
+                                            double max_turn_degrees) {
     // Far from the origin for its size, a mesh loses the bits the clipping
     // needs: work around its centre.
     Vec3 lo = mesh.positions[0], hi = mesh.positions[0];
@@ -144,8 +170,9 @@ RestrictedPowerDiagram facing_power_diagram(const SurfaceMesh& mesh, const std::
     for (size_t v = 0; v < positions.size(); ++v) positions[v] = mesh.positions[v] - origin;
     for (size_t i = 0; i < sites.size(); ++i) sites[i] = points[i] - origin;
 
-    const std::vector<std::vector<Vec3>> normals = point_normals(mesh, points);
-    const FacingClipper clipper(mesh, positions, sites, weights, normals, std::cos(max_turn_degrees * M_PI / 180));
+    const std::vector<std::vector<int>> under = triangles_under_points(mesh, points);
+    const std::vector<int> patch = feature_patches(mesh, features);
+    const FacingClipper clipper(mesh, positions, sites, weights, under, patch, std::cos(max_turn_degrees * M_PI / 180));
     std::vector<TrianglePieces> per_triangle(mesh.triangle_count());
     tbb::parallel_for(0, mesh.triangle_count(), [&](int t) { per_triangle[t] = clipper.clip(t); });
 

@@ -11,8 +11,14 @@
 // the two sides of a sheet are cut apart, while a sharp feature (up to
 // `max_turn` between its faces) still joins the faces along it. Where the
 // surface does not bend that much within a cell, both diagrams are one.
+//
+// Feature curves cut the surface into patches the same way: a point owns
+// part of a triangle only in a patch it lies in (a point on a curve lies in
+// the patches on both sides), so no cell reaches across a curve, and the
+// curve's points alone meet along it.
 #include <vector>
 
+#include "features/feature_curves.h"
 #include "rpd/restricted_power_diagram.h"
 
 namespace ccbn {
@@ -20,6 +26,7 @@ namespace ccbn {
 /// Only `pieces`, `piece_points` and `piece_edge_labels` are filled, in
 /// triangle order. \pre points.size() == weights.size() >= 1, all finite.
 RestrictedPowerDiagram facing_power_diagram(const SurfaceMesh& mesh, const std::vector<Vec3>& points,
-                                            const std::vector<double>& weights, double max_turn_degrees = 135);
+                                            const std::vector<double>& weights, const FeatureCurves& features = {},
+                                            double max_turn_degrees = 135);
 
 }  // namespace ccbn

@@ -75,8 +75,10 @@ void measure_features(const SurfaceMesh& input, const FeatureCurves& features, c
         if (!curve.closed && last >= 0 && list.back() != last) list.push_back(last);
         const size_t pairs = curve.closed ? list.size() : list.size() - (list.empty() ? 0 : 1);
         for (size_t k = 0; k < pairs && list.size() >= 2; ++k) {
+            const int a = list[k], b = list[(k + 1) % list.size()];
             ++m.feature_segments;
-            m.feature_segments_kept += edges.count(undirected_edge_key(list[k], list[(k + 1) % list.size()])) > 0;
+            if (edges.count(undirected_edge_key(a, b))) ++m.feature_segments_kept;
+            else m.segments_missing.push_back(0.5 * (positions[a] + positions[b]));
         }
     }
     for (int corner : features.corners) {
@@ -101,7 +103,7 @@ RemeshMeasures measure_remesh(const SurfaceMesh& input, const std::vector<Vec3>&
     m.output = surface_topology(positions, triangles);
     m.quality = triangle_quality(positions, triangles);
     m.diagonal = bounding_diagonal(input);
-    m.hausdorff = hausdorff_distance(input.positions, input.triangles, positions, triangles, 1e-4 * m.diagonal);
+    m.hausdorff = hausdorff_distance(input.positions, input.triangles, positions, triangles, 1e-3 * m.diagonal);
     m.max_cell_deviation = max_cell_deviation(capacity, targets);
     measure_shares(input, positions, triangles, targets, m);
     measure_features(input, features, positions, triangles, m);

@@ -33,6 +33,7 @@ struct RemeshMeasures {
     int feature_segments_kept = 0;
     int corners = 0;
     int corners_kept = 0;
+    std::vector<Vec3> segments_missing;  ///< the middle of each segment that is not an edge
 
     /// Same manifold kind, components, boundary loops and genus as the input.
     bool topology_kept() const;

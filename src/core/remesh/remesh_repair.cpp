@@ -148,25 +148,54 @@ std::vector<std::vector<int>> boundary_loops(const std::vector<Triangle>& triang
     return loops;
 }
 
+// A hole of three points on one line (a curve's point m missing from the
+// edge u -> v of the triangle (u, v, x) across the curve) is closed by
+// splitting that triangle at m into (u, m, x) and (m, v, x), not by a
+// triangle of no area. Appends (m, v, x) to `triangles`; false if the hole
+// is not straight.
+bool split_for_straight_hole(const std::vector<Vec3>& p, const std::vector<int>& loop, const HalfEdges& halves,
+                             std::vector<Triangle>& triangles) {
+    int k = 0;  // the loop's longest edge: loop[k] -> loop[k + 1]
+    double longest = 0;
+    for (int i = 0; i < 3; ++i) {
+        const double length = (p[loop[(i + 1) % 3]] - p[loop[i]]).squaredNorm();
+        if (length > longest) longest = length, k = i;
+    }
+    const int u = loop[k], v = loop[(k + 1) % 3], m = loop[(k + 2) % 3];
+    if ((p[v] - p[u]).cross(p[m] - p[u]).squaredNorm() > 1e-18 * longest * longest) return false;
+    const int t = halves.find(u, v);
+    if (t < 0) return false;
+    const Triangle old = triangles[t];
+    int x = -1;
+    for (int w : old)
+        if (w != u && w != v) x = w;
+    triangles[t] = {u, m, x};
+    triangles.push_back({m, v, x});
+    return true;
+}
+
 // Step 3 for one loop a0 -> a1 -> ...: an ear at b between a and c is the
 // triangle (c, b, a), the other way round from the loop, so that its edges
 // pair with the loop's; it must not duplicate an edge, and should face the
-// way its neighbours do.
+// way its neighbours do. With `boundary`, only the loop's vertices off the
+// input's boundary are cut off, until the loop runs along the boundary
+// alone (a point that reached the boundary between two boundary points).
 bool close_hole(const std::vector<Vec3>& p, std::vector<int> loop, std::vector<Triangle>& triangles,
-                std::unordered_set<std::uint64_t>& edges, RemeshRepairs& repairs) {
+                std::unordered_set<std::uint64_t>& edges, RemeshRepairs& repairs, const std::vector<char>* boundary) {
+    auto off_boundary = [&](int v) { return !boundary || !(*boundary)[v]; };
     const HalfEdges halves(triangles);
     auto facing = [&](int a, int b) {  // the normal of the triangle on the loop's edge a -> b
         const int t = halves.find(a, b);
         return t < 0 ? Vec3(Vec3::Zero()) : normal(p, triangles[t]);
     };
     std::vector<Triangle> added;
-    while (loop.size() > 3) {
+    while (loop.size() > 3 && std::any_of(loop.begin(), loop.end(), off_boundary)) {
         const int m = static_cast<int>(loop.size());
         int best = -1;
         double best_score = -INFINITY;
         for (int i = 0; i < m; ++i) {
             const int a = loop[(i + m - 1) % m], b = loop[i], c = loop[(i + 1) % m];
-            if (a == c || edges.count(undirected_edge_key(a, c))) continue;
+            if (!off_boundary(b) || a == c || edges.count(undirected_edge_key(a, c))) continue;
             const Vec3 n = normal(p, {c, b, a});
             const bool agrees = n.dot(facing(a, b) + facing(b, c)) > 0;
             const double score = min_angle(p[a], p[b], p[c]) - (agrees ? 0 : 10);
@@ -178,7 +207,10 @@ bool close_hole(const std::vector<Vec3>& p, std::vector<int> loop, std::vector<T
         edges.insert(undirected_edge_key(a, c));
         loop.erase(loop.begin() + best);
     }
-    if (loop.size() == 3) added.push_back({loop[2], loop[1], loop[0]});
+    if (loop.size() == 3 && !boundary) {
+        if (!split_for_straight_hole(p, loop, halves, triangles)) added.push_back({loop[2], loop[1], loop[0]});
+        else added.push_back(triangles.back()), triangles.pop_back();
+    }
     triangles.insert(triangles.end(), added.begin(), added.end());
     repairs.hole_triangles += static_cast<int>(added.size());
     return true;
@@ -190,14 +222,18 @@ void close_holes(const std::vector<Vec3>& p, const std::vector<char>& on_boundar
     for (const Triangle& t : triangles)
         for (int k = 0; k < 3; ++k) edges.insert(undirected_edge_key(t[k], t[(k + 1) % 3]));
     for (const std::vector<int>& loop : boundary_loops(triangles)) {
-        if (std::all_of(loop.begin(), loop.end(), [&](int v) { return on_boundary[v]; })) continue;
+        const auto on = [&](int v) { return on_boundary[v] != 0; };
+        if (std::all_of(loop.begin(), loop.end(), on)) continue;
+        const bool along_boundary = std::any_of(loop.begin(), loop.end(), on);
         Vec3 middle = Vec3::Zero();
         for (int v : loop) middle += p[v];
         middle /= static_cast<double>(loop.size());
         const std::string size = std::to_string(loop.size());
-        if (loop.size() >= 3 && close_hole(p, loop, triangles, edges, repairs)) {
+        if (loop.size() >= 3 && close_hole(p, loop, triangles, edges, repairs, along_boundary ? &on_boundary : nullptr)) {
             ++repairs.holes_closed;
-            repairs.log.push_back({"closed a hole of " + size + " edges", middle});
+            repairs.log.push_back({along_boundary ? "brought a boundary loop of " + size + " edges onto its boundary points"
+                                                  : "closed a hole of " + size + " edges",
+                                   middle});
         } else {
             ++repairs.holes_left_open;
             repairs.log.push_back({"could not close a hole of " + size + " edges", middle});

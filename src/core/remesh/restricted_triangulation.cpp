@@ -106,8 +106,8 @@ std::vector<MeetingVote> meeting_votes(const RestrictedPowerDiagram& rpd, const 
 }  // namespace
 
 RestrictedTriangulation restricted_triangulation(const SurfaceMesh& mesh, const std::vector<Vec3>& points,
-                                                 const std::vector<double>& weights) {
-    const RestrictedPowerDiagram rpd = facing_power_diagram(mesh, points, weights);
+                                                 const std::vector<double>& weights, const FeatureCurves& features) {
+    const RestrictedPowerDiagram rpd = facing_power_diagram(mesh, points, weights, features);
     RestrictedTriangulation rrt;
     rrt.capacity = compute_restricted_power_diagram(mesh, points, weights).capacity;
     std::vector<MeetingVote> votes = meeting_votes(rpd, main_component_pieces(mesh, rpd, points, rrt.cells_in_pieces));

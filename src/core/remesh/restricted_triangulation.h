@@ -16,7 +16,7 @@
 // cell gives no triangle, and remesh_repair.h closes the hole left there.
 #include <vector>
 
-#include "mesh/surface_mesh.h"
+#include "features/feature_curves.h"
 
 namespace ccbn {
 
@@ -37,7 +37,8 @@ struct RestrictedTriangulation {
 };
 
 /// \pre points.size() == weights.size() >= 1, all finite; the mesh validated.
+/// `features`: curves no cell reaches across (facing_power_diagram.h).
 RestrictedTriangulation restricted_triangulation(const SurfaceMesh& mesh, const std::vector<Vec3>& points,
-                                                 const std::vector<double>& weights);
+                                                 const std::vector<double>& weights, const FeatureCurves& features = {});
 
 }  // namespace ccbn

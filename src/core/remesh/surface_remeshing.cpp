@@ -44,7 +44,7 @@ FeatureCurves remesh_features(const SurfaceMesh& mesh, const FeatureCurves& curv
 
 Remesh remesh_from_points(const SurfaceMesh& mesh, const std::vector<Vec3>& points, const std::vector<double>& weights,
                           const std::vector<double>& targets, const FeatureCurves& features) {
-    const RestrictedTriangulation rrt = restricted_triangulation(mesh, points, weights);
+    const RestrictedTriangulation rrt = restricted_triangulation(mesh, points, weights, features);
     std::vector<char> on_boundary(points.size(), 0);
     const std::vector<EdgePoint> on = points_on_edges(mesh, points, boundary_edges(mesh));
     for (size_t i = 0; i < points.size(); ++i) on_boundary[i] = on[i].edge >= 0;

@@ -13,6 +13,7 @@ add_executable(ccbn
   sample_job.cpp
   optimizer_options.cpp
   remesh_command.cpp
+  remesh_compare.cpp
   rpd_command.cpp
   sample_command.cpp
   snapshot_command.cpp

@@ -9,15 +9,17 @@
 #include "io/remesh_report.h"
 #include "io/sample_output.h"
 #include "io/triangle_mesh_writer.h"
+#include "remesh_compare.h"
 #include "sample_job.h"
 #include "util/errors.h"
 #include "util/interruption.h"
+#include "util/stopwatch.h"
 
 namespace ccbn::cli {
 namespace {
 
 struct RemeshArguments {
-    std::string mesh, output, points, report, points_out;
+    std::string mesh, output, points, report, points_out, compare;
     SampleOptions options;
     int threads = 0;
 };
@@ -58,15 +60,24 @@ void run_remesh(const RemeshArguments& args) {
     outputs.add(args.output, "-o");
     if (!args.report.empty()) outputs.add(args.report, "--report");
     if (!args.points_out.empty()) outputs.add(args.points_out, "--points-out");
+    if (!args.compare.empty() && !args.points.empty()) throw InputError("--compare", "samples here; leave out --points");
     const LoadedMesh loaded = load_mesh_with_density(args.mesh, args.options.density);
+    const Clock::time_point start = Clock::now();
 
     const RemeshRun run = args.points.empty() ? sample_and_remesh(loaded, args, outputs) : remesh_given_points(loaded, args);
     const Remesh& remesh = run.remesh;
+    const double seconds = seconds_since(start);
     outputs.write(args.output, [&](std::ostream& out) { write_triangle_mesh(out, format, remesh.positions, remesh.triangles); });
     if (!args.report.empty())
         outputs.write(args.report, [&](std::ostream& out) { out << std::setprecision(17) << remesh_run_json(run).dump(1) << '\n'; });
     outputs.commit();
     if (!args.options.quiet) std::cerr << remesh_summary(run) << '\n';
+    if (!args.compare.empty()) {
+        const FeatureCurves features = remesh_features(loaded.mesh, feature_curves_for(loaded.mesh, args.options.features));
+        std::vector<std::string> inputs = {args.mesh, args.output, args.report, args.points_out};
+        write_remesh_comparison(args.compare, inputs, {run.mesh, features, run, seconds, sample_request(args.options), args.mesh},
+                                args.options.quiet);
+    }
 }
 
 }  // namespace
@@ -79,6 +90,9 @@ void add_remesh_command(CLI::App& app) {
     cmd->add_option("--points", args->points, "Triangulate these points (PLY with weights, from ccbn sample) instead of sampling");
     cmd->add_option("--points-out", args->points_out, "Also write the sample (as ccbn sample -o does)");
     cmd->add_option("--report", args->report, "Write the measures as JSON");
+    cmd->add_option("--compare", args->compare,
+                    "Also remesh with the CVT dual and CGAL's isotropic remeshing at the same vertex count: meshes, "
+                    "pictures and a table in this folder (report.md)");
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     add_sample_options(cmd, args->options);
     cmd->callback([args] { run_remesh(*args); });

@@ -50,6 +50,7 @@ add_library(ccbn_core STATIC
   optimize/weight_phase.cpp
   remesh/facing_power_diagram.cpp
   remesh/hausdorff_distance.cpp
+  remesh/isotropic_remeshing_baseline.cpp
   remesh/points_on_curves.cpp
   remesh/remesh_measures.cpp
   remesh/remesh_repair.cpp

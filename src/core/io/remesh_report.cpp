@@ -32,12 +32,13 @@ nlohmann::json points_json(const std::vector<Vec3>& points) {
 
 nlohmann::json repairs_json(const RemeshRepairs& r) {
     nlohmann::json log = nlohmann::json::array();
-    for (const RemeshRepair& entry : r.log) log.push_back({{"what", entry.what}, {"where", {entry.where.x(), entry.where.y(), entry.where.z()}}});
+    for (const RemeshRepair& entry : r.log) log.push_back({{"what", entry.what}, {"where", {entry.where.x(), entry.where.y(), entry.where.z()}}, {"serious", entry.serious}});
     return {{"triangles_left_out", r.left_out},
             {"second_fan_triangles", r.fan_triangles},
             {"holes_closed", r.holes_closed},
             {"hole_triangles", r.hole_triangles},
             {"holes_left_open", r.holes_left_open},
+            {"large_holes", r.large_holes},
             {"vertices_inserted", r.vertices_inserted},
             {"log", log}};
 }

@@ -41,6 +41,7 @@ void measure_shares(const SurfaceMesh& input, const std::vector<Vec3>& positions
 }
 
 double max_cell_deviation(const std::vector<double>& capacity, const std::vector<double>& targets) {
+    if (capacity.empty()) return NAN;  // not a sample: no cells
     double total_capacity = 0, total_target = 0;
     for (size_t i = 0; i < capacity.size(); ++i) total_capacity += capacity[i], total_target += targets.empty() ? 1 : targets[i];
     double worst = 0;

@@ -231,9 +231,10 @@ void close_holes(const std::vector<Vec3>& p, const std::vector<char>& on_boundar
         const std::string size = std::to_string(loop.size());
         if (loop.size() >= 3 && close_hole(p, loop, triangles, edges, repairs, along_boundary ? &on_boundary : nullptr)) {
             ++repairs.holes_closed;
+            if (loop.size() > 4) ++repairs.large_holes;
             repairs.log.push_back({along_boundary ? "brought a boundary loop of " + size + " edges onto its boundary points"
                                                   : "closed a hole of " + size + " edges",
-                                   middle});
+                                   middle, loop.size() > 4});
         } else {
             ++repairs.holes_left_open;
             repairs.log.push_back({"could not close a hole of " + size + " edges", middle});

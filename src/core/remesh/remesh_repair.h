@@ -21,6 +21,7 @@ namespace ccbn {
 struct RemeshRepair {
     std::string what;
     Vec3 where;
+    bool serious = true;  ///< all but closing a small hole (RemeshRepairs::serious)
 };
 
 struct RemeshRepairs {
@@ -29,9 +30,13 @@ struct RemeshRepairs {
     int holes_closed = 0;       ///< step 3
     int hole_triangles = 0;
     int holes_left_open = 0;    ///< no ear could close them
+    int large_holes = 0;        ///< closed holes of more than four edges
     int vertices_inserted = 0;  ///< step 4
     std::vector<RemeshRepair> log;  ///< one entry per repair
     int total() const { return left_out + fan_triangles + holes_closed + holes_left_open + vertices_inserted; }
+    /// Repairs beyond closing a small hole (where a curve's points meet, or
+    /// four cells meet at one point): the signs of a part too thin for the points.
+    int serious() const { return left_out + fan_triangles + large_holes + holes_left_open + vertices_inserted; }
 };
 
 /// `on_boundary[i]`: point i lies on the input's boundary (its loops are

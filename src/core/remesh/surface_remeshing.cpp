@@ -10,13 +10,14 @@
 namespace ccbn {
 namespace {
 
-// Multiplies the density by `factor` within `radius` of every repair (by
+// Multiplies the density by `factor` within `radius` of every serious repair (by
 // straight distance: a thin part's two sides both get it).
 std::vector<DensityRaise> raise_density_at_repairs(SurfaceMesh& mesh, const RemeshRepairs& repairs, int round,
                                                    double radius, double factor) {
     std::vector<DensityRaise> raised;
     std::vector<char> hit(mesh.vertex_count(), 0);
     for (const RemeshRepair& repair : repairs.log) {
+        if (!repair.serious) continue;
         raised.push_back({round, repair.where, radius, factor});
         for (int v = 0; v < mesh.vertex_count(); ++v)
             if ((mesh.positions[v] - repair.where).norm() <= radius) hit[v] = 1;
@@ -26,9 +27,10 @@ std::vector<DensityRaise> raise_density_at_repairs(SurfaceMesh& mesh, const Reme
     return raised;
 }
 
-// Kept topology first, then fewer repairs.
+// Kept topology first, then fewer serious repairs, then fewer repairs.
 bool better(const Remesh& a, const Remesh& b) {
     if (a.measures.topology_kept() != b.measures.topology_kept()) return a.measures.topology_kept();
+    if (a.repairs.serious() != b.repairs.serious()) return a.repairs.serious() < b.repairs.serious();
     return a.repairs.total() < b.repairs.total();
 }
 
@@ -70,7 +72,7 @@ RemeshRun remesh_surface(const SurfaceMesh& mesh, SampleRequest request, const S
         run.sample = sample_surface(run.mesh, request, progress);
         run.remesh = remesh_from_points(run.mesh, run.sample.points, run.sample.weights, run.sample.targets, *request.features);
         if (round == 0 || better(run.remesh, best.remesh)) best = run;
-        if (run.remesh.repairs.log.empty()) break;
+        if (run.remesh.measures.topology_kept() && run.remesh.repairs.serious() == 0) break;
         const auto raised = raise_density_at_repairs(run.mesh, run.remesh.repairs, round + 1, 3 * spacing, 2);
         run.raised.insert(run.raised.end(), raised.begin(), raised.end());
     }

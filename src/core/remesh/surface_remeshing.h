@@ -50,9 +50,10 @@ struct RemeshRun {
 
 /// Samples the mesh with the request (its features and the boundary loops)
 /// and remeshes the sample. Where a part is too thin for the points (the
-/// topology is not the input's), the density is raised around the repairs
-/// and the mesh sampled again, up to `max_rounds` more times; the raised
-/// density is the one the cells then hold their shares of.
+/// topology is not the input's, or it took serious repairs), the density is
+/// doubled around the repairs and the mesh sampled again, up to
+/// `max_rounds` more times; the best round is kept (topology, then fewer
+/// repairs), and its density is the one the cells hold their shares of.
 /// \throw what sample_surface throws.
 RemeshRun remesh_surface(const SurfaceMesh& mesh, SampleRequest request, const SampleProgress& progress = {},
                          int max_rounds = 3);

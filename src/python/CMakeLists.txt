@@ -7,6 +7,7 @@ pybind11_add_module(ccbn_python NO_EXTRAS
   mesh_bindings.cpp
   module.cpp
   numpy_arrays.cpp
+  remesh_bindings.cpp
   sample_bindings.cpp)
 set_target_properties(ccbn_python PROPERTIES OUTPUT_NAME ccbn LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(ccbn_python PRIVATE ccbn_core TBB::tbb)

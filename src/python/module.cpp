@@ -19,4 +19,5 @@ PYBIND11_MODULE(ccbn, m) {
     ccbn::python::bind_mesh(m);
     ccbn::python::bind_sample(m);
     ccbn::python::bind_measures(m);
+    ccbn::python::bind_remesh(m);
 }

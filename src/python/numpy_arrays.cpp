@@ -126,6 +126,15 @@ py::array_t<std::int32_t> owning_pairs(std::vector<std::pair<int, int>> pairs) {
                                      reinterpret_cast<const std::int32_t*>(data->data()), owner_of(data));
 }
 
+py::array_t<std::int32_t> owning_triangles(const std::vector<Triangle>& triangles) {
+    auto* data = new std::vector<int>();
+    data->reserve(3 * triangles.size());
+    for (const Triangle& t : triangles) data->insert(data->end(), t.begin(), t.end());
+    return py::array_t<std::int32_t>({static_cast<py::ssize_t>(triangles.size()), py::ssize_t(3)},
+                                     {static_cast<py::ssize_t>(3 * sizeof(int)), static_cast<py::ssize_t>(sizeof(int))},
+                                     reinterpret_cast<const std::int32_t*>(data->data()), owner_of(data));
+}
+
 py::object to_python(const nlohmann::json& value) {
     switch (value.type()) {
         case nlohmann::json::value_t::object: {

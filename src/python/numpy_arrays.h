@@ -37,6 +37,8 @@ py::array_t<std::int32_t> ints_view(const std::vector<int>& values, const py::ha
 py::array_t<double> owning_array(std::vector<double> values);
 py::array_t<std::int32_t> owning_array(std::vector<int> values);
 py::array_t<std::int32_t> owning_pairs(std::vector<std::pair<int, int>> pairs);
+/// (m, 3) int32: triangles as vertex indices.
+py::array_t<std::int32_t> owning_triangles(const std::vector<Triangle>& triangles);
 
 /// JSON as Python: objects as dicts, and lists of numbers as numpy arrays
 /// (the measures' curves and histograms).

@@ -6,6 +6,7 @@
 
 #include "analysis/point_set_analysis.h"
 #include "bindings.h"
+#include "sample_arguments.h"
 #include "density/density_field.h"
 #include "io/sample_output.h"
 #include "numpy_arrays.h"
@@ -15,16 +16,6 @@
 #include "util/errors.h"
 
 namespace ccbn::python {
-namespace {
-
-/// A finished run; its arrays are views of the result it holds.
-struct PySample {
-    SampleRequest request;
-    SampleResult result;
-    std::shared_ptr<const SurfaceMesh> mesh;
-    std::string density_name;
-    py::object report;  ///< computed on first access
-};
 
 /// `density`: None (1), a mode string as --density takes, or one value per vertex.
 std::string apply_density_argument(SurfaceMesh& mesh, const py::object& density) {
@@ -123,6 +114,17 @@ SampleProgress python_progress(const py::object& progress) {
         return std::nullopt;
     };
 }
+
+namespace {
+
+/// A finished run; its arrays are views of the result it holds.
+struct PySample {
+    SampleRequest request;
+    SampleResult result;
+    std::shared_ptr<const SurfaceMesh> mesh;
+    std::string density_name;
+    py::object report;  ///< computed on first access
+};
 
 py::object sample(py::handle V, py::handle F, int n, std::uint64_t seed, const py::object& density,
                   const std::string& method, const py::object& classes, const py::object& class_shares,

@@ -170,3 +170,37 @@ def test_a_malformed_file_is_a_value_error(tmp_path):
     path.write_text("OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n")
     with pytest.raises(ValueError, match="not a finite number"):
         ccbn.load_mesh(str(path))
+
+
+def read_off(path):
+    lines = open(path).read().split("\n")
+    nv, nf, _ = map(int, lines[1].split())
+    V = np.array([list(map(float, l.split())) for l in lines[2:2 + nv]])
+    F = np.array([list(map(int, l.split()[1:])) for l in lines[2 + nv:2 + nv + nf]], dtype=np.int32)
+    return V, F
+
+
+def test_remesh_gives_the_command_lines_mesh(sphere, tmp_path):
+    out = tmp_path / "remesh.off"
+    subprocess.run([CCBN_BINARY, "remesh", os.path.join(ASSETS, "sphere966.off"), "-n", "400", "--seed", "4",
+                    "-o", str(out), "--quiet"], check=True)
+    V, F = read_off(out)
+    r = ccbn.remesh(sphere.vertices, sphere.faces, 400, seed=4)
+    assert np.array_equal(V, r.V) and np.array_equal(F, r.F)
+    assert r.F.dtype == np.int32 and r.F.shape == (2 * 400 - 4, 3)  # closed, genus 0: F = 2V - 4
+    report = r.report
+    assert report["topology_kept"] and report["output"]["genus"] == 0 and report["output"]["watertight"]
+    # Triangles turn outward on the sphere around the origin.
+    normals = np.cross(r.V[r.F[:, 1]] - r.V[r.F[:, 0]], r.V[r.F[:, 2]] - r.V[r.F[:, 0]])
+    assert np.all(np.einsum("ij,ij->i", normals, r.V[r.F[:, 0]]) > 0)
+
+
+def test_remesh_of_given_points_and_its_errors(sphere):
+    s = ccbn.sample(sphere.vertices, sphere.faces, 300, seed=2)
+    r = ccbn.remesh(sphere.vertices, sphere.faces, points=s.points, weights=s.weights)
+    assert r.V.shape == (300, 3) and r.report["output"]["triangles"] == 2 * 300 - 4
+    assert r.report["cell_share_deviation"]["max_relative"] < 1e-6
+    with pytest.raises(ValueError, match="n or points"):
+        ccbn.remesh(sphere.vertices, sphere.faces, 10, points=s.points)
+    with pytest.raises(ValueError, match="weights"):
+        ccbn.remesh(sphere.vertices, sphere.faces, points=s.points, weights=np.zeros(3))

@@ -1,0 +1,30 @@
+#pragma once
+// The keyword arguments ccbn.sample and ccbn.remesh share, turned into the
+// core's request the way the command line's options are.
+#include <pybind11/pybind11.h>
+#include <memory>
+#include <string>
+#include <tbb/global_control.h>
+#include <vector>
+
+#include "features/feature_curves.h"
+#include "optimize/optimizer_params.h"
+#include "sampling/surface_sampling.h"
+
+namespace ccbn::python {
+
+namespace py = pybind11;
+
+/// `density`: None (1), a mode string as --density takes, or one value per
+/// vertex; returns its name for reports.
+std::string apply_density_argument(SurfaceMesh& mesh, const py::object& density);
+/// None, 'auto', 'auto:ANGLE', an angle, or (k, 2) vertex index pairs.
+std::shared_ptr<const FeatureCurves> features_argument(const SurfaceMesh& mesh, const py::object& features);
+std::vector<double> ratios_argument(const py::object& values, const char* name);
+/// Keyword arguments named as the command line's options ("max_weight_iterations").
+OptimizerParams optimizer_params(double noise, double capacity_tol, const py::kwargs& options);
+std::unique_ptr<tbb::global_control> thread_limit(const py::object& threads);
+/// Between steps, with the GIL: Ctrl-C, then the user's progress callback.
+SampleProgress python_progress(const py::object& progress);
+
+}  // namespace ccbn::python

@@ -84,7 +84,9 @@ void run_remesh(const RemeshArguments& args) {
 
 void add_remesh_command(CLI::App& app) {
     auto args = std::make_shared<RemeshArguments>();
-    CLI::App* cmd = app.add_subcommand("remesh", "The restricted regular triangulation of a sample, as a mesh");
+    args->options.optimizer.params.noise_sigma = kRemeshNoise;  // shown as --noise's default
+    CLI::App* cmd = app.add_subcommand(
+        "remesh", "The restricted regular triangulation of a sample, as a mesh (samples with --noise 0.2 unless given)");
     cmd->add_option("mesh", args->mesh, "Mesh file")->required();
     cmd->add_option("-o,--output", args->output, "Remesh: .ply (binary), .off or .obj")->required();
     cmd->add_option("--points", args->points, "Triangulate these points (PLY with weights, from ccbn sample) instead of sampling");

@@ -70,12 +70,13 @@ void bind_remesh(py::module_& m) {
 
     m.def("remesh", &remesh, py::arg("V"), py::arg("F"), py::arg("n") = py::none(), py::kw_only(), py::arg("seed") = 1,
           py::arg("density") = py::none(), py::arg("features") = py::none(), py::arg("points") = py::none(),
-          py::arg("weights") = py::none(), py::arg("noise") = 0.3, py::arg("capacity_tol") = 1e-6,
+          py::arg("weights") = py::none(), py::arg("noise") = kRemeshNoise, py::arg("capacity_tol") = 1e-6,
           py::arg("threads") = py::none(), py::arg("progress") = py::none(),
           R"doc(The restricted regular triangulation of n ccbn points on the mesh (V, F), as `ccbn remesh` gives it for
 the same seed and options: each vertex is a point, each triangle where three cells meet.
 
 points, weights: triangulate these (as `ccbn remesh --points`) instead of sampling.
+noise: the randomness step's sigma, 0.2 here (ccbn.sample: 0.3) for fewer small angles.
 The other arguments are those of ccbn.sample. The result's report says whether the topology is the input's, the
 angles, the Hausdorff distance and the repairs.)doc");
 }

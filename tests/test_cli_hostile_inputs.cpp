@@ -104,6 +104,8 @@ TEST(CliHostileInputs, BrokenMeshesEndWithOneLineAndNoOutput) {
         expect_one_line_error(rpd, mesh, bad.reason);
         const CliRun sample = run_ccbn({"sample", mesh, "-n", "10", "-o", dir.path("points.ply"), "--quiet"}, dir.path(""));
         expect_one_line_error(sample, mesh, bad.reason);
+        const CliRun remesh = run_ccbn({"remesh", mesh, "-n", "10", "-o", dir.path("remesh.off"), "--quiet"}, dir.path(""));
+        expect_one_line_error(remesh, mesh, bad.reason);
         EXPECT_EQ(listing(dir.path("")), before) << "a failed run left a file";
     }
 }
@@ -157,6 +159,40 @@ TEST(CliHostileInputs, OutputsAreCheckedBeforeAnyWork) {
     expect_one_line_error(run_ccbn({"snapshot", kSphere, "-o", dir.path("x.bmp")}, dir.path("")), "x.bmp",
                           "unknown image extension");
     EXPECT_FALSE(fs::exists(points));
+}
+
+TEST(CliHostileInputs, RemeshChecksItsArgumentsAndItsOutputIsAMesh) {
+    test::TempDir dir;
+    const std::string out = dir.path("r.off");
+    expect_one_line_error(run_ccbn({"remesh", kSphere, "-n", "50", "-o", dir.path("r.stl")}, dir.path("")), "r.stl",
+                          "written as .ply, .off or .obj");
+    expect_one_line_error(run_ccbn({"remesh", kSphere, "-o", out}, dir.path("")), "-n", "number of points");
+    expect_one_line_error(run_ccbn({"remesh", kSphere, "--points", dir.path("none.ply"), "-o", out}, dir.path("")),
+                          "none.ply", "no such file");
+    std::ofstream(dir.path("nan.xyz")) << "0 0 1\nnan 0 0\n0 1 0\n";
+    expect_one_line_error(run_ccbn({"remesh", kSphere, "--points", dir.path("nan.xyz"), "-o", out}, dir.path("")),
+                          "nan.xyz", "non-finite");
+    expect_one_line_error(run_ccbn({"remesh", kSphere, "-n", "50", "-o", out, "--report", out}, dir.path("")), "r.off",
+                          "names the same file as -o");
+    expect_one_line_error(
+        run_ccbn({"remesh", kSphere, "--points", dir.path("nan.xyz"), "-o", out, "--compare", dir.path("cmp")}, dir.path("")),
+        "--compare", "leave out --points");
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(dir.path("cmp")));
+
+    // Too few points for a closed mesh still ends with a file and a report, not a crash.
+    for (const char* n : {"1", "2", "3"}) {
+        const CliRun tiny = run_ccbn({"remesh", kSphere, "-n", n, "-o", out, "--report", dir.path("r.json"), "--quiet"}, dir.path(""));
+        EXPECT_EQ(tiny.exit_code, 0) << tiny.err;
+    }
+    // A remesh is a mesh like any other: it loads, samples and draws.
+    const CliRun made = run_ccbn({"remesh", kSphere, "-n", "300", "-o", out, "--quiet"}, dir.path(""));
+    ASSERT_EQ(made.exit_code, 0) << made.err;
+    const CliRun drawn = run_ccbn({"snapshot", out, "--wireframe", "--size", "320x240", "-o", dir.path("r.png")}, dir.path(""));
+    EXPECT_EQ(drawn.exit_code, 0) << drawn.err;
+    EXPECT_GT(fs::file_size(dir.path("r.png")), 1000u);
+    const CliRun again = run_ccbn({"remesh", out, "-n", "100", "-o", dir.path("again.obj"), "--quiet"}, dir.path(""));
+    EXPECT_EQ(again.exit_code, 0) << again.err;
 }
 
 TEST(CliHostileInputs, DevicesFifosAndLinksAreWrittenNotReplaced) {

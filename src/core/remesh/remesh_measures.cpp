@@ -104,7 +104,8 @@ RemeshMeasures measure_remesh(const SurfaceMesh& input, const std::vector<Vec3>&
     m.output = surface_topology(positions, triangles);
     m.quality = triangle_quality(positions, triangles);
     m.diagonal = bounding_diagonal(input);
-    m.hausdorff = hausdorff_distance(input.positions, input.triangles, positions, triangles, 1e-3 * m.diagonal);
+    if (triangles.empty()) m.hausdorff = {NAN, NAN};  // too few points for a triangle
+    else m.hausdorff = hausdorff_distance(input.positions, input.triangles, positions, triangles, 1e-3 * m.diagonal);
     m.max_cell_deviation = max_cell_deviation(capacity, targets);
     measure_shares(input, positions, triangles, targets, m);
     measure_features(input, features, positions, triangles, m);

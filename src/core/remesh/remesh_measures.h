@@ -41,7 +41,7 @@ struct RemeshMeasures {
 
 /// `targets`: each vertex's target capacity (any scale; empty: equal);
 /// `capacity`: of each point's restricted power cell.
-/// \pre the remesh has a triangle.
+/// With no triangle (too few points), the distances are NaN.
 RemeshMeasures measure_remesh(const SurfaceMesh& input, const std::vector<Vec3>& positions,
                               const std::vector<Triangle>& triangles, const std::vector<double>& targets,
                               const std::vector<double>& capacity, const FeatureCurves& features = {});

@@ -8,6 +8,7 @@
 #include "render/image.h"
 #include "report/color_bar_labels.h"
 #include "rpd/restricted_power_diagram.h"
+#include "scene/remesh_scene.h"
 #include "scene/scene_builder.h"
 #include "util/errors.h"
 
@@ -51,7 +52,8 @@ void run_snapshot(const SnapshotArguments& args) {
 
     const bool has_sites = !args.points.empty() || args.random > 0;
     scene::SceneStyle style;
-    style.coloring = scene::parse_coloring(args.color.empty() ? (has_sites ? "cells" : "plain") : args.color);
+    const bool by_triangles = args.color == "angle" || args.color == "mesh-valence";
+    style.coloring = scene::parse_coloring(args.color.empty() || by_triangles ? (has_sites ? "cells" : "plain") : args.color);
     PointSet sites;
     RestrictedPowerDiagram rpd;
     scene::SceneData data;
@@ -73,7 +75,12 @@ void run_snapshot(const SnapshotArguments& args) {
             write_point_set(out, point_format_for(args.points_out, false), sites.points, sites.weights, columns);
         });
     }
-    render::Scene scene = scene::build_scene(data, style);
+    // A mesh by its own triangles' quality (a remesh, say), or by the cells of its points.
+    render::Scene scene = args.color == "angle" || args.color == "mesh-valence"
+                              ? scene::build_remesh_scene(loaded.mesh.positions, loaded.mesh.triangles,
+                                                          args.color == "angle" ? scene::RemeshColoring::MinAngle
+                                                                                : scene::RemeshColoring::Valence)
+                              : scene::build_scene(data, style);
     render::Image image = headless::render_snapshot(scene, request);
     if (request.draw.show_color_bar) report::label_color_bar(image, scene.color_bar);
     outputs.write(args.output, [&](std::ostream& out) { render::encode_image(image, format, out); });
@@ -96,7 +103,7 @@ void add_snapshot_command(CLI::App& app) {
     cmd->add_option("--density", args->density, kDensityHelp);
     cmd->add_option("--random", args->random, "Use N random sites instead");
     cmd->add_option("--seed", args->seed, "Seed for --random");
-    cmd->add_option("--color", args->color, "plain, cells, error, valence, density or class");
+    cmd->add_option("--color", args->color, "plain, cells, error, valence, density or class; angle or mesh-valence: the mesh's own triangles by their smallest angle, its vertices by their valence (a remesh)");
     cmd->add_option("--view", args->view, "Camera JSON (as saved by the viewer or --save-view)");
     cmd->add_option("--save-view", args->save_view, "Write the camera used to this JSON file");
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT");

@@ -152,6 +152,12 @@ run-to-end 250
 frames 5
 save-session ${WORK}/session.json
 save-points ${WORK}/saved.xyz
+save-points ${WORK}/saved.ply
+remesh
+remesh-colour angle
+frames 40
+save-remesh ${WORK}/viewer_remesh.off
+screenshot ${WORK}/remesh.png
 ")
 file(WRITE "${WORK}/open.txt" "
 open-session ${WORK}/session.json
@@ -160,6 +166,7 @@ save-points ${WORK}/reopened.xyz
 ")
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/save.txt
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 300)
+set(out_save "${out}")
 string(REGEX MATCH "pinned ([0-9]+)" _ "${out}")
 set(pinned ${CMAKE_MATCH_1})
 if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/session.json" OR "${pinned}" STREQUAL "")
@@ -182,6 +189,19 @@ if(NOT rc EQUAL 0)
 endif()
 expect_same_point("${WORK}/saved.xyz" "${WORK}/batch.xyz" ${pinned} "ccbn sample --session, with the point pinned,")
 message(STATUS "the session reopened bit for bit; its batch run kept pin ${pinned}")
+
+# The viewer's remesh of the shown points is ccbn remesh --points of them, byte for byte.
+if(NOT out_save MATCHES "remesh 300 vertices 596 triangles genus 0 kept" OR NOT EXISTS "${WORK}/remesh.png")
+  message(FATAL_ERROR "the viewer's remesh of 300 points on a sphere is not closed genus 0:\n${out_save}")
+endif()
+execute_process(COMMAND ${CCBN} remesh ${MESH} --points ${WORK}/saved.ply -o ${WORK}/cli_remesh.off --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 300)
+file(SHA256 "${WORK}/viewer_remesh.off" viewer_remesh)
+file(SHA256 "${WORK}/cli_remesh.off" cli_remesh)
+if(NOT rc EQUAL 0 OR NOT viewer_remesh STREQUAL cli_remesh)
+  message(FATAL_ERROR "the viewer's remesh differs from ccbn remesh --points of the same points (${rc}): ${err}")
+endif()
+message(STATUS "the viewer's remesh is ccbn remesh's, byte for byte")
 
 # Points moved, added and deleted: n follows, undo puts a deleted point
 # back, and a point dragged and then pinned ends the run where it was put.

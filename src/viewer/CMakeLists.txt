@@ -7,6 +7,7 @@ add_executable(ccbn-viewer
   history_plot.cpp
   main.cpp
   recent_files.cpp
+  remesh_panel.cpp
   viewer_app.cpp
   viewer_script.cpp)
 target_link_libraries(ccbn-viewer PRIVATE ccbn_core ccbn_render ccbn_scene ccbn_report ccbn_live ccbn_imgui_backends glfw OpenGL::GL CLI11::CLI11)

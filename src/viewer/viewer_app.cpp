@@ -88,6 +88,7 @@ void ViewerApp::open_mesh(const std::string& path, const Session* session) {
     mesh_path_ = path;
     std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
     shown_.reset();
+    remesh_.clear();
     staged_.reset();
     picked_ = -1;
     error_ = note.empty() ? "" : "note: " + note;
@@ -281,11 +282,20 @@ void ViewerApp::take_latest_snapshot() {
         shown_ = staged_;
     }
     if (renderer_.uploading() || view_cache_.busy()) return;
+    remesh_.poll();
+    if (const render::SceneHandle remesh = remesh_.scene()) {  // drawn in place of the cells
+        if (renderer_.scene() != remesh) renderer_.stage_scene(remesh);
+        return;
+    }
     auto latest = live_->latest();  // never waits for the optimizer
-    if (latest != staged_) {
+    if (latest != staged_ || (staged_ && renderer_.scene() != staged_->scene)) {
         staged_ = latest;
         renderer_.stage_scene(staged_->scene);
     }
+}
+
+void ViewerApp::start_remesh() {
+    if (live_ && mesh_) remesh_.start(mesh_, *live_->latest());  // the newest points, as Save points takes
 }
 
 void ViewerApp::handle_input() {
@@ -477,8 +487,9 @@ int ViewerApp::pick(double x, double y) {
 void ViewerApp::color_bar_labels() {
     // The renderer draws the bar (no text); its high, middle and low values
     // go to its left, where saved pictures have them (report/color_bar_labels).
-    if (!shown_ || !draw_.show_color_bar || !shown_->scene->color_bar.visible) return;
-    const render::ColorBar& bar = shown_->scene->color_bar;
+    const render::SceneHandle drawn = renderer_.scene();  // the cells' or the remesh's
+    if (!drawn || !draw_.show_color_bar || !drawn->color_bar.visible) return;
+    const render::ColorBar& bar = drawn->color_bar;
     const double middle = bar.log_scale && bar.low > 0 ? std::sqrt(bar.low * bar.high) : 0.5 * (bar.low + bar.high);
     const float mid_y = 0.5f * (render::kColorBarBottom + render::kColorBarTop);
     const float right = view_x_ + (render::kColorBarLeft + 1) / 2 * view_width_ - 6;
@@ -527,6 +538,8 @@ void ViewerApp::draw_panels(int height) {
     if (const std::optional<bool> paint = density_tool_.panel()) set_tool(*paint ? Tool::Paint : Tool::Camera);
     feature_tool_.panel();
     view_panel();
+    const std::shared_ptr<const live::Snapshot> newest = live_ ? live_->latest() : nullptr;
+    remesh_.panel(mesh_, newest.get());
     export_panel();
     picked_panel();
     ImGui::End();

@@ -13,6 +13,7 @@
 #include "density_tool.h"
 #include "feature_tool.h"
 #include "recent_files.h"
+#include "remesh_panel.h"
 #include "edit/edit_history.h"
 #include "live/background_release.h"
 #include "live/live_optimization.h"
@@ -71,6 +72,9 @@ public:
     std::vector<Vec3> paint_stroke(const std::vector<std::pair<double, double>>& window_points);
     DensityTool& density_tool() { return density_tool_; }
     FeatureTool& feature_tool() { return feature_tool_; }
+    RemeshPanel& remesh_panel() { return remesh_; }
+    /// Starts a remesh of the newest points (scripted runs wait with remesh_panel().busy()).
+    void start_remesh();
     /// The shown points in ccbn sample's columns. 	hrow OutputError / InputError.
     void save_points(const std::string& path) const;
     /// Sends a changed density or changed features to the optimizer; done
@@ -154,6 +158,7 @@ private:
     live::RunSettings settings_;
     DensityTool density_tool_;
     FeatureTool feature_tool_;
+    RemeshPanel remesh_;
     bool energy_log_scale_ = false;
     Tool tool_ = Tool::Camera;
     int drag_from_ = -1;               ///< the point being moved, or -1

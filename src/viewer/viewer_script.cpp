@@ -10,6 +10,7 @@
 #include "density/density_painter.h"
 #include "io/input_file.h"
 #include "io/text_lines.h"
+#include "scene/remesh_scene.h"
 #include "scene/scene_builder.h"
 #include "util/errors.h"
 #include "viewer_app.h"
@@ -61,8 +62,14 @@ void ViewerScript::check(const Action& a) const {
         arity(1, 1);
         const double n = number(a.args[0], "the frame count");
         if (n < 0 || n > 1e7 || n != std::floor(n)) throw std::invalid_argument("the frame count must be a whole number from 0 to 1e7");
-    } else if (v == "start" || v == "pause" || v == "undo" || v == "redo") {
+    } else if (v == "start" || v == "pause" || v == "undo" || v == "redo" || v == "remesh") {
         arity(0, 0);
+    } else if (v == "remesh-colour" || v == "remesh-color") {
+        arity(1, 1);
+        scene::parse_remesh_coloring(a.args[0]);
+    } else if (v == "show-remesh") {
+        arity(1, 1);
+        if (a.args[0] != "on" && a.args[0] != "off") throw std::invalid_argument("show-remesh takes on or off");
     } else if (v == "run-to-end") {
         arity(0, 1);
         if (!a.args.empty() && !(number(a.args[0], "the time limit") > 0)) throw std::invalid_argument("the time limit must be positive");
@@ -100,7 +107,8 @@ void ViewerScript::check(const Action& a) const {
         arity(1, 1);
         scene::parse_coloring(a.args[0]);
     } else if (v == "save-density" || v == "load-density" || v == "save-points" || v == "screenshot" ||
-               v == "save-session" || v == "open-session" || v == "save-features" || v == "load-features") {
+               v == "save-session" || v == "open-session" || v == "save-features" || v == "load-features" ||
+               v == "save-remesh") {
         arity(1, 1);
     } else {
         throw std::invalid_argument("unknown action '" + v + "'");
@@ -111,6 +119,16 @@ bool ViewerScript::waiting(ViewerApp& app) {
     if (frames_left_ > 0) {
         --frames_left_;
         return true;
+    }
+    if (waiting_for_remesh_) {
+        if (app.remesh_panel().busy()) {
+            if (glfwGetTime() > wait_until_)
+                throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": the remesh did not end in time");
+            return true;
+        }
+        waiting_for_remesh_ = false;
+        if (!app.remesh_panel().remesh())
+            throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": the remesh failed");
     }
     if (!waiting_for_end_) return false;
     if (app.latest_version() > wait_from_version_ && app.finished()) {
@@ -126,7 +144,7 @@ bool ViewerScript::waiting(ViewerApp& app) {
 }
 
 bool ViewerScript::advance(ViewerApp& app, std::ostream& log) {
-    while (next_ < actions_.size() || frames_left_ > 0 || waiting_for_end_) {
+    while (next_ < actions_.size() || frames_left_ > 0 || waiting_for_end_ || waiting_for_remesh_) {
         if (waiting(app)) return true;
         if (next_ == actions_.size()) break;
         const Action& action = actions_[next_++];
@@ -222,6 +240,21 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         app.open_session(a.args[0]);
     } else if (v == "save-points") {
         app.save_points(a.args[0]);
+    } else if (v == "remesh") {
+        app.start_remesh();
+        if (!app.remesh_panel().busy()) throw std::runtime_error("no points to remesh yet");
+        waiting_for_remesh_ = true;
+        wait_until_ = glfwGetTime() + kDefaultRunSeconds;
+        wait_line_ = a.line;
+    } else if (v == "remesh-colour" || v == "remesh-color") {
+        app.remesh_panel().set_coloring(scene::parse_remesh_coloring(a.args[0]));
+    } else if (v == "show-remesh") {
+        app.remesh_panel().set_shown(a.args[0] == "on");
+    } else if (v == "save-remesh") {
+        app.remesh_panel().save(a.args[0]);
+        const Remesh& r = *app.remesh_panel().remesh();
+        log << "ccbn-viewer: remesh " << r.measures.output.vertices << " vertices " << r.measures.output.triangles
+            << " triangles genus " << r.measures.output.genus << (r.measures.topology_kept() ? " kept" : " NOT kept") << '\n';
     } else if (v == "screenshot") {
         app.save_screenshot(a.args[0], true);  // main writes it after the next frame
     }

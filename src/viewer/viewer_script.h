@@ -23,6 +23,10 @@
 //   save-features FILE | load-features FILE
 //   save-session FILE | open-session FILE
 //   save-points FILE | screenshot FILE
+//   remesh                   remesh the shown points, and wait for it
+//   remesh-colour NAME       plain, angle, valence
+//   show-remesh on|off       the remesh in place of the cells, or not
+//   save-remesh FILE         .ply, .off or .obj
 //
 // Every line is checked when the script is loaded; an action that fails
 // when it runs stops the script with a one-line error.
@@ -58,6 +62,7 @@ private:
     size_t next_ = 0;
     int frames_left_ = 0;
     bool waiting_for_end_ = false;
+    bool waiting_for_remesh_ = false;
     std::uint64_t wait_from_version_ = 0;
     double wait_until_ = 0;
     int wait_line_ = 0;

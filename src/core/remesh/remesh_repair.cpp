@@ -174,10 +174,50 @@ bool split_for_straight_hole(const std::vector<Vec3>& p, const std::vector<int>&
     return true;
 }
 
+// The triangulation of a hole whose worst triangle is best (Klincsek's
+// dynamic program, O(k^3)): a triangle's score is its smallest angle, less
+// 180 degrees if it faces against the hole's rim (`around`); a diagonal
+// that is an edge already is not allowed. Triangles turn against the loop.
+bool best_triangulation(const std::vector<Vec3>& p, const std::vector<int>& loop,
+                        const std::unordered_set<std::uint64_t>& edges, const Vec3& around, std::vector<Triangle>& out) {
+    const int k = static_cast<int>(loop.size());
+    std::vector<double> score(k * k, -INFINITY);
+    std::vector<int> split(k * k, -1);
+    auto at = [k](int i, int j) { return i * k + j; };
+    for (int i = 0; i + 1 < k; ++i) score[at(i, i + 1)] = INFINITY;
+    auto quality = [&](int i, int m, int j) {
+        const int a = loop[i], b = loop[m], c = loop[j];
+        const double angle = min_angle(p[a], p[b], p[c]) * 180 / M_PI;
+        return normal(p, {c, b, a}).dot(around) > 0 ? angle : angle - 180;
+    };
+    for (int span = 2; span < k; ++span)
+        for (int i = 0; i + span < k; ++i) {
+            const int j = i + span;
+            if (!(i == 0 && j == k - 1) && edges.count(undirected_edge_key(loop[i], loop[j]))) continue;
+            for (int m = i + 1; m < j; ++m) {
+                const double value = std::min({score[at(i, m)], score[at(m, j)], quality(i, m, j)});
+                if (value > score[at(i, j)]) score[at(i, j)] = value, split[at(i, j)] = m;
+            }
+        }
+    if (split[at(0, k - 1)] < 0) return false;
+    std::vector<std::pair<int, int>> stack = {{0, k - 1}};
+    while (!stack.empty()) {
+        const auto [i, j] = stack.back();
+        stack.pop_back();
+        if (j - i < 2) continue;
+        const int m = split[at(i, j)];
+        out.push_back({loop[j], loop[m], loop[i]});
+        stack.push_back({i, m});
+        stack.push_back({m, j});
+    }
+    return true;
+}
+
 // Step 3 for one loop a0 -> a1 -> ...: an ear at b between a and c is the
 // triangle (c, b, a), the other way round from the loop, so that its edges
 // pair with the loop's; it must not duplicate an edge, and should face the
-// way its neighbours do. With `boundary`, only the loop's vertices off the
+// way its neighbours do. A hole (no `boundary`) is triangulated at once by
+// best_triangulation. With `boundary`, only the loop's vertices off the
 // input's boundary are cut off, until the loop runs along the boundary
 // alone (a point that reached the boundary between two boundary points).
 bool close_hole(const std::vector<Vec3>& p, std::vector<int> loop, std::vector<Triangle>& triangles,
@@ -189,6 +229,16 @@ bool close_hole(const std::vector<Vec3>& p, std::vector<int> loop, std::vector<T
         return t < 0 ? Vec3(Vec3::Zero()) : normal(p, triangles[t]);
     };
     std::vector<Triangle> added;
+    if (!boundary && loop.size() > 3 && loop.size() <= 200) {
+        Vec3 around = Vec3::Zero();
+        for (size_t k = 0; k < loop.size(); ++k) around += facing(loop[k], loop[(k + 1) % loop.size()]);
+        if (!best_triangulation(p, loop, edges, around, added)) return false;
+        for (const Triangle& t : added)
+            for (int j = 0; j < 3; ++j) edges.insert(undirected_edge_key(t[j], t[(j + 1) % 3]));
+        triangles.insert(triangles.end(), added.begin(), added.end());
+        repairs.hole_triangles += static_cast<int>(added.size());
+        return true;
+    }
     while (loop.size() > 3 && std::any_of(loop.begin(), loop.end(), off_boundary)) {
         const int m = static_cast<int>(loop.size());
         int best = -1;

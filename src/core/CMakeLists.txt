@@ -48,6 +48,7 @@ add_library(ccbn_core STATIC
   optimize/variational_sampler.cpp
   optimize/vertex_phase.cpp
   optimize/weight_phase.cpp
+  remesh/cgal_surface_mesh.cpp
   remesh/facing_power_diagram.cpp
   remesh/hausdorff_distance.cpp
   remesh/isotropic_remeshing_baseline.cpp

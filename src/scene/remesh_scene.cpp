@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "remesh/triangle_quality.h"
 #include "scene/colormaps.h"
 #include "util/errors.h"
 
@@ -14,13 +15,6 @@ namespace {
 using render::Float3;
 
 Float3 to_float(const Vec3& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
-
-double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-    auto angle = [](const Vec3& at, const Vec3& u, const Vec3& v) {
-        return std::atan2((u - at).cross(v - at).norm(), (u - at).dot(v - at));
-    };
-    return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)}) * 180 / M_PI;
-}
 
 std::vector<int> valences(int count, const std::vector<Triangle>& triangles) {
     std::vector<std::set<int>> ring(count);

@@ -1,4 +1,5 @@
 #include "mesh/mesh_topology.h"
+#include "util/disjoint_sets.h"
 
 #include <algorithm>
 #include <array>
@@ -10,10 +11,6 @@
 namespace ccbn {
 namespace {
 
-int find_root(std::vector<int>& parent, int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-}
 
 }  // namespace
 
@@ -54,8 +51,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     std::vector<std::array<int, 3>> corners;
     edges.reserve(3 * static_cast<size_t>(mesh.triangle_count()));
     corners.reserve(mesh.triangle_count());
-    std::vector<int> parent(topo.distinct_positions);
-    std::iota(parent.begin(), parent.end(), 0);
+    DisjointSets component(topo.distinct_positions);
     std::vector<char> used(topo.distinct_positions, 0);
     for (int t = 0; t < mesh.triangle_count(); ++t) {
         if (triangle_area(mesh, t) <= 0) ++topo.degenerate_triangles;
@@ -65,7 +61,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
             used[a] = 1;
             if (a == b) continue;
             edges.push_back(undirected_edge_key(a, b));
-            parent[find_root(parent, a)] = find_root(parent, b);
+            component.join(a, b);
         }
         std::sort(c.begin(), c.end());
         corners.push_back(c);
@@ -82,7 +78,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     for (size_t k = 1; k < corners.size(); ++k)
         if (corners[k] == corners[k - 1]) ++topo.duplicate_triangles;
     for (int v = 0; v < topo.distinct_positions; ++v)
-        if (used[v] && find_root(parent, v) == v) ++topo.components;
+        if (used[v] && component.find(v) == v) ++topo.components;
     return topo;
 }
 

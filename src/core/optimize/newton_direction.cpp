@@ -1,4 +1,5 @@
 #include "optimize/newton_direction.h"
+#include "util/disjoint_sets.h"
 
 #include <Eigen/SparseCore>
 #include <cmath>
@@ -9,21 +10,15 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-int find_root(std::vector<int>& parent, int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-}
-
 int label_pieces(const RestrictedPowerDiagram& rpd, std::vector<int>& piece) {
     const int n = rpd.site_count();
-    std::vector<int> parent(n);
-    std::iota(parent.begin(), parent.end(), 0);
-    for (const NeighbourPair& p : rpd.neighbours) parent[find_root(parent, p.i)] = find_root(parent, p.j);
+    DisjointSets parts(n);
+    for (const NeighbourPair& p : rpd.neighbours) parts.join(p.i, p.j);
     piece.assign(n, -1);
     std::vector<int> id(n, -1);
     int count = 0;
     for (int i = 0; i < n; ++i) {
-        int root = find_root(parent, i);
+        int root = parts.find(i);
         if (id[root] < 0) id[root] = count++;
         piece[i] = id[root];
     }

@@ -10,6 +10,7 @@
 #include "rpd/clip_polygon.h"
 #include "spatial/point_tree.h"
 #include "spatial/surface_projector.h"
+#include "util/disjoint_sets.h"
 
 namespace ccbn {
 namespace {
@@ -51,18 +52,13 @@ std::vector<int> feature_patches(const SurfaceMesh& mesh, const FeatureCurves& f
     std::vector<std::array<int, 2>> cut = features.edges;
     for (auto& e : cut) e = {std::min(e[0], e[1]), std::max(e[0], e[1])};
     std::sort(cut.begin(), cut.end());
-    std::vector<int> parent(mesh.triangle_count());
-    std::iota(parent.begin(), parent.end(), 0);
-    auto root = [&](int x) {
-        while (parent[x] != x) x = parent[x] = parent[parent[x]];
-        return x;
-    };
+    DisjointSets patches(mesh.triangle_count());
     for (const auto& [edge, triangles] : edge_triangles(mesh)) {
         if (std::binary_search(cut.begin(), cut.end(), std::array<int, 2>{edge.first, edge.second})) continue;
-        for (size_t k = 1; k < triangles.size(); ++k) parent[root(triangles[k])] = root(triangles[0]);
+        for (size_t k = 1; k < triangles.size(); ++k) patches.join(triangles[k], triangles[0]);
     }
     std::vector<int> patch(mesh.triangle_count());
-    for (int t = 0; t < mesh.triangle_count(); ++t) patch[t] = root(t);
+    for (int t = 0; t < mesh.triangle_count(); ++t) patch[t] = patches.find(t);
     return patch;
 }
 

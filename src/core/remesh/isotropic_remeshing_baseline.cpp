@@ -1,10 +1,8 @@
 #include "remesh/isotropic_remeshing_baseline.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include "remesh/cgal_surface_mesh.h"  // the kernel first: remesh.h needs it
+
 #include <CGAL/Polygon_mesh_processing/remesh.h>
-#include <CGAL/Surface_mesh.h>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -12,34 +10,21 @@
 namespace ccbn {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-Mesh halfedge_mesh(const SurfaceMesh& input) {
-    std::vector<Kernel::Point_3> points;
-    for (const Vec3& p : input.positions) points.emplace_back(p.x(), p.y(), p.z());
-    std::vector<std::vector<std::size_t>> faces;
-    for (const Triangle& t : input.triangles) faces.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
-    PMP::orient_polygon_soup(points, faces);
-    Mesh mesh;
-    PMP::polygon_soup_to_polygon_mesh(points, faces, mesh);
-    return mesh;
-}
-
 IsotropicRemesh remesh_once(const SurfaceMesh& input, const FeatureCurves& features, double length) {
-    Mesh mesh = halfedge_mesh(input);
+    CgalMesh mesh = cgal_surface_mesh(input.positions, input.triangles);
     // Constrained: the curve edges (found by their end positions, as orienting
     // the soup may have split vertices) and the boundary.
     std::map<std::pair<std::array<double, 3>, std::array<double, 3>>, bool> curve;
-    auto key = [](const Kernel::Point_3& p) { return std::array<double, 3>{p.x(), p.y(), p.z()}; };
+    auto key = [](const CgalKernel::Point_3& p) { return std::array<double, 3>{p.x(), p.y(), p.z()}; };
     for (const auto& e : features.edges) {
         const Vec3 &a = input.positions[e[0]], &b = input.positions[e[1]];
         const std::array<double, 3> ka{a.x(), a.y(), a.z()}, kb{b.x(), b.y(), b.z()};
         curve[{std::min(ka, kb), std::max(ka, kb)}] = true;
     }
-    auto constrained = mesh.add_property_map<Mesh::Edge_index, bool>("e:constrained", false).first;
-    for (Mesh::Edge_index e : mesh.edges()) {
+    auto constrained = mesh.add_property_map<CgalMesh::Edge_index, bool>("e:constrained", false).first;
+    for (CgalMesh::Edge_index e : mesh.edges()) {
         const auto ka = key(mesh.point(mesh.vertex(e, 0))), kb = key(mesh.point(mesh.vertex(e, 1)));
         if (mesh.is_border(e) || curve.count({std::min(ka, kb), std::max(ka, kb)})) constrained[e] = true;
     }
@@ -48,14 +33,14 @@ IsotropicRemesh remesh_once(const SurfaceMesh& input, const FeatureCurves& featu
     mesh.collect_garbage();
     IsotropicRemesh out;
     out.edge_length = length;
-    for (Mesh::Vertex_index v : mesh.vertices()) {
-        const Kernel::Point_3& p = mesh.point(v);
+    for (CgalMesh::Vertex_index v : mesh.vertices()) {
+        const CgalKernel::Point_3& p = mesh.point(v);
         out.positions.emplace_back(p.x(), p.y(), p.z());
     }
-    for (Mesh::Face_index f : mesh.faces()) {
+    for (CgalMesh::Face_index f : mesh.faces()) {
         Triangle t;
         int k = 0;
-        for (Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) t[k++ % 3] = static_cast<int>(v);
+        for (CgalMesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) t[k++ % 3] = static_cast<int>(v);
         out.triangles.push_back(t);
     }
     return out;

@@ -8,6 +8,8 @@
 #include <unordered_set>
 
 #include "mesh/mesh_topology.h"
+#include "remesh/triangle_quality.h"
+#include "util/disjoint_sets.h"
 
 namespace ccbn {
 namespace {
@@ -17,13 +19,6 @@ std::uint64_t directed_key(int a, int b) { return (std::uint64_t(std::uint32_t(a
 Vec3 centroid(const std::vector<Vec3>& p, const Triangle& t) { return (p[t[0]] + p[t[1]] + p[t[2]]) / 3; }
 
 Vec3 normal(const std::vector<Vec3>& p, const Triangle& t) { return (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]); }
-
-double min_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-    auto angle = [](const Vec3& at, const Vec3& u, const Vec3& v) {
-        return std::atan2((u - at).cross(v - at).norm(), (u - at).dot(v - at));
-    };
-    return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
-}
 
 /// The triangles by their directed edges: the twin of a -> b is b -> a.
 struct HalfEdges {
@@ -72,17 +67,11 @@ std::vector<Triangle> trusted_triangles(const std::vector<Vec3>& positions, cons
     return kept;
 }
 
-int find_root(std::vector<int>& parent, int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-}
-
 // Step 2, one round: false when every vertex has one fan.
 bool drop_extra_fans(const std::vector<Vec3>& positions, std::vector<Triangle>& triangles, RemeshRepairs& repairs) {
     const int n = static_cast<int>(triangles.size());
     const HalfEdges halves(triangles);
-    std::vector<int> parent(3 * n);  // corner 3 t + k
-    std::iota(parent.begin(), parent.end(), 0);
+    DisjointSets fan(3 * n);  // corner 3 t + k
     auto corner = [&](int t, int v) {
         for (int k = 0; k < 3; ++k)
             if (triangles[t][k] == v) return 3 * t + k;
@@ -93,12 +82,12 @@ bool drop_extra_fans(const std::vector<Vec3>& positions, std::vector<Triangle>& 
             const int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
             const int u = halves.find(b, a);
             if (u < 0) continue;
-            parent[find_root(parent, corner(t, a))] = find_root(parent, corner(u, a));
-            parent[find_root(parent, corner(t, b))] = find_root(parent, corner(u, b));
+            fan.join(corner(t, a), corner(u, a));
+            fan.join(corner(t, b), corner(u, b));
         }
     // Per vertex: its fans' sizes; the largest one (the first on a tie) stays.
     std::unordered_map<int, std::unordered_map<int, int>> fans;
-    for (int c = 0; c < 3 * n; ++c) ++fans[triangles[c / 3][c % 3]][find_root(parent, c)];
+    for (int c = 0; c < 3 * n; ++c) ++fans[triangles[c / 3][c % 3]][fan.find(c)];
     std::vector<char> drop(n, 0);
     for (int c = 0; c < 3 * n; ++c) {
         const auto& around = fans[triangles[c / 3][c % 3]];
@@ -106,7 +95,7 @@ bool drop_extra_fans(const std::vector<Vec3>& positions, std::vector<Triangle>& 
         int best = -1, best_size = 0;
         for (const auto& [root, size] : around)
             if (size > best_size || (size == best_size && root < best)) best = root, best_size = size;
-        if (find_root(parent, c) != best) drop[c / 3] = 1;
+        if (fan.find(c) != best) drop[c / 3] = 1;
     }
     std::vector<Triangle> kept;
     for (int t = 0; t < n; ++t) {
@@ -187,7 +176,7 @@ bool best_triangulation(const std::vector<Vec3>& p, const std::vector<int>& loop
     for (int i = 0; i + 1 < k; ++i) score[at(i, i + 1)] = INFINITY;
     auto quality = [&](int i, int m, int j) {
         const int a = loop[i], b = loop[m], c = loop[j];
-        const double angle = min_angle(p[a], p[b], p[c]) * 180 / M_PI;
+        const double angle = smallest_angle(p[a], p[b], p[c]);
         return normal(p, {c, b, a}).dot(around) > 0 ? angle : angle - 180;
     };
     for (int span = 2; span < k; ++span)
@@ -248,7 +237,7 @@ bool close_hole(const std::vector<Vec3>& p, std::vector<int> loop, std::vector<T
             if (!off_boundary(b) || a == c || edges.count(undirected_edge_key(a, c))) continue;
             const Vec3 n = normal(p, {c, b, a});
             const bool agrees = n.dot(facing(a, b) + facing(b, c)) > 0;
-            const double score = min_angle(p[a], p[b], p[c]) - (agrees ? 0 : 10);
+            const double score = smallest_angle(p[a], p[b], p[c]) - (agrees ? 0 : 180);
             if (score > best_score) best = i, best_score = score;
         }
         if (best < 0) return false;

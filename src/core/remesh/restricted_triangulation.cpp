@@ -8,6 +8,7 @@
 #include "mesh/mesh_edges.h"
 #include "remesh/facing_power_diagram.h"
 #include "spatial/surface_projector.h"
+#include "util/disjoint_sets.h"
 
 namespace ccbn {
 namespace {
@@ -30,11 +31,6 @@ MeetingVote vote_for(int s, int a, int b, bool main) {
     return {{t[0], t[2], t[1]}, -1, main};
 }
 
-int find_root(std::vector<int>& parent, int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-}
-
 double piece_area(const RestrictedPowerDiagram& rpd, const CellPiece& piece) {
     Vec3 twice = Vec3::Zero();
     const Vec3* p = rpd.piece_points.data() + piece.first_vertex;
@@ -51,14 +47,13 @@ std::vector<char> main_component_pieces(const SurfaceMesh& mesh, const Restricte
     const int count = static_cast<int>(rpd.pieces.size());
     std::vector<std::vector<int>> pieces_in(mesh.triangle_count());
     for (int k = 0; k < count; ++k) pieces_in[rpd.pieces[k].triangle].push_back(k);
-    std::vector<int> parent(count);
-    std::iota(parent.begin(), parent.end(), 0);
+    DisjointSets component(count);
     for (const auto& [edge, triangles] : edge_triangles(mesh))
         for (size_t x = 0; x < triangles.size(); ++x)
             for (size_t y = x + 1; y < triangles.size(); ++y)
                 for (int p : pieces_in[triangles[x]])
                     for (int q : pieces_in[triangles[y]])
-                        if (rpd.pieces[p].site == rpd.pieces[q].site) parent[find_root(parent, p)] = find_root(parent, q);
+                        if (rpd.pieces[p].site == rpd.pieces[q].site) component.join(p, q);
 
     const SurfaceProjector projector(mesh);
     const std::vector<SurfacePoint> located = projector.closest_all(points);
@@ -67,7 +62,7 @@ std::vector<char> main_component_pieces(const SurfaceMesh& mesh, const Restricte
     std::vector<double> best_area(n, -1);
     std::vector<char> split(n, 0);
     for (int k = 0; k < count; ++k) {
-        const int s = rpd.pieces[k].site, root = find_root(parent, k);
+        const int s = rpd.pieces[k].site, root = component.find(k);
         if (first_root[s] < 0) first_root[s] = root;
         else if (first_root[s] != root) split[s] = 1;
         if (rpd.pieces[k].triangle == located[s].triangle) main[s] = root, best_area[s] = INFINITY;
@@ -75,14 +70,14 @@ std::vector<char> main_component_pieces(const SurfaceMesh& mesh, const Restricte
     // Cells whose point's triangle holds none of them: their largest component.
     std::vector<double> component_area(count, 0.0);
     for (int k = 0; k < count; ++k)
-        if (main[rpd.pieces[k].site] < 0) component_area[find_root(parent, k)] += piece_area(rpd, rpd.pieces[k]);
+        if (main[rpd.pieces[k].site] < 0) component_area[component.find(k)] += piece_area(rpd, rpd.pieces[k]);
     for (int k = 0; k < count; ++k) {
-        const int s = rpd.pieces[k].site, root = find_root(parent, k);
+        const int s = rpd.pieces[k].site, root = component.find(k);
         if (best_area[s] != INFINITY && component_area[root] > best_area[s]) best_area[s] = component_area[root], main[s] = root;
     }
     cells_in_pieces = static_cast<int>(std::count(split.begin(), split.end(), 1));
     std::vector<char> in_main(count);
-    for (int k = 0; k < count; ++k) in_main[k] = find_root(parent, k) == main[rpd.pieces[k].site];
+    for (int k = 0; k < count; ++k) in_main[k] = component.find(k) == main[rpd.pieces[k].site];
     return in_main;
 }
 

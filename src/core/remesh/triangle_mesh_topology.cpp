@@ -6,19 +6,10 @@
 #include <tbb/parallel_sort.h>
 
 #include "mesh/mesh_topology.h"
+#include "util/disjoint_sets.h"
 
 namespace ccbn {
 namespace {
-
-struct DisjointSets {
-    std::vector<int> parent;
-    explicit DisjointSets(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-    int find(int x) {
-        while (parent[x] != x) x = parent[x] = parent[parent[x]];
-        return x;
-    }
-    void join(int a, int b) { parent[find(a)] = find(b); }
-};
 
 struct HalfEdge {
     std::uint64_t key;  ///< the undirected edge

@@ -27,6 +27,10 @@ double aspect_ratio(double a, double b, double c) {
 
 }  // namespace
 
+double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+    return std::min({corner_angle(a, b, c), corner_angle(b, c, a), corner_angle(c, a, b)});
+}
+
 TriangleQuality triangle_quality(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles) {
     TriangleQuality q;
     q.min_angle = 180;

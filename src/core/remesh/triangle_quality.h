@@ -22,6 +22,9 @@ struct TriangleQuality {
     std::map<int, int> valence;       ///< valence -> vertices (vertices with a triangle)
 };
 
+/// The triangle's smallest angle in degrees (0 for a degenerate one).
+double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c);
+
 TriangleQuality triangle_quality(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles);
 
 }  // namespace ccbn

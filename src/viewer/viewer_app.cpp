@@ -234,9 +234,10 @@ void ViewerApp::keyboard_shortcuts() {
 }
 
 void ViewerApp::set_pin(int i, bool pinned) {
-    if (!live_ || i < 0 || i >= static_cast<int>(live_->latest()->points.size())) return;
+    // point_count_ counts the points added a moment ago that no snapshot shows yet.
+    if (!live_ || i < 0 || i >= point_count_) return;
     const std::vector<char> before = pins_;
-    pins_.resize(live_->latest()->points.size(), 0);
+    pins_.resize(point_count_, 0);
     pins_[i] = pinned;
     history_.record(PinEdit::between(before, pins_));
     live_->set_pinned(pins_);

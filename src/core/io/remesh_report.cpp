@@ -81,6 +81,18 @@ nlohmann::json remesh_json(const Remesh& remesh) {
             {"repairs", repairs_json(remesh.repairs)}};
 }
 
+std::string valence_line(const TriangleQuality& q) {
+    int total = 0;
+    for (const auto& [valence, count] : q.valence) total += count;
+    std::string line;
+    char part[48];
+    for (const auto& [valence, count] : q.valence) {
+        std::snprintf(part, sizeof part, "%s%d: %.1f%%", line.empty() ? "" : ", ", valence, 100.0 * count / total);
+        line += part;
+    }
+    return line.empty() ? "none" : line;
+}
+
 std::string raised_line(const std::vector<DensityRaise>& raised) {
     if (raised.empty()) return "";
     char text[256];
@@ -117,6 +129,7 @@ std::string remesh_summary(const RemeshRun& run) {
                   "input:     %d component%s, %d boundary loop%s, genus %d: topology %s\n"
                   "angles:    min %.2f, max %.2f degrees; %.3f%% under 30, %.3f%% under 10\n"
                   "aspect:    max %.3g, mean %.4f\n"
+                  "valence:   %s\n"
                   "hausdorff: %.4g (%.4f%% of the diagonal)\n"
                   "features:  %d of %d curve segments are edges, %d of %d corners are vertices\n"
                   "shares:    cells within %.2g of their targets; vertex areas within %.1f%% (mean %.1f%%)\n"
@@ -127,7 +140,7 @@ std::string remesh_summary(const RemeshRun& run) {
                   in.components == 1 ? "" : "s", in.boundary_loops, in.boundary_loops == 1 ? "" : "s", in.genus,
                   m.topology_kept() ? "kept" : "NOT kept", m.quality.min_angle, m.quality.max_angle,
                   100 * m.quality.share_below_30, 100 * m.quality.share_below_10, m.quality.max_aspect_ratio,
-                  m.quality.mean_aspect_ratio, m.hausdorff.two_sided(), 100 * m.hausdorff.two_sided() / m.diagonal,
+                  m.quality.mean_aspect_ratio, valence_line(m.quality).c_str(), m.hausdorff.two_sided(), 100 * m.hausdorff.two_sided() / m.diagonal,
                   m.feature_segments_kept, m.feature_segments, m.corners_kept, m.corners,
                   m.max_cell_deviation, 100 * m.max_share_deviation, 100 * m.mean_share_deviation,
                   repairs_line(remesh.repairs).c_str(), raised_line(run.raised).c_str());

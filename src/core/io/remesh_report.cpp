@@ -40,6 +40,7 @@ nlohmann::json repairs_json(const RemeshRepairs& r) {
             {"holes_left_open", r.holes_left_open},
             {"large_holes", r.large_holes},
             {"vertices_inserted", r.vertices_inserted},
+            {"flips", r.flips},
             {"log", log}};
 }
 
@@ -105,8 +106,9 @@ std::string repairs_line(const RemeshRepairs& r) {
     if (r.total() == 0) return "none (the dual is a manifold as it is)";
     char text[256];
     std::snprintf(text, sizeof text, "%d triangles left out, %d of second fans, %d holes closed with %d triangles, "
-                  "%d left open, %d vertices put into triangles (where: --report)",
-                  r.left_out, r.fan_triangles, r.holes_closed, r.hole_triangles, r.holes_left_open, r.vertices_inserted);
+                  "%d left open, %d vertices put into triangles, %d edges of those flipped (where: --report)",
+                  r.left_out, r.fan_triangles, r.holes_closed, r.hole_triangles, r.holes_left_open, r.vertices_inserted,
+                  r.flips);
     return text;
 }
 

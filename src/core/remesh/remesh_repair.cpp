@@ -303,6 +303,62 @@ void insert_isolated_vertices(const std::vector<Vec3>& p, std::vector<Triangle>&
     }
 }
 
+// Step 5: an edge of a triangle the repairs made, between the triangles
+// (a, b, c) and (b, a, d), becomes c-d when that raises the smaller of
+// their smallest angles and the two new triangles still face the old ones'
+// way and not against each other (no fold). Passes until none flips.
+void flip_made_triangles(const std::vector<Vec3>& p, size_t first_made, std::vector<Triangle>& triangles,
+                         RemeshRepairs& repairs) {
+    auto worst = [&](const Triangle& t) { return smallest_angle(p[t[0]], p[t[1]], p[t[2]]); };
+    auto unit = [&](const Triangle& t) {
+        const Vec3 n = normal(p, t);
+        return n.norm() > 0 ? Vec3(n.normalized()) : Vec3(Vec3::Zero());
+    };
+    std::vector<char> made(triangles.size(), 0);
+    for (size_t t = first_made; t < triangles.size(); ++t) made[t] = 1;
+    for (int pass = 0; pass < 20; ++pass) {
+        HalfEdges halves(triangles);
+        std::unordered_set<std::uint64_t> edges;
+        for (const Triangle& t : triangles)
+            for (int k = 0; k < 3; ++k) edges.insert(undirected_edge_key(t[k], t[(k + 1) % 3]));
+        bool flipped = false;
+        for (size_t t1 = 0; t1 < triangles.size(); ++t1) {
+            if (!made[t1]) continue;
+            for (int k = 0; k < 3; ++k) {
+                const Triangle T1 = triangles[t1];
+                const int a = T1[k], b = T1[(k + 1) % 3], c = T1[(k + 2) % 3];
+                const int t2 = halves.find(b, a);
+                if (t2 < 0) continue;
+                const Triangle T2 = triangles[t2];
+                int d = -1;
+                for (int v : T2)
+                    if (v != a && v != b) d = v;
+                if (d < 0 || d == c || edges.count(undirected_edge_key(c, d))) continue;
+                const Triangle N1{c, a, d}, N2{d, b, c};
+                const Vec3 old_facing = unit(T1) + unit(T2);
+                if (unit(N1).dot(old_facing) <= 0 || unit(N2).dot(old_facing) <= 0 || unit(N1).dot(unit(N2)) < 0.5) continue;
+                if (std::min(worst(N1), worst(N2)) <= std::min(worst(T1), worst(T2)) + 1e-9) continue;
+                triangles[t1] = N1;
+                triangles[t2] = N2;
+                made[t2] = 1;
+                edges.erase(undirected_edge_key(a, b));
+                edges.insert(undirected_edge_key(c, d));
+                for (int j = 0; j < 3; ++j) {
+                    halves.triangle_of.erase(directed_key(T1[j], T1[(j + 1) % 3]));
+                    halves.triangle_of.erase(directed_key(T2[j], T2[(j + 1) % 3]));
+                }
+                for (int j = 0; j < 3; ++j) {
+                    halves.triangle_of[directed_key(N1[j], N1[(j + 1) % 3])] = static_cast<int>(t1);
+                    halves.triangle_of[directed_key(N2[j], N2[(j + 1) % 3])] = t2;
+                }
+                ++repairs.flips;
+                flipped = true;
+            }
+        }
+        if (!flipped) break;
+    }
+}
+
 }  // namespace
 
 std::vector<Triangle> repaired_triangulation(const std::vector<Vec3>& positions,
@@ -311,8 +367,10 @@ std::vector<Triangle> repaired_triangulation(const std::vector<Vec3>& positions,
     std::vector<Triangle> triangles = trusted_triangles(positions, dual, repairs);
     while (drop_extra_fans(positions, triangles, repairs)) {
     }
+    const size_t first_made = triangles.size();
     close_holes(positions, on_boundary, triangles, repairs);
     insert_isolated_vertices(positions, triangles, repairs);
+    flip_made_triangles(positions, first_made, triangles, repairs);
     return triangles;
 }
 

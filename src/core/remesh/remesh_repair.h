@@ -10,7 +10,9 @@
 //     fan are left out;
 //  3. holes (boundary loops with a vertex that is not on the input's
 //     boundary) are closed by ears, the best-shaped first;
-//  4. a vertex left on no triangle is put into the nearest triangle.
+//  4. a vertex left on no triangle is put into the nearest triangle;
+//  5. the triangles these made are improved by edge flips (the smallest
+//     angle up, no fold).
 #include <string>
 #include <vector>
 
@@ -32,6 +34,7 @@ struct RemeshRepairs {
     int holes_left_open = 0;    ///< no ear could close them
     int large_holes = 0;        ///< closed holes of more than four edges
     int vertices_inserted = 0;  ///< step 4
+    int flips = 0;              ///< step 5
     std::vector<RemeshRepair> log;  ///< one entry per repair
     int total() const { return left_out + fan_triangles + holes_closed + holes_left_open + vertices_inserted; }
     /// Repairs beyond closing a small hole (where a curve's points meet, or

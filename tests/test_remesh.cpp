@@ -166,7 +166,7 @@ TEST(RemeshRepair, LeavesOutAThirdTriangleOnAnEdgeClosesAHoleAndPlacesALostVerte
     dual.push_back({{t0[0], t0[1], 0}, 2, false});  // a third triangle on edge t0[0]-t0[1]: the least trusted
     RemeshRepairs repairs;
     const std::vector<Triangle> repaired =
-        repaired_triangulation(sphere.positions, dual, std::vector<char>(sphere.vertex_count(), 0), repairs);
+        repaired_triangulation(sphere.positions, dual, {}, {}, repairs);
     EXPECT_EQ(repairs.left_out, 1);
     EXPECT_EQ(repairs.holes_closed, 1);
     EXPECT_EQ(repairs.hole_triangles, 3);  // a pentagon

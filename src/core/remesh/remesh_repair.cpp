@@ -306,9 +306,10 @@ void insert_isolated_vertices(const std::vector<Vec3>& p, std::vector<Triangle>&
 // Step 5: an edge of a triangle the repairs made, between the triangles
 // (a, b, c) and (b, a, d), becomes c-d when that raises the smaller of
 // their smallest angles and the two new triangles still face the old ones'
-// way and not against each other (no fold). Passes until none flips.
-void flip_made_triangles(const std::vector<Vec3>& p, size_t first_made, std::vector<Triangle>& triangles,
-                         RemeshRepairs& repairs) {
+// way and not against each other (no fold), unless a-b runs along a curve.
+// Passes until none flips.
+void flip_made_triangles(const std::vector<Vec3>& p, const std::vector<char>& on_curve, size_t first_made,
+                         std::vector<Triangle>& triangles, RemeshRepairs& repairs) {
     auto worst = [&](const Triangle& t) { return smallest_angle(p[t[0]], p[t[1]], p[t[2]]); };
     auto unit = [&](const Triangle& t) {
         const Vec3 n = normal(p, t);
@@ -328,7 +329,7 @@ void flip_made_triangles(const std::vector<Vec3>& p, size_t first_made, std::vec
                 const Triangle T1 = triangles[t1];
                 const int a = T1[k], b = T1[(k + 1) % 3], c = T1[(k + 2) % 3];
                 const int t2 = halves.find(b, a);
-                if (t2 < 0) continue;
+                if (t2 < 0 || (on_curve[a] && on_curve[b])) continue;
                 const Triangle T2 = triangles[t2];
                 int d = -1;
                 for (int v : T2)
@@ -363,14 +364,18 @@ void flip_made_triangles(const std::vector<Vec3>& p, size_t first_made, std::vec
 
 std::vector<Triangle> repaired_triangulation(const std::vector<Vec3>& positions,
                                              const std::vector<DualTriangle>& dual,
-                                             const std::vector<char>& on_boundary, RemeshRepairs& repairs) {
+                                             const std::vector<char>& on_boundary, const std::vector<char>& on_curve,
+                                             RemeshRepairs& repairs) {
+    const std::vector<char> none(positions.size(), 0);
+    const std::vector<char>& boundary = on_boundary.empty() ? none : on_boundary;
+    const std::vector<char>& curve = on_curve.empty() ? none : on_curve;
     std::vector<Triangle> triangles = trusted_triangles(positions, dual, repairs);
     while (drop_extra_fans(positions, triangles, repairs)) {
     }
     const size_t first_made = triangles.size();
-    close_holes(positions, on_boundary, triangles, repairs);
+    close_holes(positions, boundary, triangles, repairs);
     insert_isolated_vertices(positions, triangles, repairs);
-    flip_made_triangles(positions, first_made, triangles, repairs);
+    flip_made_triangles(positions, curve, first_made, triangles, repairs);
     return triangles;
 }
 

@@ -12,7 +12,7 @@
 //     boundary) are closed by ears, the best-shaped first;
 //  4. a vertex left on no triangle is put into the nearest triangle;
 //  5. the triangles these made are improved by edge flips (the smallest
-//     angle up, no fold).
+//     angle up, no fold, no edge along a curve).
 #include <string>
 #include <vector>
 
@@ -43,9 +43,11 @@ struct RemeshRepairs {
 };
 
 /// `on_boundary[i]`: point i lies on the input's boundary (its loops are
-/// kept open). \pre on_boundary.size() == positions.size().
+/// kept open); `on_curve[i]`: on a feature curve or the boundary (an edge
+/// between two such points is never flipped). Both empty or one per point.
 std::vector<Triangle> repaired_triangulation(const std::vector<Vec3>& positions,
                                              const std::vector<DualTriangle>& dual,
-                                             const std::vector<char>& on_boundary, RemeshRepairs& repairs);
+                                             const std::vector<char>& on_boundary, const std::vector<char>& on_curve,
+                                             RemeshRepairs& repairs);
 
 }  // namespace ccbn

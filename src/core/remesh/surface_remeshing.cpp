@@ -47,16 +47,17 @@ FeatureCurves remesh_features(const SurfaceMesh& mesh, const FeatureCurves& curv
 Remesh remesh_from_points(const SurfaceMesh& mesh, const std::vector<Vec3>& points, const std::vector<double>& weights,
                           const std::vector<double>& targets, const FeatureCurves& features) {
     const RestrictedTriangulation rrt = restricted_triangulation(mesh, points, weights, features);
-    std::vector<char> on_boundary(points.size(), 0);
-    const std::vector<EdgePoint> on = points_on_edges(mesh, points, boundary_edges(mesh));
-    for (size_t i = 0; i < points.size(); ++i) on_boundary[i] = on[i].edge >= 0;
+    std::vector<char> on_boundary(points.size(), 0), on_curve(points.size(), 0);
+    const std::vector<EdgePoint> boundary = points_on_edges(mesh, points, boundary_edges(mesh));
+    const std::vector<EdgePoint> curve = points_on_edges(mesh, points, features.edges);
+    for (size_t i = 0; i < points.size(); ++i) on_boundary[i] = boundary[i].edge >= 0, on_curve[i] = on_boundary[i] || curve[i].edge >= 0;
     Remesh remesh;
     remesh.positions = points;
     remesh.outvoted = rrt.outvoted;
     remesh.split_orientation = rrt.split_orientation;
     remesh.cells_in_pieces = rrt.cells_in_pieces;
     remesh.off_main = rrt.off_main;
-    remesh.triangles = repaired_triangulation(points, rrt.triangles, on_boundary, remesh.repairs);
+    remesh.triangles = repaired_triangulation(points, rrt.triangles, on_boundary, on_curve, remesh.repairs);
     remesh.measures = measure_remesh(mesh, remesh.positions, remesh.triangles, targets, rrt.capacity, features);
     return remesh;
 }

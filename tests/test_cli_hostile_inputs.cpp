@@ -272,6 +272,14 @@ TEST(CliHostileInputs, InterruptsWriteTheBestStateOrLeaveNothing) {
     EXPECT_EQ(sample.exit_code, 2) << sample.err;
     EXPECT_NE(sample.err.find("interrupted by SIGINT"), std::string::npos) << sample.err;
     EXPECT_TRUE(fs::exists(dir.path("p.ply")));
+    // The same during a remesh's sampling: the best state is remeshed and
+    // written, exit 2, and no resampling round follows the stop.
+    CliRun remesh = run_ccbn({"remesh", bunny, "-n", "15000", "--threads", "1", "-o", dir.path("r.off")}, dir.path(""),
+                             SIGINT, "weights");
+    EXPECT_EQ(remesh.exit_code, 2) << remesh.err;
+    EXPECT_NE(remesh.err.find("interrupted by SIGINT"), std::string::npos) << remesh.err;
+    EXPECT_EQ(remesh.err.find("resampled"), std::string::npos) << remesh.err;
+    EXPECT_TRUE(fs::exists(dir.path("r.off")));
     // SIGTERM during a comparison (no graceful stop there): nothing is left,
     // neither the files written so far nor the folder.
     const std::vector<std::string> before = listing(dir.path(""));

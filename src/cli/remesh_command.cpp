@@ -50,7 +50,8 @@ RemeshRun remesh_given_points(const LoadedMesh& loaded, const RemeshArguments& a
     return run;
 }
 
-void run_remesh(const RemeshArguments& args) {
+/// False when the sampling stopped short (its best state was remeshed and written).
+bool run_remesh(const RemeshArguments& args) {
     auto threads = limit_threads(args.threads);
     const MeshFileFormat format = mesh_format_for(args.output);
     if (args.points.empty() && args.options.n <= 0) throw InputError("-n", "give the number of points (or --points FILE)");
@@ -72,12 +73,14 @@ void run_remesh(const RemeshArguments& args) {
         outputs.write(args.report, [&](std::ostream& out) { out << std::setprecision(17) << remesh_run_json(run).dump(1) << '\n'; });
     outputs.commit();
     if (!args.options.quiet) std::cerr << remesh_summary(run) << '\n';
+    if (args.points.empty() && !run.sample.converged) return false;  // no comparison after a stop
     if (!args.compare.empty()) {
         const FeatureCurves features = remesh_features(loaded.mesh, feature_curves_for(loaded.mesh, args.options.features));
         std::vector<std::string> inputs = {args.mesh, args.output, args.report, args.points_out};
         write_remesh_comparison(args.compare, inputs, {run.mesh, features, run, seconds, sample_request(args.options), args.mesh},
                                 args.options.quiet);
     }
+    return true;
 }
 
 }  // namespace
@@ -97,7 +100,9 @@ void add_remesh_command(CLI::App& app) {
                     "pictures and a table in this folder (report.md)");
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
     add_sample_options(cmd, args->options);
-    cmd->callback([args] { run_remesh(*args); });
+    cmd->callback([args] {
+        if (!run_remesh(*args)) throw CLI::RuntimeError(2);  // as ccbn sample: written, but stopped short
+    });
 }
 
 }  // namespace ccbn::cli

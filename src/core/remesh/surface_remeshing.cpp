@@ -62,7 +62,6 @@ Remesh remesh_from_points(const SurfaceMesh& mesh, const std::vector<Vec3>& poin
     return remesh;
 }
 
-
 RemeshRun remesh_surface(const SurfaceMesh& mesh, SampleRequest request, const SampleProgress& progress, int max_rounds) {
     request.features = std::make_shared<const FeatureCurves>(
         remesh_features(mesh, request.features ? *request.features : FeatureCurves()));
@@ -74,6 +73,7 @@ RemeshRun remesh_surface(const SurfaceMesh& mesh, SampleRequest request, const S
         run.remesh = remesh_from_points(run.mesh, run.sample.points, run.sample.weights, run.sample.targets, *request.features);
         if (round == 0 || better(run.remesh, best.remesh)) best = run;
         if (run.remesh.measures.topology_kept() && run.remesh.repairs.serious() == 0) break;
+        if (!run.sample.converged) break;  // stopped (Ctrl-C, a callback) or stuck: no more rounds
         const auto raised = raise_density_at_repairs(run.mesh, run.remesh.repairs, round + 1, 3 * spacing, 2);
         run.raised.insert(run.raised.end(), raised.begin(), raised.end());
     }

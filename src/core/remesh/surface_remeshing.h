@@ -59,6 +59,7 @@ struct RemeshRun {
 /// doubled around the repairs and the mesh sampled again, up to
 /// `max_rounds` more times; the best round is kept (topology, then fewer
 /// repairs), and its density is the one the cells hold their shares of.
+/// A round whose sampling stops short (progress said stop) is the last.
 /// \throw what sample_surface throws.
 RemeshRun remesh_surface(const SurfaceMesh& mesh, SampleRequest request, const SampleProgress& progress = {},
                          int max_rounds = 3);

@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "remesh/triangle_quality.h"
 #include "scene/colormaps.h"
@@ -15,15 +14,6 @@ namespace {
 using render::Float3;
 
 Float3 to_float(const Vec3& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
-
-std::vector<int> valences(int count, const std::vector<Triangle>& triangles) {
-    std::vector<std::set<int>> ring(count);
-    for (const Triangle& t : triangles)
-        for (int k = 0; k < 3; ++k) ring[t[k]].insert(t[(k + 1) % 3]), ring[t[(k + 1) % 3]].insert(t[k]);
-    std::vector<int> valence(count);
-    for (int v = 0; v < count; ++v) valence[v] = static_cast<int>(ring[v].size());
-    return valence;
-}
 
 }  // namespace
 
@@ -44,7 +34,7 @@ render::Scene build_remesh_scene(const std::vector<Vec3>& positions, const std::
     scene.bounds_min = to_float(lo);
     scene.bounds_max = to_float(hi);
     const std::vector<int> valence =
-        coloring == RemeshColoring::Valence ? valences(static_cast<int>(positions.size()), triangles) : std::vector<int>();
+        coloring == RemeshColoring::Valence ? vertex_valences(static_cast<int>(positions.size()), triangles) : std::vector<int>();
     const render::Rgb plain{0.78f, 0.78f, 0.80f};
     for (const Triangle& t : triangles) {
         const Vec3 &a = positions[t[0]], &b = positions[t[1]], &c = positions[t[2]];

@@ -8,6 +8,7 @@
 
 #include "mesh/mesh_edges.h"
 #include "rpd/clip_polygon.h"
+#include "rpd/polygon_integrals.h"
 #include "spatial/point_tree.h"
 #include "spatial/surface_projector.h"
 #include "util/disjoint_sets.h"
@@ -129,10 +130,7 @@ private:
             for (int k = 0; k < front->count; ++k) piece_reach = std::max(piece_reach, (front->points[k] - xs).norm());
             const double safe = piece_reach + std::sqrt(piece_reach * piece_reach + std::max(0.0, max_weight_ - weights_[s]));
             if ((xs - centre).norm() + safe > radius) return false;
-            Vec3 twice = Vec3::Zero();
-            for (int k = 1; k + 1 < front->count; ++k)
-                twice += (front->points[k] - front->points[0]).cross(front->points[k + 1] - front->points[0]);
-            covered += 0.5 * twice.norm();
+            covered += polygon_area(front->points.data(), front->count);
             out.pieces.push_back({s, t, static_cast<int>(out.points.size()), front->count});
             out.points.insert(out.points.end(), front->points.begin(), front->points.begin() + front->count);
             out.labels.insert(out.labels.end(), front->edge_label.begin(), front->edge_label.begin() + front->count);

@@ -7,6 +7,7 @@
 
 #include "mesh/mesh_edges.h"
 #include "remesh/facing_power_diagram.h"
+#include "rpd/polygon_integrals.h"
 #include "spatial/surface_projector.h"
 #include "util/disjoint_sets.h"
 
@@ -32,10 +33,7 @@ MeetingVote vote_for(int s, int a, int b, bool main) {
 }
 
 double piece_area(const RestrictedPowerDiagram& rpd, const CellPiece& piece) {
-    Vec3 twice = Vec3::Zero();
-    const Vec3* p = rpd.piece_points.data() + piece.first_vertex;
-    for (int k = 1; k + 1 < piece.vertex_count; ++k) twice += (p[k] - p[0]).cross(p[k + 1] - p[0]);
-    return 0.5 * twice.norm();
+    return polygon_area(rpd.piece_points.data() + piece.first_vertex, piece.vertex_count);
 }
 
 // Per piece: is it in its cell's main component? Pieces of one cell in two

@@ -31,6 +31,15 @@ double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
     return std::min({corner_angle(a, b, c), corner_angle(b, c, a), corner_angle(c, a, b)});
 }
 
+std::vector<int> vertex_valences(int vertex_count, const std::vector<Triangle>& triangles) {
+    std::vector<std::set<int>> ring(vertex_count);
+    for (const Triangle& t : triangles)
+        for (int k = 0; k < 3; ++k) ring[t[k]].insert(t[(k + 1) % 3]), ring[t[(k + 1) % 3]].insert(t[k]);
+    std::vector<int> valence(vertex_count);
+    for (int v = 0; v < vertex_count; ++v) valence[v] = static_cast<int>(ring[v].size());
+    return valence;
+}
+
 TriangleQuality triangle_quality(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles) {
     TriangleQuality q;
     q.min_angle = 180;
@@ -63,11 +72,8 @@ TriangleQuality triangle_quality(const std::vector<Vec3>& positions, const std::
     if (angles > 0) q.share_below_30 = double(below_30) / angles, q.share_below_10 = double(below_10) / angles;
     if (q.degenerate_triangles > 0) q.max_aspect_ratio = INFINITY;
 
-    std::vector<std::set<int>> neighbours(positions.size());
-    for (const Triangle& t : triangles)
-        for (int k = 0; k < 3; ++k) neighbours[t[k]].insert(t[(k + 1) % 3]), neighbours[t[(k + 1) % 3]].insert(t[k]);
-    for (const std::set<int>& ring : neighbours)
-        if (!ring.empty()) ++q.valence[static_cast<int>(ring.size())];
+    for (int valence : vertex_valences(static_cast<int>(positions.size()), triangles))
+        if (valence > 0) ++q.valence[valence];
     return q;
 }
 

@@ -25,6 +25,9 @@ struct TriangleQuality {
 /// The triangle's smallest angle in degrees (0 for a degenerate one).
 double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c);
 
+/// Per vertex, how many vertices it shares an edge with (0: on no triangle).
+std::vector<int> vertex_valences(int vertex_count, const std::vector<Triangle>& triangles);
+
 TriangleQuality triangle_quality(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles);
 
 }  // namespace ccbn

@@ -51,4 +51,10 @@ Vec3 edge_density_moment(const ClipPolygon& polygon, int k) {
     return (b - a).norm() * ((2 * ra + rb) * a + (ra + 2 * rb) * b) / 6.0;
 }
 
+double polygon_area(const Vec3* points, int count) {
+    Vec3 twice = Vec3::Zero();
+    for (int k = 1; k + 1 < count; ++k) twice += (points[k] - points[0]).cross(points[k + 1] - points[0]);
+    return 0.5 * twice.norm();
+}
+
 }  // namespace ccbn

@@ -14,6 +14,9 @@ struct PolygonIntegrals {
 
 PolygonIntegrals integrate_polygon(const ClipPolygon& polygon, const Vec3& center);
 
+/// Area of the planar convex polygon points[0 .. count) (fanned from its first vertex).
+double polygon_area(const Vec3* points, int count);
+
 /// Integral of rho along the polygon's edge k (linear rho): length * mean.
 double edge_density_integral(const ClipPolygon& polygon, int k);
 /// Integral of rho x along the polygon's edge k (exact: rho and x are linear).

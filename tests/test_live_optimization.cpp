@@ -133,6 +133,34 @@ TEST(LiveOptimization, PointEditsChangeThePointListAndTheRunGoesOn) {
     EXPECT_TRUE(done->state.converged);
 }
 
+TEST(LiveOptimization, PinsFollowPointEditsWhateverArrivesTogether) {
+    // As the viewer does: each edit of the point list is followed by the
+    // pin list after it. Sent back to back, edits and pin lists reach the
+    // optimizer thread in batches cut anywhere.
+    live::LiveOptimization live(sphere(), settings(100), scene::SceneStyle{});
+    auto start = live.latest();
+    std::vector<char> pins(100, 0);
+    pins[10] = 1;
+    live.set_pinned(pins);
+    for (int k = 0; k < 20; ++k) {
+        const Vec3 at = start->points[50 + k] * 1.001;
+        live.edit_points({PointEdit::Kind::Add, 0, at, at});
+        pins.insert(pins.begin(), 0);
+        live.set_pinned(pins);
+    }
+    live.edit_points({PointEdit::Kind::Delete, 5, start->points[5], start->points[5]});
+    pins.erase(pins.begin() + 5);
+    live.set_pinned(pins);
+    std::shared_ptr<const live::Snapshot> edited = start;
+    for (auto next = live.wait_newer(edited->version, 2); next->version > edited->version;
+         next = live.wait_newer(edited->version, 1))
+        edited = next;
+    ASSERT_EQ(edited->points.size(), 119u);
+    ASSERT_EQ(edited->pinned.size(), 119u);
+    EXPECT_EQ(std::count(edited->pinned.begin(), edited->pinned.end(), 1), 1);
+    EXPECT_EQ(edited->pinned[29], 1) << "point 10, 20 added before it and one deleted before it";
+}
+
 TEST(LiveOptimization, StepPauseResetAndParameters) {
     live::LiveOptimization live(sphere(), settings(150), scene::SceneStyle{});
     auto v0 = live.latest()->version;

@@ -207,8 +207,10 @@ void LiveOptimization::thread_main() {
                     optimizer_ = make_optimizer(*work.reset);
                     settings_ = *work.reset;
                 }
-                if (work.pinned && !work.reset) optimizer_->set_pinned(*work.pinned);
+                // The pin list is the UI's newest, of the point list after
+                // every edit it has sent, so it comes after this batch's edits.
                 if (!work.point_edits.empty() && !work.reset) apply_point_edits(work.point_edits);
+                if (work.pinned && !work.reset) optimizer_->set_pinned(*work.pinned);
                 if (work.features) {
                     settings_.features = *work.features;
                     if (work.reset) optimizer_ = make_optimizer(settings_);  // the reset's new points, with the curves

@@ -362,8 +362,9 @@ void ViewerApp::feature_tool_input(bool left, bool pressed, bool released, doubl
 }
 
 void ViewerApp::edit_points(const PointEdit& edit) {
-    // The pins follow the point list; the optimizer thread applies the
-    // same edit to its points and weights.
+    // The pins follow the point list. The optimizer thread applies the same
+    // edit to its points, weights and pins, and then takes this pin list,
+    // which is right whichever edits and pin changes it finds waiting.
     if (edit.kind == PointEdit::Kind::Add && !pins_.empty())
         pins_.insert(pins_.begin() + std::min<size_t>(edit.index, pins_.size()), edit.pinned);
     if (edit.kind == PointEdit::Kind::Delete && edit.index < static_cast<int>(pins_.size()))
@@ -372,6 +373,7 @@ void ViewerApp::edit_points(const PointEdit& edit) {
     if (edit.kind == PointEdit::Kind::Delete) --point_count_;
     if (picked_ >= 0 && edit.kind != PointEdit::Kind::Move) picked_ = -1;
     live_->edit_points(edit);
+    if (!pins_.empty()) live_->set_pinned(pins_);
 }
 
 void ViewerApp::move_point(int i, const Vec3& to) {

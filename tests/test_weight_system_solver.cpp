@@ -90,6 +90,10 @@ TEST(WeightSystemSolver, AnEarlierFactorPreconditionsTheNextSystemToTheAskedResi
     EXPECT_EQ(solver.stats().factorizations, 1) << "the first factor was good enough for both";
     EXPECT_EQ(solver.stats().preconditioned_solves, 2);
     EXPECT_GT(solver.stats().cg_iterations, 2);
+    // Each part of the work is timed where it happens (the report's split).
+    EXPECT_GT(solver.stats().analysis_seconds, 0);
+    EXPECT_GT(solver.stats().factorization_seconds, 0);
+    EXPECT_GT(solver.stats().cg_seconds, 0);
 }
 
 TEST(WeightSystemSolver, AFactorTooFarOffIsReplacedAndTheSolveStaysExact) {

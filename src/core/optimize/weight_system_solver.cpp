@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "util/errors.h"
+#include "util/stopwatch.h"
 
 namespace ccbn {
 
@@ -27,9 +28,11 @@ Eigen::VectorXd WeightSystemSolver::solve(const SparseMatrix& L, const Eigen::Ve
     if (reuse) {
         Eigen::VectorXd x;
         int iterations = 0;
+        const auto start = Clock::now();
         const bool converged = preconditioned_cg(L, b, relative_residual, x, iterations);
         ++stats_.preconditioned_solves;
         stats_.cg_iterations += iterations;
+        stats_.cg_seconds += seconds_since(start);
         factor_stale_ = iterations > kIterationsBeforeRefactor;
         if (converged) return x;
     }
@@ -51,7 +54,11 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
     cholesky.cholmod().nmethods = 1;
     cholesky.cholmod().method[0].ordering = CHOLMOD_AMD;
     cholesky.cholmod().supernodal_switch = 150;
-    cholesky.compute(L);
+    auto start = Clock::now();
+    cholesky.analyzePattern(L);
+    stats_.analysis_seconds += seconds_since(start);
+    start = Clock::now();
+    cholesky.factorize(L);
     ++stats_.factorizations;
     if (cholesky.info() != Eigen::Success) {
         factor_.reset();
@@ -59,7 +66,9 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
     }
     factor_->size = L.rows();
     factor_stale_ = false;
-    return cholesky.solve(b);
+    Eigen::VectorXd x = cholesky.solve(b);
+    stats_.factorization_seconds += seconds_since(start);
+    return x;
 }
 
 bool WeightSystemSolver::preconditioned_cg(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual,

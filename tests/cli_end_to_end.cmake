@@ -26,6 +26,34 @@ if(NOT lines EQUAL 500)
   message(FATAL_ERROR "cells-out has ${lines} lines, expected 500")
 endif()
 
+# ccbn bench rpd names the sites it timed: the random ones, or a file's.
+execute_process(COMMAND ${CCBN} bench rpd ${ASSETS}/sphere966.off --random 300 --runs 1
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ccbn bench rpd failed (${rc}): ${err}")
+endif()
+expect_contains("${out}" "n=300 " "bench rpd --random 300")
+file(WRITE ${WORK}/bench_sites.xyz "0 0 10\n0 0 -10\n10 0 0\n-10 0 0\n0 10 0\n")
+foreach(format text json)
+  set(json_flag "")
+  if(format STREQUAL "json")
+    set(json_flag --json)
+  endif()
+  execute_process(COMMAND ${CCBN} bench rpd ${ASSETS}/sphere966.off --points ${WORK}/bench_sites.xyz --runs 1 ${json_flag}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ccbn bench rpd --points failed (${rc}): ${err}")
+  endif()
+  if(format STREQUAL "json")
+    string(JSON n GET "${out}" n)
+    if(NOT n EQUAL 5)
+      message(FATAL_ERROR "bench rpd --points --json: n = ${n}, expected 5")
+    endif()
+  else()
+    expect_contains("${out}" "n=5 " "bench rpd --points (5 sites)")
+  endif()
+endforeach()
+
 # Points given as a file reproduce the same diagram as the sites they hold.
 file(WRITE ${WORK}/pts.xyz "0 0 10\n0 0 -10\n10 0 0\n-10 0 0\n0 10 0\n0 -10 0\n")
 execute_process(COMMAND ${CCBN} rpd ${ASSETS}/sphere966.off --points ${WORK}/pts.xyz --json

@@ -65,7 +65,7 @@ void run_bench_rpd(const BenchRpdArguments& args) {
         std::cout << j.dump() << '\n';
         return;
     }
-    std::cout << std::fixed << std::setprecision(2) << "rpd  " << args.mesh << "  n=" << args.random
+    std::cout << std::fixed << std::setprecision(2) << "rpd  " << args.mesh << "  n=" << sites.points.size()
               << "  threads=" << used_threads << "  runs=" << args.runs << '\n'
               << "  median " << median(total) * 1e3 << " ms  (neighbourhoods " << median(hoods) * 1e3
               << " ms, clipping " << median(clipping) * 1e3 << " ms, reduction " << median(reduction) * 1e3

@@ -10,6 +10,7 @@ add_executable(ccbn_tests
   test_mesh_loading.cpp
   test_point_set_io.cpp
   test_optimizer.cpp
+  test_newton_direction.cpp
   test_weight_system_solver.cpp
   test_remesh.cpp
   test_restricted_power_diagram.cpp

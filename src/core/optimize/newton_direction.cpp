@@ -4,6 +4,7 @@
 #include <Eigen/SparseCore>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace ccbn {
 namespace {
@@ -25,23 +26,6 @@ int label_pieces(const RestrictedPowerDiagram& rpd, std::vector<int>& piece) {
     return count;
 }
 
-SparseMatrix laplacian(const RestrictedPowerDiagram& rpd, double shift) {
-    const int n = rpd.site_count();
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(rpd.neighbours.size() * 2 + n);
-    std::vector<double> diagonal(n, shift);
-    for (const NeighbourPair& p : rpd.neighbours) {
-        entries.emplace_back(p.i, p.j, -p.hessian);
-        entries.emplace_back(p.j, p.i, -p.hessian);
-        diagonal[p.i] += p.hessian;
-        diagonal[p.j] += p.hessian;
-    }
-    for (int i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal[i]);
-    SparseMatrix L(n, n);
-    L.setFromTriplets(entries.begin(), entries.end());
-    return L;
-}
-
 /// Removes the mean of `v` on every piece; returns the removed part.
 Eigen::VectorXd remove_piece_means(Eigen::VectorXd& v, const std::vector<int>& piece, int pieces) {
     std::vector<double> sum(pieces, 0.0);
@@ -57,6 +41,40 @@ Eigen::VectorXd remove_piece_means(Eigen::VectorXd& v, const std::vector<int>& p
 
 }  // namespace
 
+/// L = D - H + shift I, written straight into its columns: at a million
+/// sites, going through triplets took 0.6 s per Newton step. The pairs come
+/// in the diagram's order, not by index, so each column's few rows are
+/// sorted after.
+SparseMatrix weight_laplacian(const RestrictedPowerDiagram& rpd, double shift) {
+    const int n = rpd.site_count();
+    const std::vector<NeighbourPair>& pairs = rpd.neighbours;
+    std::vector<int> above(n, 0), below(n, 0);  // entries above and below each column's diagonal
+    for (const NeighbourPair& p : pairs) ++above[p.j], ++below[p.i];
+    SparseMatrix L(n, n);
+    L.resizeNonZeros(static_cast<Eigen::Index>(2 * pairs.size() + n));
+    int* start = L.outerIndexPtr();
+    start[0] = 0;
+    for (int c = 0; c < n; ++c) start[c + 1] = start[c] + above[c] + 1 + below[c];
+    std::vector<int> next_above(start, start + n), next_below(n);
+    for (int c = 0; c < n; ++c) next_below[c] = start[c] + above[c] + 1;
+    int* row = L.innerIndexPtr();
+    double* value = L.valuePtr();
+    std::vector<double> diagonal(n, shift);
+    for (const NeighbourPair& p : pairs) {
+        row[next_above[p.j]] = p.i, value[next_above[p.j]++] = -p.hessian;
+        row[next_below[p.i]] = p.j, value[next_below[p.i]++] = -p.hessian;
+        diagonal[p.i] += p.hessian;
+        diagonal[p.j] += p.hessian;
+    }
+    for (int c = 0; c < n; ++c) {
+        const int at = start[c] + above[c];
+        row[at] = c, value[at] = diagonal[c];
+        for (int k = start[c] + 1; k < start[c + 1]; ++k)  // a handful of rows: insertion sort
+            for (int m = k; m > start[c] && row[m - 1] > row[m]; --m) std::swap(row[m - 1], row[m]), std::swap(value[m - 1], value[m]);
+    }
+    return L;
+}
+
 NewtonDirection newton_direction(const RestrictedPowerDiagram& rpd, const Eigen::VectorXd& rhs,
                                  WeightSystemSolver& solver, double relative_residual) {
     NewtonDirection out;
@@ -70,7 +88,7 @@ NewtonDirection newton_direction(const RestrictedPowerDiagram& rpd, const Eigen:
     double scale = 0;
     for (const NeighbourPair& p : rpd.neighbours) scale = std::max(scale, p.hessian);
     const double shift = std::max(scale, 1e-300) * 1e-10;
-    SparseMatrix L = laplacian(rpd, shift);
+    SparseMatrix L = weight_laplacian(rpd, shift);
 
     out.dw = solver.solve(L, b, relative_residual);
     remove_piece_means(out.dw, out.piece_of_site, out.pieces);

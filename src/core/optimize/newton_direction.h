@@ -6,6 +6,7 @@
 // zero mean on every piece, and what it cannot fix (a piece whose cells hold
 // more or less than their targets together) is reported for bridging.
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <vector>
 
 #include "optimize/weight_system_solver.h"
@@ -19,6 +20,10 @@ struct NewtonDirection {
     int pieces = 0;
     double unsolvable_norm = 0;  ///< |rhs part the Laplacian cannot reach|
 };
+
+/// L + shift I as a compressed column-major matrix, both triangles stored and
+/// each column's rows sorted (as CHOLMOD requires).
+Eigen::SparseMatrix<double> weight_laplacian(const RestrictedPowerDiagram& rpd, double shift);
 
 /// `relative_residual`: how closely L dw must match the reachable part of
 /// rhs (an inexact Newton step; see WeightSystemSolver).

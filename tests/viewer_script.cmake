@@ -253,6 +253,11 @@ save-features ${WORK}/f_undone.txt
 redo
 frames 20
 save-session ${WORK}/f_session.json
+apply
+save-features ${WORK}/f_applied.txt
+mesh-features auto:60
+apply
+save-features ${WORK}/f_replaced.txt
 ")
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${assets}/fandisk.off -n 600
                         --script ${WORK}/features.txt
@@ -278,6 +283,18 @@ string(JSON saved_edges LENGTH "${session}" feature_edges)
 math(EXPR redone "${after} - 1")  # the feature file's first line is a comment
 if(NOT saved_edges EQUAL redone)
   message(FATAL_ERROR "the session holds ${saved_edges} feature edges, the redone state ${redone}")
+endif()
+# The mesh panel's Apply keeps the drawn edges while its features field is
+# as loaded ("none" here: the edges came from the Features panel), and takes
+# the field once it is changed (auto:60 gives the detected edges again).
+file(SHA256 "${WORK}/f_toggled.txt" toggled_edges)
+file(SHA256 "${WORK}/f_applied.txt" applied_edges)
+if(NOT applied_edges STREQUAL toggled_edges)
+  message(FATAL_ERROR "Apply did not keep the drawn feature edges")
+endif()
+file(SHA256 "${WORK}/f_replaced.txt" replaced_edges)
+if(NOT replaced_edges STREQUAL auto_edges)
+  message(FATAL_ERROR "Apply with the features field changed to auto:60 did not give the detected edges")
 endif()
 math(EXPR detected "${before} - 1")
 message(STATUS "feature edges: ${detected} detected, one toggled, undo exact, ${saved_edges} in the session")

@@ -58,7 +58,23 @@ bool ViewerApp::load_mesh(const std::string& path) {
     }
 }
 
-void ViewerApp::open_mesh(const std::string& path, const Session* session) {
+bool ViewerApp::apply_mesh_fields() {
+    if (mesh_path_.empty()) return false;
+    const bool keep = features_drawn() && features_loaded_from_ == features_field_;
+    const std::vector<std::pair<int, int>> drawn = feature_tool_.edges();
+    try {
+        open_mesh(mesh_path_, nullptr, keep ? &drawn : nullptr);
+        return true;
+    } catch (const std::exception& e) {
+        error_ = e.what();
+        return false;
+    }
+}
+
+bool ViewerApp::features_drawn() const { return mesh_ && feature_tool_.edges() != features_as_loaded_; }
+
+void ViewerApp::open_mesh(const std::string& path, const Session* session,
+                          const std::vector<std::pair<int, int>>* kept_edges) {
     // A session brings its density, points, weights and pins; the panels'
     // fields (density mode, features, n, seed, classes) were set from it.
     std::string note;
@@ -71,10 +87,10 @@ void ViewerApp::open_mesh(const std::string& path, const Session* session) {
         loaded.mesh.density = session->density;
     }
     settings_.classes = point_classes();
+    if (session && !session->feature_edges.empty()) kept_edges = &session->feature_edges;
     auto features = std::make_shared<const FeatureCurves>(
-        session && !session->feature_edges.empty()
-            ? feature_curves_from_edges(loaded.mesh, session->feature_edges, path, [](size_t) { return std::string(); })
-            : feature_curves_for(loaded.mesh, features_field_));
+        kept_edges ? feature_curves_from_edges(loaded.mesh, *kept_edges, path, [](size_t) { return std::string(); })
+                   : feature_curves_for(loaded.mesh, features_field_));
     settings_.features = features->empty() ? nullptr : features;
     auto mesh = std::make_shared<const SurfaceMesh>(std::move(loaded.mesh));
     settings_.n = n_field_;
@@ -97,6 +113,8 @@ void ViewerApp::open_mesh(const std::string& path, const Session* session) {
     history_.clear();
     density_tool_.attach(mesh, &history_);
     feature_tool_.attach(mesh, *features, &history_);
+    features_loaded_from_ = features_field_;
+    features_as_loaded_ = kept_edges ? std::vector<std::pair<int, int>>{} : feature_tool_.edges();
     pins_ = start ? start->pinned : std::vector<char>{};
     point_count_ = static_cast<int>(live_->latest()->points.size());
     fit_camera(*live_->latest()->scene);
@@ -566,7 +584,13 @@ void ViewerApp::mesh_panel() {
     if (density_mode_ == 4) ImGui::InputText("density file", density_file_, sizeof density_file_);
     ImGui::InputText("features", features_field_, sizeof features_field_);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
-    if (ImGui::Button("Apply density and features") && !mesh_path_.empty()) load_mesh(mesh_path_);
+    if (features_drawn()) {
+        ImGui::TextDisabled("%zu edges drawn: Apply keeps them", feature_tool_.edges().size());
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("The feature edges drawn or changed since the mesh was opened. Apply keeps them\n"
+                              "unless the features field above is changed; Save in the Features panel keeps them as a file.");
+    }
+    if (ImGui::Button("Apply density and features")) apply_mesh_fields();
     ImGui::InputText("session", session_field_, sizeof session_field_);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("One JSON file with the mesh path, density, features, n, seed, classes, parameters,\n"

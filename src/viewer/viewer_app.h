@@ -34,6 +34,10 @@ public:
     void remember_recent_files(const std::string& store) { recent_ = RecentFiles(store); }
     /// Loads a mesh; on failure keeps the current one and shows the error.
     bool load_mesh(const std::string& path);
+    /// The mesh panel's Apply: the mesh again with the panel's density and
+    /// features. Edges drawn since the load are kept unless the features
+    /// field was changed (it then says where the new features come from).
+    bool apply_mesh_fields();
     void request_load(const std::string& path) { pending_load_ = path; }
     /// The features field, used by the next load.
     void set_features(const std::string& spec) { std::snprintf(features_field_, sizeof features_field_, "%s", spec.c_str()); }
@@ -130,7 +134,10 @@ private:
     void picked_panel();
     void painting_input(bool left, bool pressed, bool released, double x, double y);
     /// \throw InputError. `session`: its density, points, weights and pins.
-    void open_mesh(const std::string& path, const Session* session);
+    /// `kept_edges`: feature edges to use instead of the features field's.
+    void open_mesh(const std::string& path, const Session* session,
+                   const std::vector<std::pair<int, int>>* kept_edges = nullptr);
+    bool features_drawn() const;  ///< edges changed since the mesh was opened
     bool take_edit(const Edit* edit, bool undo);
     void point_tool_input(bool pressed, bool released, double x, double y);
     void feature_tool_input(bool left, bool pressed, bool released, double x, double y);
@@ -182,6 +189,8 @@ private:
     float density_ratio_ = 100;
     char density_file_[1024] = {0};
     char features_field_[1024] = "none";
+    std::string features_loaded_from_;                     ///< the field as the mesh was opened
+    std::vector<std::pair<int, int>> features_as_loaded_;  ///< the edges then
     char classes_field_[64] = {0};
     char shares_field_[64] = {0};
     int n_field_ = 2000;

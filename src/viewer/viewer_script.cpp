@@ -92,8 +92,10 @@ void ViewerScript::check(const Action& a) const {
         arity(1, 1);
         const double angle = number(a.args[0], "the angle");
         if (!(angle > 0 && angle < 180)) throw std::invalid_argument("the angle must be between 0 and 180 degrees");
-    } else if (v == "clear-features") {
+    } else if (v == "clear-features" || v == "apply") {
         arity(0, 0);
+    } else if (v == "mesh-features") {
+        arity(1, 1);
     } else if (v == "toggle-edge") {
         arity(2, 2);
         number(a.args[0], "the coordinate"), number(a.args[1], "the coordinate");
@@ -208,6 +210,10 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         app.feature_tool().detect(number(a.args[0], ""));
     } else if (v == "clear-features") {
         app.feature_tool().clear();
+    } else if (v == "mesh-features") {
+        app.set_features(a.args[0]);
+    } else if (v == "apply") {
+        if (!app.apply_mesh_fields()) throw std::runtime_error("apply: " + app.last_error());
     } else if (v == "toggle-edge") {
         const std::optional<Vec3> at = app.surface_point_at(number(a.args[0], ""), number(a.args[1], ""));
         if (!at) throw std::runtime_error("no surface at " + a.args[0] + "," + a.args[1] + " to toggle an edge on");

@@ -21,6 +21,9 @@
 //   features-auto ANGLE | clear-features    feature edges by dihedral angle, or none
 //   toggle-edge X Y          the mesh edge nearest the surface there, on or off
 //   save-features FILE | load-features FILE
+//   mesh-features SPEC       the mesh panel's features field: none, auto[:ANGLE] or a file
+//   apply                    the mesh panel's Apply (edges drawn since the load are kept
+//                            unless the features field changed)
 //   save-session FILE | open-session FILE
 //   save-points FILE | screenshot FILE
 //   remesh                   remesh the shown points, and wait for it

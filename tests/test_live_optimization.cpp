@@ -134,9 +134,9 @@ TEST(LiveOptimization, PointEditsChangeThePointListAndTheRunGoesOn) {
 }
 
 TEST(LiveOptimization, PinsFollowPointEditsWhateverArrivesTogether) {
-    // As the viewer does: each edit of the point list is followed by the
-    // pin list after it. Sent back to back, edits and pin lists reach the
-    // optimizer thread in batches cut anywhere.
+    // As the viewer does: each edit of the point list goes with the pin list
+    // after it. Sent back to back, they reach the optimizer thread in
+    // batches cut anywhere between edits.
     live::LiveOptimization live(sphere(), settings(100), scene::SceneStyle{});
     auto start = live.latest();
     std::vector<char> pins(100, 0);
@@ -144,13 +144,11 @@ TEST(LiveOptimization, PinsFollowPointEditsWhateverArrivesTogether) {
     live.set_pinned(pins);
     for (int k = 0; k < 20; ++k) {
         const Vec3 at = start->points[50 + k] * 1.001;
-        live.edit_points({PointEdit::Kind::Add, 0, at, at});
         pins.insert(pins.begin(), 0);
-        live.set_pinned(pins);
+        live.edit_points({PointEdit::Kind::Add, 0, at, at}, pins);
     }
-    live.edit_points({PointEdit::Kind::Delete, 5, start->points[5], start->points[5]});
     pins.erase(pins.begin() + 5);
-    live.set_pinned(pins);
+    live.edit_points({PointEdit::Kind::Delete, 5, start->points[5], start->points[5]}, pins);
     std::shared_ptr<const live::Snapshot> edited = start;
     for (auto next = live.wait_newer(edited->version, 2); next->version > edited->version;
          next = live.wait_newer(edited->version, 1))
@@ -159,6 +157,22 @@ TEST(LiveOptimization, PinsFollowPointEditsWhateverArrivesTogether) {
     ASSERT_EQ(edited->pinned.size(), 119u);
     EXPECT_EQ(std::count(edited->pinned.begin(), edited->pinned.end(), 1), 1);
     EXPECT_EQ(edited->pinned[29], 1) << "point 10, 20 added before it and one deleted before it";
+}
+
+TEST(LiveOptimization, AStartSentWhileAnEditIsAppliedIsNotLost) {
+    // The viewer's undo-then-run: the optimizer thread is still rebuilding
+    // the optimizer for the edit (a diagram of all points) when start()
+    // comes. The batch it is on was not running; ending it must not take
+    // the newer start back.
+    live::LiveOptimization live(sphere(), settings(3000), scene::SceneStyle{});
+    auto start = live.latest();
+    for (int k = 0; k < 5; ++k) {
+        live.edit_points({PointEdit::Kind::Move, k, start->points[k], start->points[k] * 0.999});
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    live.start();
+    auto done = run_to_end(live);
+    EXPECT_EQ(done->state.phase, Phase::Done) << "stuck at step " << done->state.step << ": the start was lost";
 }
 
 TEST(LiveOptimization, StepPauseResetAndParameters) {

@@ -69,6 +69,7 @@ LiveOptimization::~LiveOptimization() {
 void LiveOptimization::start() {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.running = true;
+    ++pending_.starts;
     changed_.notify_all();
 }
 
@@ -134,9 +135,10 @@ void LiveOptimization::set_features(std::shared_ptr<const FeatureCurves> feature
     changed_.notify_all();
 }
 
-void LiveOptimization::edit_points(const PointEdit& edit) {
+void LiveOptimization::edit_points(const PointEdit& edit, std::optional<std::vector<char>> pinned_after) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.point_edits.push_back(edit);
+    if (pinned_after) pending_.pinned = std::move(*pinned_after);
     changed_.notify_all();
 }
 
@@ -207,8 +209,9 @@ void LiveOptimization::thread_main() {
                     optimizer_ = make_optimizer(*work.reset);
                     settings_ = *work.reset;
                 }
-                // The pin list is the UI's newest, of the point list after
-                // every edit it has sent, so it comes after this batch's edits.
+                // A waiting pin list is of the points after every edit sent
+                // before it (edit_points takes both at once), so it comes
+                // after this batch's edits.
                 if (!work.point_edits.empty() && !work.reset) apply_point_edits(work.point_edits);
                 if (work.pinned && !work.reset) optimizer_->set_pinned(*work.pinned);
                 if (work.features) {
@@ -241,8 +244,10 @@ void LiveOptimization::thread_main() {
             running_ = false;
         }
         if (!running_) {
+            // The run ended, failed or was never on. A start() that came
+            // while this batch ran is newer than that: it stands.
             std::lock_guard<std::mutex> lock(mutex_);
-            pending_.running = false;
+            if (pending_.starts == work.starts) pending_.running = false;
         }
         publish(error);
     }

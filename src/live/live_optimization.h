@@ -83,8 +83,10 @@ public:
     void set_features(std::shared_ptr<const FeatureCurves> features);
     /// A point moved, added or deleted (in the order given): the run goes
     /// on from the edited points and weights (a new point's weight is 0),
-    /// and n and the targets follow.
-    void edit_points(const PointEdit& edit);
+    /// and n and the targets follow. `pinned_after`, when given, is the pin
+    /// list of the points after this edit, taken with it in one step (a
+    /// separate set_pinned could reach the optimizer thread before the edit).
+    void edit_points(const PointEdit& edit, std::optional<std::vector<char>> pinned_after = std::nullopt);
     void set_style(const scene::SceneStyle& style);
 
     /// The newest snapshot (never null after construction); lock-free for the caller.
@@ -97,6 +99,7 @@ private:
     struct Pending {
         bool quit = false;
         bool running = false;
+        std::uint64_t starts = 0;  ///< start() calls: a stop may only undo the starts it saw
         Manual manual = Manual::None;
         std::optional<RunSettings> reset;
         std::optional<OptimizerParams> params;

@@ -63,6 +63,13 @@ if(TARGET ccbn-viewer)
               -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/points_near.py -DCCBN=$<TARGET_FILE:ccbn>
               -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_script.cmake)
   endif()
+  # Real mouse events (xdotool) in the window: a paint drag, a feature click.
+  add_test(NAME viewer_real_mouse
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_mouse.sh $<TARGET_FILE:ccbn-viewer>
+            ${PROJECT_SOURCE_DIR}/assets/sphere966.off ${CMAKE_CURRENT_BINARY_DIR}/viewer_mouse_work)
+  # Alone: concurrent xvfb-run -a can race for one display, and a second
+  # viewer there would take the clicks.
+  set_tests_properties(viewer_real_mouse PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
   add_test(NAME viewer_headless_fallback
     COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:ccbn-viewer> -DMESH=${PROJECT_SOURCE_DIR}/assets/sphere966.off
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fallback_work -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_headless_fallback.cmake)

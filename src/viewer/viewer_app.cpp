@@ -370,19 +370,21 @@ void ViewerApp::point_tool_input(bool pressed, bool released, double x, double y
 
 void ViewerApp::feature_tool_input(bool left, bool pressed, bool released, double x, double y) {
     // The first edge under the cursor decides whether the drag adds or
-    // removes; every edge it passes then gets the same.
+    // removes; every edge it passes then gets the same. A click whose press
+    // and release fall in one frame toggles one edge.
+    if (pressed || left) {
+        if (const std::optional<Vec3> p = surface_point_at(x, y)) {
+            if (pressed) feature_tool_.press(*p);
+            else feature_tool_.drag(*p);
+        }
+    }
     if (released) feature_tool_.release();
-    if (!left) return;
-    const std::optional<Vec3> p = surface_point_at(x, y);
-    if (!p) return;
-    if (pressed) feature_tool_.press(*p);
-    else feature_tool_.drag(*p);
 }
 
 void ViewerApp::edit_points(const PointEdit& edit) {
     // The pins follow the point list. The optimizer thread applies the same
     // edit to its points, weights and pins, and then takes this pin list,
-    // which is right whichever edits and pin changes it finds waiting.
+    // sent with the edit in one step.
     if (edit.kind == PointEdit::Kind::Add && !pins_.empty())
         pins_.insert(pins_.begin() + std::min<size_t>(edit.index, pins_.size()), edit.pinned);
     if (edit.kind == PointEdit::Kind::Delete && edit.index < static_cast<int>(pins_.size()))
@@ -390,8 +392,7 @@ void ViewerApp::edit_points(const PointEdit& edit) {
     if (edit.kind == PointEdit::Kind::Add) ++point_count_;
     if (edit.kind == PointEdit::Kind::Delete) --point_count_;
     if (picked_ >= 0 && edit.kind != PointEdit::Kind::Move) picked_ = -1;
-    live_->edit_points(edit);
-    if (!pins_.empty()) live_->set_pinned(pins_);
+    live_->edit_points(edit, pins_.empty() ? std::nullopt : std::optional<std::vector<char>>(pins_));
 }
 
 void ViewerApp::move_point(int i, const Vec3& to) {
@@ -421,16 +422,17 @@ void ViewerApp::delete_point(int i) {
 
 void ViewerApp::painting_input(bool left, bool pressed, bool released, double x, double y) {
     // A dab where the stroke starts, then one per 2 pixels of movement: a
-    // cursor held still does not keep raising the density.
-    if (released) density_tool_.release();
-    if (!left) return;
+    // cursor held still does not keep raising the density. A click whose
+    // press and release fall in one frame is a one-dab stroke.
     const bool moved = std::abs(x - press_x_) + std::abs(y - press_y_) >= 2;
-    if (!pressed && !moved) return;
-    press_x_ = x, press_y_ = y;
-    const std::optional<Vec3> p = surface_point_at(x, y);
-    if (!p) return;
-    if (pressed) density_tool_.press(*p, pixel_size_at(*p));
-    else density_tool_.drag(*p, pixel_size_at(*p));
+    if (pressed || (left && moved)) {
+        press_x_ = x, press_y_ = y;
+        if (const std::optional<Vec3> p = surface_point_at(x, y)) {
+            if (pressed) density_tool_.press(*p, pixel_size_at(*p));
+            else density_tool_.drag(*p, pixel_size_at(*p));
+        }
+    }
+    if (released) density_tool_.release();
 }
 
 std::optional<Vec3> ViewerApp::surface_point_at(double x, double y) {

@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <optional>
 #include <stdexcept>
@@ -30,6 +31,17 @@ double number(const std::string& text, const std::string& what) {
     }
     if (used != text.size() || !std::isfinite(value)) throw std::invalid_argument(what + " '" + text + "' is not a number");
     return value;
+}
+
+ViewerApp::Tool parse_tool(const std::string& name) {
+    using Tool = ViewerApp::Tool;
+    if (name == "camera") return Tool::Camera;
+    if (name == "paint") return Tool::Paint;
+    if (name == "move") return Tool::MovePoint;
+    if (name == "add") return Tool::AddPoint;
+    if (name == "delete") return Tool::DeletePoint;
+    if (name == "features") return Tool::Features;
+    throw std::invalid_argument("unknown tool '" + name + "' (camera, paint, move, add, delete or features)");
 }
 
 }  // namespace
@@ -96,6 +108,12 @@ void ViewerScript::check(const Action& a) const {
         arity(0, 0);
     } else if (v == "mesh-features") {
         arity(1, 1);
+    } else if (v == "tool") {
+        arity(1, 1);
+        parse_tool(a.args[0]);
+    } else if (v == "wait-file") {
+        arity(1, 2);
+        if (a.args.size() == 2 && !(number(a.args[1], "the time limit") > 0)) throw std::invalid_argument("the time limit must be positive");
     } else if (v == "toggle-edge") {
         arity(2, 2);
         number(a.args[0], "the coordinate"), number(a.args[1], "the coordinate");
@@ -132,6 +150,15 @@ bool ViewerScript::waiting(ViewerApp& app) {
         if (!app.remesh_panel().remesh())
             throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": the remesh failed");
     }
+    if (!waiting_for_file_.empty()) {
+        if (!std::filesystem::exists(waiting_for_file_)) {
+            if (glfwGetTime() > wait_until_)
+                throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": " + waiting_for_file_ +
+                                         " did not appear in time");
+            return true;
+        }
+        waiting_for_file_.clear();
+    }
     if (!waiting_for_end_) return false;
     if (app.latest_version() > wait_from_version_ && app.finished()) {
         waiting_for_end_ = false;
@@ -146,7 +173,8 @@ bool ViewerScript::waiting(ViewerApp& app) {
 }
 
 bool ViewerScript::advance(ViewerApp& app, std::ostream& log) {
-    while (next_ < actions_.size() || frames_left_ > 0 || waiting_for_end_ || waiting_for_remesh_) {
+    while (next_ < actions_.size() || frames_left_ > 0 || waiting_for_end_ || waiting_for_remesh_ ||
+           !waiting_for_file_.empty()) {
         if (waiting(app)) return true;
         if (next_ == actions_.size()) break;
         const Action& action = actions_[next_++];
@@ -212,6 +240,12 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         app.feature_tool().clear();
     } else if (v == "mesh-features") {
         app.set_features(a.args[0]);
+    } else if (v == "tool") {
+        app.set_tool(parse_tool(a.args[0]));
+    } else if (v == "wait-file") {
+        waiting_for_file_ = a.args[0];
+        wait_until_ = glfwGetTime() + (a.args.size() == 2 ? number(a.args[1], "") : 60.0);
+        wait_line_ = a.line;
     } else if (v == "apply") {
         if (!app.apply_mesh_fields()) throw std::runtime_error("apply: " + app.last_error());
     } else if (v == "toggle-edge") {

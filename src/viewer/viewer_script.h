@@ -22,6 +22,8 @@
 //   toggle-edge X Y          the mesh edge nearest the surface there, on or off
 //   save-features FILE | load-features FILE
 //   mesh-features SPEC       the mesh panel's features field: none, auto[:ANGLE] or a file
+//   tool NAME                the left button's tool: camera, paint, move, add, delete, features
+//   wait-file FILE [SECONDS] let frames pass (and the mouse act) until FILE exists (default 60 s)
 //   apply                    the mesh panel's Apply (edges drawn since the load are kept
 //                            unless the features field changed)
 //   save-session FILE | open-session FILE
@@ -66,6 +68,7 @@ private:
     int frames_left_ = 0;
     bool waiting_for_end_ = false;
     bool waiting_for_remesh_ = false;
+    std::string waiting_for_file_;  ///< wait-file: until this exists
     std::uint64_t wait_from_version_ = 0;
     double wait_until_ = 0;
     int wait_line_ = 0;

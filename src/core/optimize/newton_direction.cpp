@@ -48,27 +48,25 @@ Eigen::VectorXd remove_piece_means(Eigen::VectorXd& v, const std::vector<int>& p
 SparseMatrix weight_laplacian(const RestrictedPowerDiagram& rpd, double shift) {
     const int n = rpd.site_count();
     const std::vector<NeighbourPair>& pairs = rpd.neighbours;
-    std::vector<int> above(n, 0), below(n, 0);  // entries above and below each column's diagonal
-    for (const NeighbourPair& p : pairs) ++above[p.j], ++below[p.i];
+    std::vector<int> degree(n, 0);
+    for (const NeighbourPair& p : pairs) ++degree[p.i], ++degree[p.j];
     SparseMatrix L(n, n);
     L.resizeNonZeros(static_cast<Eigen::Index>(2 * pairs.size() + n));
     int* start = L.outerIndexPtr();
     start[0] = 0;
-    for (int c = 0; c < n; ++c) start[c + 1] = start[c] + above[c] + 1 + below[c];
-    std::vector<int> next_above(start, start + n), next_below(n);
-    for (int c = 0; c < n; ++c) next_below[c] = start[c] + above[c] + 1;
+    for (int c = 0; c < n; ++c) start[c + 1] = start[c] + degree[c] + 1;
+    std::vector<int> next(start, start + n);
     int* row = L.innerIndexPtr();
     double* value = L.valuePtr();
     std::vector<double> diagonal(n, shift);
     for (const NeighbourPair& p : pairs) {
-        row[next_above[p.j]] = p.i, value[next_above[p.j]++] = -p.hessian;
-        row[next_below[p.i]] = p.j, value[next_below[p.i]++] = -p.hessian;
+        row[next[p.j]] = p.i, value[next[p.j]++] = -p.hessian;
+        row[next[p.i]] = p.j, value[next[p.i]++] = -p.hessian;
         diagonal[p.i] += p.hessian;
         diagonal[p.j] += p.hessian;
     }
     for (int c = 0; c < n; ++c) {
-        const int at = start[c] + above[c];
-        row[at] = c, value[at] = diagonal[c];
+        row[next[c]] = c, value[next[c]] = diagonal[c];
         for (int k = start[c] + 1; k < start[c + 1]; ++k)  // a handful of rows: insertion sort
             for (int m = k; m > start[c] && row[m - 1] > row[m]; --m) std::swap(row[m - 1], row[m]), std::swap(value[m - 1], value[m]);
     }

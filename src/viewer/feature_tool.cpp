@@ -11,7 +11,9 @@ void FeatureTool::attach(std::shared_ptr<const SurfaceMesh> mesh, const FeatureC
     history_ = history;
     editor_ = std::make_unique<FeatureEditor>(mesh, initial);
     projector_ = std::make_unique<SurfaceProjector>(*mesh);
-    sent_version_ = editor_->version();
+    sent_version_ = edited_version_ = editor_->version();
+    attached_edges_ = edges();
+    edited_ = false;
     stroke_adds_.reset();
     message_.clear();
 }
@@ -86,6 +88,14 @@ std::vector<std::pair<int, int>> FeatureTool::edges() const {
     if (curves)
         for (const auto& e : curves->edges) all.emplace_back(std::min(e[0], e[1]), std::max(e[0], e[1]));
     return all;
+}
+
+bool FeatureTool::edited() const {
+    if (editor_ && editor_->version() != edited_version_) {
+        edited_version_ = editor_->version();
+        edited_ = edges() != attached_edges_;
+    }
+    return edited_;
 }
 
 std::optional<std::shared_ptr<const FeatureCurves>> FeatureTool::take_change() {

@@ -37,6 +37,10 @@ public:
     /// The new curves (null: none) if the edges changed since the last call.
     std::optional<std::shared_ptr<const FeatureCurves>> take_change();
     std::vector<std::pair<int, int>> edges() const;
+    size_t edge_count() const { return editor_ ? editor_->edge_count() : 0; }
+    /// Whether the edges differ from those attach() was given (compared
+    /// once per edit, not once per frame).
+    bool edited() const;
     void panel();
 
 private:
@@ -48,6 +52,9 @@ private:
     std::unique_ptr<SurfaceProjector> projector_;
     EditHistory* history_ = nullptr;
     std::uint64_t sent_version_ = 0;
+    std::vector<std::pair<int, int>> attached_edges_;
+    mutable std::uint64_t edited_version_ = 0;
+    mutable bool edited_ = false;
     std::optional<bool> stroke_adds_;  ///< during a stroke: whether it adds edges
     FeatureEdit stroke_;
     float angle_ = 60;

@@ -71,7 +71,7 @@ bool ViewerApp::apply_mesh_fields() {
     }
 }
 
-bool ViewerApp::features_drawn() const { return mesh_ && feature_tool_.edges() != features_as_loaded_; }
+bool ViewerApp::features_drawn() const { return mesh_ && (features_kept_ || feature_tool_.edited()); }
 
 void ViewerApp::open_mesh(const std::string& path, const Session* session,
                           const std::vector<std::pair<int, int>>* kept_edges) {
@@ -114,7 +114,7 @@ void ViewerApp::open_mesh(const std::string& path, const Session* session,
     density_tool_.attach(mesh, &history_);
     feature_tool_.attach(mesh, *features, &history_);
     features_loaded_from_ = features_field_;
-    features_as_loaded_ = kept_edges ? std::vector<std::pair<int, int>>{} : feature_tool_.edges();
+    features_kept_ = kept_edges != nullptr;
     pins_ = start ? start->pinned : std::vector<char>{};
     point_count_ = static_cast<int>(live_->latest()->points.size());
     fit_camera(*live_->latest()->scene);
@@ -587,7 +587,7 @@ void ViewerApp::mesh_panel() {
     ImGui::InputText("features", features_field_, sizeof features_field_);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
     if (features_drawn()) {
-        ImGui::TextDisabled("%zu edges drawn: Apply keeps them", feature_tool_.edges().size());
+        ImGui::TextDisabled("%zu edges drawn: Apply keeps them", feature_tool_.edge_count());
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("The feature edges drawn or changed since the mesh was opened. Apply keeps them\n"
                               "unless the features field above is changed; Save in the Features panel keeps them as a file.");

@@ -189,8 +189,8 @@ private:
     float density_ratio_ = 100;
     char density_file_[1024] = {0};
     char features_field_[1024] = "none";
-    std::string features_loaded_from_;                     ///< the field as the mesh was opened
-    std::vector<std::pair<int, int>> features_as_loaded_;  ///< the edges then
+    std::string features_loaded_from_;  ///< the field as the mesh was opened
+    bool features_kept_ = false;        ///< opened with drawn (or a session's) edges, not the field's
     char classes_field_[64] = {0};
     char shares_field_[64] = {0};
     int n_field_ = 2000;

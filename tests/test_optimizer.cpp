@@ -122,6 +122,49 @@ TEST(CapacityOptimizer, PinsAreOneFlagPerPoint) {
     EXPECT_EQ(optimizer.points(), before) << "every point pinned: a vertex step moves none";
 }
 
+// A saved run reopened with its points, weights and progress goes on in the
+// phase it had reached: stepped to the end, it gives the very points the
+// run that was never interrupted gives. (Without the progress, it would
+// begin a weight phase, and end elsewhere.)
+TEST(CapacityOptimizer, AResumedRunGoesOnInThePhaseItHadReached) {
+    const SurfaceMesh sphere = test::icosphere(3);
+    OptimizerSetup setup = setup_for(200);
+    setup.params.noise_sigma = 0;
+    CapacityOptimizer whole(sphere, setup);
+    while (!(whole.state().phase == Phase::Vertices && whole.state().phase_iteration == 1) && whole.step()) {
+    }
+    ASSERT_EQ(whole.state().phase, Phase::Vertices);
+    OptimizerSetup reopened = setup;
+    reopened.initial_points = whole.points();
+    reopened.initial_weights = whole.weights();
+    reopened.resume = run_progress(whole.state());
+    CapacityOptimizer resumed(sphere, reopened);
+    EXPECT_EQ(resumed.state().phase, Phase::Vertices);
+    EXPECT_EQ(resumed.state().outer_iteration, whole.state().outer_iteration);
+    while (whole.step()) {
+    }
+    while (resumed.step()) {
+    }
+    ASSERT_TRUE(whole.state().converged) << whole.state().message;
+    EXPECT_TRUE(resumed.state().converged) << resumed.state().message;
+    EXPECT_EQ(resumed.points(), whole.points());
+    EXPECT_EQ(resumed.weights(), whole.weights());
+
+    // A finished run reopens finished, with the same points.
+    reopened.initial_points = whole.points();
+    reopened.initial_weights = whole.weights();
+    reopened.resume = run_progress(whole.state());
+    CapacityOptimizer done(sphere, reopened);
+    EXPECT_EQ(done.state().phase, Phase::Done);
+    EXPECT_TRUE(done.state().converged);
+    EXPECT_FALSE(done.step());
+    EXPECT_EQ(done.points(), whole.points());
+    // ... unless its tolerance was tightened since: then the final phase goes on.
+    reopened.params.capacity_tolerance = 1e-3 * whole.state().capacity_rel_std;
+    CapacityOptimizer tighter(sphere, reopened);
+    EXPECT_EQ(tighter.state().phase, Phase::FinalWeights);
+}
+
 TEST(PointClasses, ExactCountsAndClearErrors) {
     std::vector<int> classes = assign_classes(10, {1, 1, 1});
     ASSERT_EQ(classes.size(), 10u);

@@ -29,6 +29,7 @@ Session sample_session() {
     s.points = {{0.1, 0.2, 1.0 / 7}, {-1e-17, 3e8, 2.0 / 3}, {std::nextafter(1.0, 2.0), 0, -0.0}};
     s.weights = {-0.3, 1.0 / 11, 123456.789};
     s.pinned = {0, 1, 0};
+    s.progress = RunProgress{Phase::Vertices, 2, 0, 3, 1};
     s.view = {{"camera", {{"distance", 4.5}}}, {"colour", "density"}};
     return s;
 }
@@ -54,6 +55,12 @@ TEST(SessionFile, ARoundTripGivesBackEveryNumberBitForBit) {
     EXPECT_EQ(r.points, s.points);
     EXPECT_EQ(r.weights, s.weights);
     EXPECT_EQ(r.pinned, s.pinned);
+    ASSERT_TRUE(r.progress);
+    EXPECT_EQ(r.progress->phase, Phase::Vertices);
+    EXPECT_EQ(r.progress->phase_iteration, 2);
+    EXPECT_EQ(r.progress->init_iterations, 0);
+    EXPECT_EQ(r.progress->outer_iteration, 3);
+    EXPECT_EQ(r.progress->randomize_rounds, 1);
     EXPECT_EQ(r.view, s.view);
 }
 
@@ -92,6 +99,8 @@ TEST(SessionFile, BrokenFilesGiveOneLineNamingTheFileAndTheReason) {
         {replaced("\"pinned\":[1]", "\"pinned\":[7]"), "pinned index 7"},
         {replaced("7.25", "-1.0"), "not positive"},
         {replaced("[7,2]", "[7,-2]"), "negative vertex index"},
+        {replaced("\"phase\":\"vertices\"", "\"phase\":\"lloyd\""), "unknown phase \"lloyd\""},
+        {replaced("\"outer_iteration\":3", "\"outer_iteration\":-3"), "negative count"},
     };
     for (const auto& [text, reason] : cases) {
         const std::string path = dir.file("bad.json", text);

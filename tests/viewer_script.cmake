@@ -182,13 +182,27 @@ file(SHA256 "${WORK}/reopened.xyz" reopened)
 if(NOT saved STREQUAL reopened)
   message(FATAL_ERROR "the reopened session's points, weights or capacities differ from the saved ones")
 endif()
+# The run had ended: the session says so, and reopens ended, not in a new weight phase.
+file(READ "${WORK}/session.json" session)
+string(JSON saved_phase GET "${session}" progress phase)
+if(NOT saved_phase STREQUAL "done" OR NOT out MATCHES "phase done")
+  message(FATAL_ERROR "the session saved phase '${saved_phase}'; reopened:\n${out}")
+endif()
 execute_process(COMMAND ${CCBN} sample --session ${WORK}/session.json -o ${WORK}/batch.xyz --quiet
                 RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 300)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "ccbn sample --session failed (${rc}): ${err}")
 endif()
 expect_same_point("${WORK}/saved.xyz" "${WORK}/batch.xyz" ${pinned} "ccbn sample --session, with the point pinned,")
-message(STATUS "the session reopened bit for bit; its batch run kept pin ${pinned}")
+# ... and a batch run of an ended session takes no step: every point as saved.
+file(STRINGS "${WORK}/saved.xyz" saved_lines)
+file(STRINGS "${WORK}/batch.xyz" batch_lines)
+list(LENGTH saved_lines count)
+math(EXPR last "${count} - 1")
+foreach(i RANGE 0 ${last} 37)
+  expect_same_point("${WORK}/saved.xyz" "${WORK}/batch.xyz" ${i} "ccbn sample --session of an ended run")
+endforeach()
+message(STATUS "the session reopened bit for bit and ended; its batch run kept pin ${pinned}")
 
 # The viewer's remesh of the shown points is ccbn remesh --points of them, byte for byte.
 if(NOT out_save MATCHES "remesh 300 vertices 596 triangles genus 0 kept" OR NOT EXISTS "${WORK}/remesh.png")

@@ -34,6 +34,7 @@ void start_from_session(const Session& session, const std::string& path, Surface
     request.initial_points = session.points;
     request.initial_weights = session.weights;
     request.pinned = session.pinned;
+    request.resume = session.progress;
 }
 
 }  // namespace

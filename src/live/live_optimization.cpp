@@ -38,6 +38,7 @@ std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSet
         setup.initial_points = start->points;
         setup.initial_weights = start->weights;
         setup.pinned = start->pinned;
+        setup.resume = start->progress;
     }
     if (!settings.classes.ratios.empty()) {
         // The same assignment for the same n and shares: a warm start keeps each point's class.

@@ -37,6 +37,8 @@ struct WarmStart {
     std::vector<Vec3> points;
     std::vector<double> weights;  ///< one per point
     std::vector<char> pinned;     ///< one per point, or empty
+    /// Where the run goes on (a reopened session); none: a weight phase.
+    std::optional<RunProgress> progress;
 };
 
 /// Everything a frame needs, frozen after one step.

@@ -96,7 +96,8 @@ void ViewerApp::open_mesh(const std::string& path, const Session* session,
     settings_.n = n_field_;
     settings_.seed = static_cast<std::uint64_t>(seed_field_);
     std::optional<live::WarmStart> start;
-    if (session && !session->points.empty()) start = live::WarmStart{session->points, session->weights, session->pinned};
+    if (session && !session->points.empty()) 
+        start = live::WarmStart{session->points, session->weights, session->pinned, session->progress};
     auto live = std::make_unique<live::LiveOptimization>(mesh, settings_, style_, start ? &*start : nullptr);
     live_ = std::move(live);  // the previous run (if any) stops and joins here
     mesh_ = mesh;
@@ -136,6 +137,7 @@ void ViewerApp::save_session(const std::string& path) const {
     s.points = latest->points;
     s.weights = latest->weights;
     s.pinned = latest->pinned;
+    s.progress = run_progress(latest->state);
     s.view = {{"camera", render::camera_json(camera_)}, {"colour", kColorings[static_cast<int>(style_.coloring)]}};
     write_session(path, s);
 }

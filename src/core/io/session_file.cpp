@@ -61,6 +61,28 @@ double finite(const nlohmann::json& value, const char* what) {
     return x;
 }
 
+nlohmann::json progress_json(const RunProgress& at) {
+    return {{"phase", to_string(at.phase)},
+            {"phase_iteration", at.phase_iteration},
+            {"init_iterations", at.init_iterations},
+            {"outer_iteration", at.outer_iteration},
+            {"randomize_rounds", at.randomize_rounds}};
+}
+
+RunProgress progress_from(const nlohmann::json& j) {
+    RunProgress at;
+    const std::optional<Phase> phase = parse_phase(j.at("phase").get<std::string>());
+    if (!phase) throw std::invalid_argument("progress: unknown phase " + j.at("phase").dump());
+    at.phase = *phase;
+    at.phase_iteration = j.value("phase_iteration", 0);
+    at.init_iterations = j.value("init_iterations", 0);
+    at.outer_iteration = j.value("outer_iteration", 0);
+    at.randomize_rounds = j.value("randomize_rounds", 0);
+    if (at.phase_iteration < 0 || at.init_iterations < 0 || at.outer_iteration < 0 || at.randomize_rounds < 0)
+        throw std::invalid_argument("progress: a negative count");
+    return at;
+}
+
 Session session_from(const nlohmann::json& j) {
     if (!j.is_object() || j.value("format", "") != kFormat) throw std::invalid_argument("not a ccbn session (no \"format\": \"ccbn session\")");
     if (j.at("version").get<int>() != kVersion)
@@ -103,6 +125,10 @@ Session session_from(const nlohmann::json& j) {
             s.pinned[k] = 1;
         }
     }
+    if (j.contains("progress")) {
+        if (s.points.empty()) throw std::invalid_argument("progress but no points");
+        s.progress = progress_from(j.at("progress"));
+    }
     if (j.contains("view")) s.view = j.at("view");
     return s;
 }
@@ -125,6 +151,7 @@ void write_session(const std::string& path, const Session& s) {
     for (size_t i = 0; i < s.pinned.size(); ++i)
         if (s.pinned[i]) pins.push_back(i);
     j["pinned"] = std::move(pins);
+    if (s.progress) j["progress"] = progress_json(*s.progress);
     write_file_atomically(path, [&](std::ostream& out) { out << j.dump() << '\n'; });
 }
 

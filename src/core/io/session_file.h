@@ -3,17 +3,19 @@
 // JSON file that the viewer reopens exactly and `ccbn sample --session`
 // runs in batch. The mesh is named by path (relative to the session file's
 // folder when written so); the density, points, weights and pins are stored
-// in full, each double with 17 significant digits, so reopening gives the
+// in full, with the phase the run had reached, each double with 17 significant digits, so reopening gives the
 // same bits. The viewer's own state (camera, colouring) is kept as an
 // opaque JSON object the core does not read.
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "mesh/surface_mesh.h"
 #include "optimize/optimizer_params.h"
+#include "optimize/optimizer_state.h"
 
 namespace ccbn {
 
@@ -30,6 +32,8 @@ struct Session {
     std::vector<Vec3> points;      ///< empty: none yet (a run from random points)
     std::vector<double> weights;   ///< one per point
     std::vector<char> pinned;      ///< one per point, or empty
+    /// With points: the phase the run had reached, where it goes on; none: a weight phase.
+    std::optional<RunProgress> progress;
     nlohmann::json view = nlohmann::json::object();
 };
 

@@ -37,6 +37,13 @@ const char* to_string(Phase phase) {
     return "?";
 }
 
+std::optional<Phase> parse_phase(const std::string& name) {
+    for (Phase phase : {Phase::Initializing, Phase::Weights, Phase::Vertices, Phase::FinalWeights, Phase::Randomizing,
+                        Phase::Done, Phase::Failed})
+        if (name == to_string(phase)) return phase;
+    return std::nullopt;
+}
+
 void validate_point_count(const SurfaceMesh& mesh, int n) {
     if (n < 1) throw InputError("-n", "the number of points must be at least 1");
     if (n > kMaxPoints || n > static_cast<long>(kMaxPointsPerVertex) * std::max(mesh.vertex_count(), 16))
@@ -120,7 +127,8 @@ void CapacityOptimizer::start() {
         targets_[i] = (setup_.target_ratio.empty() ? 1.0 : setup_.target_ratio[i]) * total_mass_ / ratio_sum;
     lbfgs_.clear();
     update_diagram();
-    if (warm || setup_.params.init_lloyd_iterations == 0) start_weight_phase(Phase::Weights, warm);
+    if (warm && setup_.resume) resume(*setup_.resume);
+    else if (warm || setup_.params.init_lloyd_iterations == 0) start_weight_phase(Phase::Weights, warm);
     record_history();
 }
 
@@ -202,6 +210,39 @@ void CapacityOptimizer::manual_vertex_step() {
     else lbfgs_iteration();
     ++state_.step;
     record_history();
+}
+
+void CapacityOptimizer::resume(const RunProgress& at) {
+    state_.init_iterations = at.init_iterations;
+    state_.outer_iteration = at.outer_iteration;
+    state_.randomize_rounds = at.randomize_rounds;
+    switch (at.phase) {
+        case Phase::Initializing:
+            if (state_.init_iterations < setup_.params.init_lloyd_iterations) break;  // more Lloyd steps to go
+            start_weight_phase(Phase::Weights);
+            break;
+        case Phase::Vertices:
+        case Phase::Randomizing:
+            // The weights are those the phase works with: nothing to redo.
+            state_.phase = at.phase;
+            state_.phase_iteration = 0;
+            break;
+        case Phase::Done:
+            // A finished run stays finished unless the tolerances it reached
+            // were tightened since; a run that stopped short tries again.
+            if (at_tolerance()) {
+                state_.converged = true;
+                state_.phase = Phase::Done;
+                break;
+            }
+            [[fallthrough]];
+        case Phase::FinalWeights:
+        case Phase::Failed: start_weight_phase(Phase::FinalWeights, true); break;
+        case Phase::Weights: start_weight_phase(Phase::Weights, true); break;
+    }
+    // The phase's iteration count bounds it (max weight, vertex and final
+    // iterations): a reopened phase gets what was left of it.
+    if (state_.phase == at.phase) state_.phase_iteration = at.phase_iteration;
 }
 
 void CapacityOptimizer::step_initializing() {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "features/feature_curves.h"
@@ -37,6 +38,9 @@ struct OptimizerSetup {
     /// every vertex phase (their weights still bring their cells to their
     /// capacities). With random initial points they pin where they start.
     std::vector<char> pinned;
+    /// Optional, with initial_weights: the phase of Algorithm 1 the run goes on
+    /// in (a reopened session); without it a warm start begins a weight phase.
+    std::optional<RunProgress> resume;
     bool keep_geometry = false;        ///< keep cell polygons in diagram() (for drawing)
     /// Sharp feature curves the points whose cells they cut move onto; none if null.
     std::shared_ptr<const FeatureCurves> features;
@@ -91,6 +95,8 @@ public:
 
 private:
     void start();
+    /// A warm start that goes on where a saved run stood.
+    void resume(const RunProgress& at);
     std::vector<SurfacePoint> initial_points() const;
     /// Built on first use: a weights-only run never projects a point.
     const SurfaceProjector& projector();

@@ -2,6 +2,7 @@
 // What a run of the optimizer reports after every step: the phase, the
 // counts, the functional and its gradients, the capacity error, timings and
 // the convergence history (the paper's Fig. 6).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,19 @@ namespace ccbn {
 
 enum class Phase { Initializing, Weights, Vertices, FinalWeights, Randomizing, Done, Failed };
 const char* to_string(Phase phase);
+/// The inverse of to_string; nullopt for a name that is no phase.
+std::optional<Phase> parse_phase(const std::string& name);
+
+/// Where a run stood in Algorithm 1: what a saved session needs so that,
+/// reopened with its points and weights, the run goes on from there rather
+/// than from the first weight phase.
+struct RunProgress {
+    Phase phase = Phase::Weights;
+    int phase_iteration = 0;   ///< iterations done in that phase
+    int init_iterations = 0;   ///< initial Lloyd iterations done
+    int outer_iteration = 0;   ///< weight + vertex rounds done
+    int randomize_rounds = 0;  ///< 1 once the randomness improvement has run
+};
 
 struct HistoryRow {
     int step = 0;
@@ -80,5 +94,10 @@ struct OptimizerState {
     double last_step_seconds = 0;
     std::vector<HistoryRow> history;
 };
+
+/// Where the run described by `s` stands, to go on from there later.
+inline RunProgress run_progress(const OptimizerState& s) {
+    return {s.phase, s.phase_iteration, s.init_iterations, s.outer_iteration, s.randomize_rounds};
+}
 
 }  // namespace ccbn

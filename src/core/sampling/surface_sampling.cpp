@@ -24,6 +24,7 @@ OptimizerSetup optimizer_setup(const SampleRequest& request) {
     setup.initial_points = request.initial_points;
     setup.initial_weights = request.initial_weights;
     setup.pinned = request.pinned;
+    setup.resume = request.resume;
     return setup;
 }
 

@@ -30,6 +30,7 @@ struct SampleRequest {
     std::vector<Vec3> initial_points;
     std::vector<double> initial_weights;
     std::vector<char> pinned;
+    std::optional<RunProgress> resume;  ///< with initial_weights: the phase the run goes on in
 };
 
 /// What a progress callback sees after each step (an optimizer step, or an

@@ -158,6 +158,20 @@ remesh-colour angle
 frames 40
 save-remesh ${WORK}/viewer_remesh.off
 screenshot ${WORK}/remesh.png
+# At 1280x720 every tab of the sidebar fits, unclipped and unscrolled, in
+# this fullest state: a run ended, a cell picked and pinned, a remesh made.
+pick 900 300
+tab mesh
+expect-fit
+tab run
+expect-fit
+tab tune
+expect-fit
+tab edit
+expect-fit
+tab view
+expect-fit
+screenshot ${WORK}/tab_view.png
 ")
 file(WRITE "${WORK}/open.txt" "
 open-session ${WORK}/session.json
@@ -203,6 +217,11 @@ foreach(i RANGE 0 ${last} 37)
   expect_same_point("${WORK}/saved.xyz" "${WORK}/batch.xyz" ${i} "ccbn sample --session of an ended run")
 endforeach()
 message(STATUS "the session reopened bit for bit and ended; its batch run kept pin ${pinned}")
+string(REGEX MATCHALL "the [A-Za-z]+ tab fits" fitted "${out_save}")
+list(LENGTH fitted fitted_tabs)
+if(NOT fitted_tabs EQUAL 5)
+  message(FATAL_ERROR "${fitted_tabs} of the 5 tabs checked their fit:\n${out_save}")
+endif()
 
 # The viewer's remesh of the shown points is ccbn remesh --points of them, byte for byte.
 if(NOT out_save MATCHES "remesh 300 vertices 596 triangles genus 0 kept" OR NOT EXISTS "${WORK}/remesh.png")

@@ -6,6 +6,7 @@ add_executable(ccbn-viewer
   headless_fallback.cpp
   history_plot.cpp
   main.cpp
+  panel_layout.cpp
   recent_files.cpp
   remesh_panel.cpp
   viewer_app.cpp

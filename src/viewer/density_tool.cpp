@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "panel_layout.h"
 #include "file_action.h"
 
 #include <algorithm>
@@ -81,7 +82,8 @@ std::shared_ptr<const SurfaceMesh> DensityTool::take_change() {
 }
 
 std::optional<bool> DensityTool::panel() {
-    if (!editor_ || !ImGui::CollapsingHeader("Density brush")) return std::nullopt;
+    if (!editor_) return std::nullopt;
+    section_heading("Density brush");
     bool painting = painting_;
     const bool switched = ImGui::Checkbox("paint with the left button", &painting);
     if (ImGui::IsItemHovered())

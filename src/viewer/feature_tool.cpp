@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "panel_layout.h"
 #include "file_action.h"
 
 namespace ccbn::viewer {
@@ -105,7 +106,8 @@ std::optional<std::shared_ptr<const FeatureCurves>> FeatureTool::take_change() {
 }
 
 void FeatureTool::panel() {
-    if (!editor_ || !ImGui::CollapsingHeader("Features")) return;
+    if (!editor_) return;
+    section_heading("Features");
     const std::shared_ptr<const FeatureCurves> curves = editor_->curves();
     ImGui::Text("%zu feature edges, %zu curves, %zu corners", editor_->edge_count(), curves ? curves->curves.size() : 0,
                 curves ? curves->corners.size() : 0);
@@ -115,7 +117,7 @@ void FeatureTool::panel() {
     if (ImGui::Button("Auto")) detect(angle_);
     ImGui::SameLine();
     if (ImGui::Button("Clear")) clear();
-    ImGui::TextDisabled("'left button: toggle feature edges' draws or erases them");
+    hint("'left button: toggle feature edges' draws or erases them");
     ImGui::InputText("feature file", file_field_, sizeof file_field_);
     if (ImGui::Button("Save features"))
         run_file_action("saved", file_field_, message_, [&](const std::string& path) { save(path); });

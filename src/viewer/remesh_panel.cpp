@@ -3,6 +3,7 @@
 #include <chrono>
 #include <imgui.h>
 
+#include "panel_layout.h"
 #include "io/triangle_mesh_writer.h"
 #include "util/errors.h"
 #include "util/output_files.h"
@@ -62,7 +63,7 @@ void RemeshPanel::clear() {
 }
 
 void RemeshPanel::panel(const std::shared_ptr<const SurfaceMesh>& mesh, const live::Snapshot* shown) {
-    if (!ImGui::CollapsingHeader("Remesh")) return;
+    section_heading("Remesh");
     ImGui::BeginDisabled(busy() || !shown || !mesh);
     if (ImGui::Button(busy() ? "Remeshing..." : "Remesh the points") && shown && mesh) start(mesh, *shown);
     ImGui::EndDisabled();
@@ -74,13 +75,13 @@ void RemeshPanel::panel(const std::shared_ptr<const SurfaceMesh>& mesh, const li
         set_coloring(kColorings[coloring_]);
     if (remesh_) {
         const RemeshMeasures& m = remesh_->measures;
-        ImGui::Text("%d vertices, %d triangles, genus %d, %d boundary loops", m.output.vertices, m.output.triangles,
-                    m.output.genus, m.output.boundary_loops);
-        ImGui::Text("%s; topology %s", m.output.manifold() ? "manifold" : "NOT manifold",
-                    m.topology_kept() ? "as the input's" : "NOT the input's");
-        ImGui::Text("angles: min %.1f, %.2f%% under 30 degrees", m.quality.min_angle, 100 * m.quality.share_below_30);
-        ImGui::Text("Hausdorff %.3f%% of the diagonal; %d repairs", 100 * m.hausdorff.two_sided() / m.diagonal,
-                    remesh_->repairs.total());
+        ImGui::TextWrapped("%d vertices, %d triangles, genus %d, %d boundary loops", m.output.vertices, m.output.triangles,
+                           m.output.genus, m.output.boundary_loops);
+        ImGui::TextWrapped("%s; topology %s", m.output.manifold() ? "manifold" : "NOT manifold",
+                           m.topology_kept() ? "as the input's" : "NOT the input's");
+        ImGui::TextWrapped("angles: min %.1f, %.2f%% under 30 degrees", m.quality.min_angle, 100 * m.quality.share_below_30);
+        ImGui::TextWrapped("Hausdorff %.3f%% of the diagonal; %d repairs", 100 * m.hausdorff.two_sided() / m.diagonal,
+                           remesh_->repairs.total());
         ImGui::InputText("remesh file", path_, sizeof path_);
         if (ImGui::Button("Export remesh (.ply .off .obj)")) {
             try {

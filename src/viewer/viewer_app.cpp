@@ -2,6 +2,7 @@
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // the window's widest item (CursorMaxPos)
 
 #include <algorithm>
 #include <cmath>
@@ -556,22 +557,54 @@ void ViewerApp::draw_panels(int height) {
         ImGui::SetTooltip("Shift+drag and the right button always move the camera. Move: press on a cell, release\n"
                           "where its point goes; add and delete: a click; features: a click or a drag along mesh\n"
                           "edges adds them (or removes them, if the first was one). The optimizer goes on from the edit.");
-    mesh_panel();
-    optimizer_panel();
-    parameters_panel();
-    statistics_panel();
-    if (const std::optional<bool> paint = density_tool_.panel()) set_tool(*paint ? Tool::Paint : Tool::Camera);
-    feature_tool_.panel();
-    view_panel();
-    const std::shared_ptr<const live::Snapshot> newest = live_ ? live_->latest() : nullptr;
-    remesh_.panel(mesh_, newest.get());
-    export_panel();
-    picked_panel();
+    panel_tabs();
     ImGui::End();
 }
 
+void ViewerApp::panel_tabs() {
+    if (!ImGui::BeginTabBar("panels")) return;
+    for (int k = 0; k < kPanelTabCount; ++k) {
+        const PanelTab tab = static_cast<PanelTab>(k);
+        const ImGuiTabItemFlags flags = requested_tab_ == tab ? ImGuiTabItemFlags_SetSelected : 0;
+        if (!ImGui::BeginTabItem(tab_title(tab), nullptr, flags)) continue;
+        shown_tab_ = tab;
+        tab_contents(tab);
+        ImGui::EndTabItem();
+    }
+    requested_tab_.reset();
+    ImGui::EndTabBar();
+    // Read after the tab's contents: below them in window coordinates
+    // (whatever the scroll), and right of the widest item, clipped or not.
+    panel_spare_.y = ImGui::GetWindowHeight() - ImGui::GetStyle().WindowPadding.y - ImGui::GetCursorPosY();
+    panel_spare_.x = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x - ImGui::GetCurrentWindow()->DC.CursorMaxPos.x;
+}
+
+void ViewerApp::tab_contents(PanelTab tab) {
+    const std::shared_ptr<const live::Snapshot> newest = live_ ? live_->latest() : nullptr;
+    switch (tab) {
+        case PanelTab::Mesh:
+            mesh_panel();
+            export_panel();
+            break;
+        case PanelTab::Run:
+            optimizer_panel();
+            statistics_panel();
+            break;
+        case PanelTab::Tune: parameters_panel(); break;
+        case PanelTab::Edit:
+            if (const std::optional<bool> paint = density_tool_.panel()) set_tool(*paint ? Tool::Paint : Tool::Camera);
+            feature_tool_.panel();
+            picked_panel();
+            break;
+        case PanelTab::View:
+            view_panel();
+            remesh_.panel(mesh_, newest.get());
+            break;
+    }
+}
+
 void ViewerApp::mesh_panel() {
-    if (!ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    section_heading("Mesh");
     ImGui::InputText("file", path_field_, sizeof path_field_);
     if (ImGui::Button("Load")) load_mesh(path_field_);
     ImGui::SameLine();
@@ -589,7 +622,7 @@ void ViewerApp::mesh_panel() {
     ImGui::InputText("features", features_field_, sizeof features_field_);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
     if (features_drawn()) {
-        ImGui::TextDisabled("%zu edges drawn: Apply keeps them", feature_tool_.edge_count());
+        hint(std::to_string(feature_tool_.edge_count()) + " edges drawn: Apply keeps them");
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("The feature edges drawn or changed since the mesh was opened. Apply keeps them\n"
                               "unless the features field above is changed; Save in the Features panel keeps them as a file.");
@@ -620,7 +653,8 @@ void ViewerApp::recent_files_menu() {
 }
 
 void ViewerApp::optimizer_panel() {
-    if (!live_ || !ImGui::CollapsingHeader("Optimizer", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (!live_) return;
+    section_heading("Optimizer");
     ImGui::InputInt("n", &n_field_, 100, 1000);
     ImGui::InputInt("seed", &seed_field_);
     n_field_ = std::clamp(n_field_, 1, 2000000);
@@ -647,7 +681,8 @@ void ViewerApp::optimizer_panel() {
 }
 
 void ViewerApp::parameters_panel() {
-    if (!live_ || !shown_ || !ImGui::CollapsingHeader("Parameters")) return;
+    if (!live_ || !shown_) return;
+    section_heading("Parameters");
     OptimizerParams p = shown_->settings.params;
     bool changed = false;
     // Each field with what it does, in the paper's terms (Section 4, NOTES.md).
@@ -698,7 +733,8 @@ void ViewerApp::parameters_panel() {
 }
 
 void ViewerApp::statistics_panel() {
-    if (!shown_ || !ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (!shown_) return;
+    section_heading("Statistics");
     const OptimizerState& s = shown_->state;
     ImGui::Text("phase %s   step %d   outer %d", to_string(s.phase), s.step, s.outer_iteration);
     ImGui::Text("Newton %d + %d final, vertex %d", s.weight_iterations, s.final_weight_iterations, s.vertex_iterations);
@@ -727,7 +763,7 @@ void ViewerApp::statistics_panel() {
 }
 
 void ViewerApp::view_panel() {
-    if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    section_heading("View");
     int coloring = static_cast<int>(style_.coloring);
     bool restyle = ImGui::Combo("colour", &coloring, kColorings, IM_ARRAYSIZE(kColorings));
     if (ImGui::IsItemHovered())
@@ -762,7 +798,8 @@ void ViewerApp::view_panel() {
 }
 
 void ViewerApp::export_panel() {
-    if (!shown_ || !ImGui::CollapsingHeader("Export")) return;
+    if (!shown_) return;
+    section_heading("Export");
     ImGui::InputText("screenshot", screenshot_field_, sizeof screenshot_field_);
     ImGui::Checkbox("with panels", &screenshot_with_panels_);
     ImGui::InputInt2("size", screenshot_size_);
@@ -781,7 +818,7 @@ void ViewerApp::export_panel() {
 
 void ViewerApp::picked_panel() {
     if (!shown_ || picked_ < 0 || picked_ >= int(shown_->points.size())) return;
-    if (!ImGui::CollapsingHeader("Picked cell", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    section_heading("Picked cell");
     const int i = picked_;
     double m = shown_->diagram.capacity[i], t = shown_->targets[i];
     ImGui::Text("index %d   valence %d", i, shown_->diagram.valence[i]);

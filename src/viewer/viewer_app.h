@@ -12,6 +12,7 @@
 #include "io/session_file.h"
 #include "density_tool.h"
 #include "feature_tool.h"
+#include "panel_layout.h"
 #include "recent_files.h"
 #include "remesh_panel.h"
 #include "edit/edit_history.h"
@@ -60,6 +61,15 @@ public:
     const std::string& message() const { return message_; }
     /// The size of the next screenshots (the export panel's field).
     void set_screenshot_size(int width, int height) { screenshot_size_[0] = width, screenshot_size_[1] = height; }
+    /// The sidebar tab shown from the next frame on.
+    void show_tab(PanelTab tab) { requested_tab_ = tab; }
+    PanelTab shown_tab() const { return shown_tab_; }
+    /// Pixels left beside and below the shown tab's contents at the last
+    /// frame; negative where they run out of the window (clipped or scrolled).
+    struct PanelSpare {
+        float x = 0, y = 0;
+    };
+    PanelSpare panel_spare() const { return panel_spare_; }
     /// One line: phase, step, capacity error (printed by scripted runs).
     std::string status_line() const;
     const std::vector<double>& frame_times() const { return frame_times_; }
@@ -120,6 +130,8 @@ private:
     void draw_panels(int height);
     void color_bar_labels();
     void place_view(int width, int height);
+    void panel_tabs();
+    void tab_contents(PanelTab tab);
     /// Frames the scene in the 3D view's rectangle.
     void fit_camera(const render::Scene& scene);
     void keyboard_shortcuts();
@@ -200,6 +212,9 @@ private:
     double press_x_ = 0, press_y_ = 0;
     static constexpr float kPanelWidth = 380;
     float panel_width_ = kPanelWidth;  ///< the sidebar's, as last drawn
+    PanelTab shown_tab_ = PanelTab::Mesh;
+    std::optional<PanelTab> requested_tab_;  ///< selected at the next frame (scripts)
+    PanelSpare panel_spare_;
     int view_x_ = 0, view_width_ = 1, view_height_ = 1;  ///< the 3D view's rectangle, in framebuffer pixels
     std::vector<double> frame_times_;
     double last_frame_ = 0;

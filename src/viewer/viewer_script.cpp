@@ -104,8 +104,11 @@ void ViewerScript::check(const Action& a) const {
         arity(1, 1);
         const double angle = number(a.args[0], "the angle");
         if (!(angle > 0 && angle < 180)) throw std::invalid_argument("the angle must be between 0 and 180 degrees");
-    } else if (v == "clear-features" || v == "apply") {
+    } else if (v == "clear-features" || v == "apply" || v == "expect-fit") {
         arity(0, 0);
+    } else if (v == "tab") {
+        arity(1, 1);
+        if (!parse_tab(a.args[0])) throw std::invalid_argument("unknown tab '" + a.args[0] + "' (mesh, run, tune, edit or view)");
     } else if (v == "mesh-features") {
         arity(1, 1);
     } else if (v == "tool") {
@@ -246,6 +249,20 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         waiting_for_file_ = a.args[0];
         wait_until_ = glfwGetTime() + (a.args.size() == 2 ? number(a.args[1], "") : 60.0);
         wait_line_ = a.line;
+    } else if (v == "tab") {
+        app.show_tab(*parse_tab(a.args[0]));
+        frames_left_ = 2;  // one to select it, one to lay it out
+    } else if (v == "expect-fit") {
+        const char* tab = tab_title(app.shown_tab());
+        const ViewerApp::PanelSpare spare = app.panel_spare();
+        if (spare.y < 0)
+            throw std::runtime_error(std::string("the ") + tab + " tab runs " + std::to_string(int(-spare.y)) +
+                                     " pixels below the window");
+        if (spare.x < 0)
+            throw std::runtime_error(std::string("the ") + tab + " tab has an item " + std::to_string(int(-spare.x)) +
+                                     " pixels wider than the sidebar");
+        log << "ccbn-viewer: the " << tab << " tab fits, " << int(spare.x) << " pixels to spare beside and "
+            << int(spare.y) << " below\n";
     } else if (v == "apply") {
         if (!app.apply_mesh_fields()) throw std::runtime_error("apply: " + app.last_error());
     } else if (v == "toggle-edge") {
@@ -297,6 +314,7 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
             << " triangles genus " << r.measures.output.genus << (r.measures.topology_kept() ? " kept" : " NOT kept") << '\n';
     } else if (v == "screenshot") {
         app.save_screenshot(a.args[0], true);  // main writes it after the next frame
+        frames_left_ = 1;  // so that the next actions come after it
     }
 }
 

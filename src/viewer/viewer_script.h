@@ -26,6 +26,8 @@
 //   wait-file FILE [SECONDS] let frames pass (and the mouse act) until FILE exists (default 60 s)
 //   apply                    the mesh panel's Apply (edges drawn since the load are kept
 //                            unless the features field changed)
+//   tab NAME                 show the sidebar's tab: mesh, run, tune, edit or view (2 frames)
+//   expect-fit               fail unless the shown tab's contents fit in the window unscrolled
 //   save-session FILE | open-session FILE
 //   save-points FILE | screenshot FILE
 //   remesh                   remesh the shown points, and wait for it

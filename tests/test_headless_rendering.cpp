@@ -165,7 +165,6 @@ TEST(HeadlessRendering, AStagedSceneIsCopiedInPiecesAndThenDrawnWhole) {
     SurfaceMesh sphere = test::icosphere(3);
     auto old_scene = std::make_shared<render::Scene>(sphere_cells(sphere, 100, 1, true));
     auto new_scene = std::make_shared<render::Scene>(sphere_cells(sphere, 200, 2, true));
-    new_scene->version = 1;
     const int w = 160, h = 120;
     headless::OsMesaContext context(w, h);
     render::Camera camera;
@@ -199,6 +198,36 @@ TEST(HeadlessRendering, AStagedSceneIsCopiedInPiecesAndThenDrawnWhole) {
     renderer.stage_scene(std::make_shared<render::Scene>(*new_scene));
     EXPECT_FALSE(renderer.uploading());
     EXPECT_EQ(picture(), new_picture);
+}
+
+// Scenes built apart never pass for one another: a second mesh opened in
+// the viewer (whose run counts its snapshots from 1 again) or a second
+// remesh is copied to the GPU and drawn, not taken for the one drawn.
+TEST(HeadlessRendering, ScenesBuiltApartAreEachCopiedAndDrawn) {
+    SurfaceMesh sphere = test::icosphere(3);
+    auto first = std::make_shared<render::Scene>(sphere_cells(sphere, 100, 1, true));
+    auto second = std::make_shared<render::Scene>(sphere_cells(sphere, 200, 2, true));
+    EXPECT_NE(first->version, second->version);
+    const int w = 160, h = 120;
+    headless::OsMesaContext context(w, h);
+    render::Camera camera;
+    camera.fit(first->bounds_min, first->bounds_max);
+    render::DrawOptions draw;
+    auto alone = [&](const render::SceneHandle& scene) {
+        render::Renderer fresh;
+        fresh.set_scene(scene);
+        fresh.draw(camera, w, h, draw);
+        return fresh.read_pixels(w, h).rgba;
+    };
+    const auto second_alone = alone(second);
+    render::Renderer renderer;
+    renderer.set_scene(first);
+    renderer.stage_scene(second);
+    EXPECT_TRUE(renderer.uploading());
+    while (renderer.upload_piece(1 << 20)) {
+    }
+    renderer.draw(camera, w, h, draw);
+    EXPECT_EQ(renderer.read_pixels(w, h).rgba, second_alone);
 }
 
 TEST(HeadlessRendering, ThePickedPointLiesOnTheSurfaceUnderThePixel) {
@@ -261,18 +290,14 @@ TEST(HeadlessRendering, AViewBesideThePanelsLandsInItsRectangleOnly) {
 
 TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
     SurfaceMesh sphere = test::icosphere(3);
-    auto scene_with = [&](int n, unsigned seed, std::uint64_t version) {
-        auto scene = std::make_shared<render::Scene>(sphere_cells(sphere, n, seed, true));
-        scene->version = version;
-        return scene;
-    };
+    auto scene_with = [&](int n, unsigned seed) { return std::make_shared<render::Scene>(sphere_cells(sphere, n, seed, true)); };
     const int w = 160, h = 120;
     headless::OsMesaContext context(w, h);
     render::Renderer renderer;
     renderer.set_primitives_per_piece(200);
     render::Camera camera;
     render::DrawOptions draw;
-    auto old_scene = scene_with(100, 1, 1), new_scene = scene_with(200, 2, 2);
+    auto old_scene = scene_with(100, 1), new_scene = scene_with(200, 2);
     camera.fit(old_scene->bounds_min, old_scene->bounds_max);
     auto whole = [&](const render::SceneHandle& scene) {
         renderer.set_scene(scene);
@@ -315,7 +340,6 @@ TEST(HeadlessRendering, AMovingCameraShowsThePreviewThenTheWholeScene) {
     SurfaceMesh sphere = test::icosphere(3), fine_sphere = test::icosphere(6);  // 1280, 81920 triangles
     auto scene = std::make_shared<render::Scene>(sphere_cells(sphere, 150, 1, true));
     auto large = std::make_shared<render::Scene>(sphere_cells(fine_sphere, 150, 1, true));
-    large->version = 1;
     const int w = 160, h = 120;
     SceneOnScreen on_screen(scene, w, h);
     auto& [context, renderer, camera, draw] = on_screen;

@@ -23,7 +23,7 @@ static int optimizer_threads(int requested) {
 }
 
 WarmStart LiveOptimization::current_state() const {
-    return {optimizer_->points(), optimizer_->weights(), optimizer_->pinned()};
+    return {optimizer_->points(), optimizer_->weights(), optimizer_->pinned(), std::nullopt};  // edits begin a weight phase
 }
 
 std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSettings& settings,
@@ -278,7 +278,6 @@ void LiveOptimization::publish(const std::string& error) {
     if (!snapshot->pinned.empty()) data.pinned = &snapshot->pinned;
     data.features = settings_.features.get();
     auto scene = std::make_shared<render::Scene>(scene::build_scene(data, style_));
-    scene->version = snapshot->version;
     snapshot->scene = std::move(scene);
     {
         std::lock_guard<std::mutex> lock(mutex_);  // pairs with wait_newer

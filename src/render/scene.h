@@ -3,6 +3,7 @@
 // nothing of where the data came from (optimizer, file, test): the scene
 // builder in src/scene turns core results into one of these.
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -41,6 +42,12 @@ struct ColorBar {
 /// Where the renderer draws the bar, in normalized device coordinates.
 constexpr float kColorBarLeft = 0.88f, kColorBarRight = 0.94f, kColorBarBottom = -0.7f, kColorBarTop = 0.7f;
 
+/// A number no scene of this process had before.
+inline std::uint64_t new_scene_version() {
+    static std::atomic<std::uint64_t> next{1};
+    return next++;
+}
+
 struct Scene {
     TriangleMesh surface;
     /// The bare mesh, plainly shaded: drawn whole, in one frame, while the
@@ -52,7 +59,11 @@ struct Scene {
     PointCloud points;
     ColorBar color_bar;
     Float3 bounds_min{0, 0, 0}, bounds_max{0, 0, 0};
-    std::uint64_t version = 0;  ///< bumped on every change, so uploads happen once
+    /// Each scene built in this process has its own (a copy keeps it): the
+    /// renderer and the view cache tell by it whether a scene is on the GPU
+    /// or drawn already. Two runs of the optimizer, or two remeshes, each
+    /// counting from 1, would otherwise pass for each other.
+    std::uint64_t version = new_scene_version();
 };
 
 using SceneHandle = std::shared_ptr<const Scene>;

@@ -50,6 +50,14 @@ add_dependencies(ccbn_cli_tests ccbn)
 ccbn_warnings(ccbn_cli_tests)
 gtest_discover_tests(ccbn_cli_tests DISCOVERY_TIMEOUT 60)
 
+# The viewer's plain-C++ parts: its file dialog's folder listing and what it remembers.
+if(TARGET ccbn_viewer_files)
+  add_executable(ccbn_viewer_tests test_folder_listing.cpp)
+  target_link_libraries(ccbn_viewer_tests PRIVATE ccbn_viewer_files GTest::gtest_main)
+  ccbn_warnings(ccbn_viewer_tests)
+  gtest_discover_tests(ccbn_viewer_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 # The window under a virtual X display.
 if(TARGET ccbn-viewer)
   add_test(NAME viewer_window_under_xvfb

@@ -331,3 +331,53 @@ if(NOT replaced_edges STREQUAL auto_edges)
 endif()
 math(EXPR detected "${before} - 1")
 message(STATUS "feature edges: ${detected} detected, one toggled, undo exact, ${saved_edges} in the session")
+
+# The file dialog: from the Mesh tab's "..." beside the file field, into a
+# sub-folder, a click on a mesh and OK load it (a finer mesh, to tell them
+# apart); the dialog lists only meshes, and browsing a field the shown tab
+# does not have fails with one line.
+file(MAKE_DIRECTORY "${WORK}/browse/sub")
+file(WRITE "${WORK}/browse/notes.txt" "not a mesh")
+execute_process(COMMAND ${CCBN} subdivide ${MESH} --levels 1 -o ${WORK}/browse/sub/finer.off
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ccbn subdivide failed: ${err}")
+endif()
+file(WRITE "${WORK}/browse.txt" "
+frames 5
+tab mesh
+browse file
+browse-folder ${WORK}/browse
+browse-pick sub
+browse-pick finer.off
+browse-ok
+frames 10
+screenshot ${WORK}/browsed.png
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/browse.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
+string(REGEX MATCH "mesh_triangles ([0-9]+)" _ "${out}")
+if(NOT rc EQUAL 0 OR NOT CMAKE_MATCH_1 EQUAL 7392 OR NOT out MATCHES "file dialog in ${WORK}/browse/sub")
+  message(FATAL_ERROR "the file dialog did not load ${WORK}/browse/sub/finer.off (${rc}):\n${out}\n${err}")
+endif()
+file(WRITE "${WORK}/browse_bad.txt" "
+tab mesh
+browse-pick notes.txt
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/browse_bad.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
+if(rc EQUAL 0 OR NOT err MATCHES "no file dialog is open")
+  message(FATAL_ERROR "browse-pick without a dialog was not refused (${rc}):\n${err}")
+endif()
+file(WRITE "${WORK}/browse_bad.txt" "
+tab mesh
+browse file
+browse-folder ${WORK}/browse
+browse-pick notes.txt
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/browse_bad.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
+if(rc EQUAL 0 OR NOT err MATCHES "shows no 'notes.txt'")
+  message(FATAL_ERROR "the mesh dialog offered a text file (${rc}):\n${err}")
+endif()
+message(STATUS "the file dialog opened ${WORK}/browse/sub/finer.off (7392 triangles) and offered no text file")

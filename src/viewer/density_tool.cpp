@@ -81,7 +81,7 @@ std::shared_ptr<const SurfaceMesh> DensityTool::take_change() {
     return editor_->painted_mesh();
 }
 
-std::optional<bool> DensityTool::panel() {
+std::optional<bool> DensityTool::panel(FileBrowser& browser) {
     if (!editor_) return std::nullopt;
     section_heading("Density brush");
     bool painting = painting_;
@@ -111,7 +111,7 @@ std::optional<bool> DensityTool::panel() {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("On: a weight phase from the current points and weights takes the new targets.\n"
                           "Off: the new density is used at the next Reset.");
-    ImGui::InputText("density file", file_field_, sizeof file_field_);
+    browser.path_field("density file", file_field_, sizeof file_field_, file_kinds::kDensity);
     if (ImGui::Button("Save density"))
         run_file_action("saved", file_field_, message_, [&](const std::string& path) { save(path); });
     ImGui::SameLine();

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "edit/density_editor.h"
+#include "file_browser.h"
 
 namespace ccbn::viewer {
 
@@ -43,7 +44,7 @@ public:
     std::shared_ptr<const SurfaceMesh> take_change();
     /// The panel's widgets, inside the app's window; the paint checkbox's
     /// new value when the user switched it.
-    std::optional<bool> panel();
+    std::optional<bool> panel(FileBrowser& browser);
     DensityEditor* editor() { return editor_.get(); }
     /// The painted density (empty without a mesh).
     std::vector<double> density() const { return editor_ ? editor_->density() : std::vector<double>{}; }

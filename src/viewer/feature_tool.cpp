@@ -105,7 +105,7 @@ std::optional<std::shared_ptr<const FeatureCurves>> FeatureTool::take_change() {
     return editor_->curves();
 }
 
-void FeatureTool::panel() {
+void FeatureTool::panel(FileBrowser& browser) {
     if (!editor_) return;
     section_heading("Features");
     const std::shared_ptr<const FeatureCurves> curves = editor_->curves();
@@ -118,7 +118,7 @@ void FeatureTool::panel() {
     ImGui::SameLine();
     if (ImGui::Button("Clear")) clear();
     hint("'left button: toggle feature edges' draws or erases them");
-    ImGui::InputText("feature file", file_field_, sizeof file_field_);
+    browser.path_field("feature file", file_field_, sizeof file_field_, file_kinds::kFeatures);
     if (ImGui::Button("Save features"))
         run_file_action("saved", file_field_, message_, [&](const std::string& path) { save(path); });
     ImGui::SameLine();

@@ -9,6 +9,7 @@
 #include "edit/edit_history.h"
 #include "edit/feature_editor.h"
 #include "spatial/surface_projector.h"
+#include "file_browser.h"
 
 namespace ccbn::viewer {
 
@@ -41,7 +42,7 @@ public:
     /// Whether the edges differ from those attach() was given (compared
     /// once per edit, not once per frame).
     bool edited() const;
-    void panel();
+    void panel(FileBrowser& browser);
 
 private:
     FeatureEditor::Edge edge_at(const Vec3& p) const;

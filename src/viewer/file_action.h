@@ -6,6 +6,17 @@
 
 namespace ccbn::viewer {
 
+/// Runs action(); `error` becomes "" or the error's one line.
+template <class Action>
+void report_errors(std::string& error, const Action& action) {
+    try {
+        action();
+        error.clear();
+    } catch (const std::exception& e) {
+        error = e.what();
+    }
+}
+
 /// Runs action(path); `message` becomes "DONE PATH" or the error's one line.
 template <class Action>
 void run_file_action(const char* done, const std::string& path, std::string& message, const Action& action) {

@@ -171,7 +171,7 @@ int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerSc
     int status = 0;
     {
         ccbn::viewer::ViewerApp app(window, args.n, args.seed);
-        if (!scripted) app.remember_recent_files(ccbn::viewer::config_file("recent-files.txt"));
+        if (!scripted) app.remember_between_runs();
         app_for_drop = &app;
         glfwSetDropCallback(window, on_drop);
         app.set_features(args.features);

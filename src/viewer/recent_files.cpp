@@ -8,10 +8,10 @@
 
 namespace ccbn::viewer {
 
-RecentFiles::RecentFiles(std::string store) : store_(std::move(store)) {
+RecentFiles::RecentFiles(std::string store, size_t limit) : store_(std::move(store)), limit_(limit) {
     if (store_.empty()) return;
     std::ifstream in(store_);
-    for (std::string line; std::getline(in, line) && paths_.size() < kLimit;)
+    for (std::string line; std::getline(in, line) && paths_.size() < limit_;)
         if (!line.empty()) paths_.push_back(line);
 }
 
@@ -21,7 +21,7 @@ void RecentFiles::add(const std::string& path) {
     const std::string entry = error ? path : absolute;
     paths_.erase(std::remove(paths_.begin(), paths_.end(), entry), paths_.end());
     paths_.insert(paths_.begin(), entry);
-    if (paths_.size() > kLimit) paths_.resize(kLimit);
+    if (paths_.size() > limit_) paths_.resize(limit_);
     if (store_.empty()) return;
     try {
         write_file_atomically(store_, [&](std::ostream& out) {

@@ -62,7 +62,7 @@ void RemeshPanel::clear() {
     scene_.reset();
 }
 
-void RemeshPanel::panel(const std::shared_ptr<const SurfaceMesh>& mesh, const live::Snapshot* shown) {
+void RemeshPanel::panel(const std::shared_ptr<const SurfaceMesh>& mesh, const live::Snapshot* shown, FileBrowser& browser) {
     section_heading("Remesh");
     ImGui::BeginDisabled(busy() || !shown || !mesh);
     if (ImGui::Button(busy() ? "Remeshing..." : "Remesh the points") && shown && mesh) start(mesh, *shown);
@@ -82,7 +82,7 @@ void RemeshPanel::panel(const std::shared_ptr<const SurfaceMesh>& mesh, const li
         ImGui::TextWrapped("angles: min %.1f, %.2f%% under 30 degrees", m.quality.min_angle, 100 * m.quality.share_below_30);
         ImGui::TextWrapped("Hausdorff %.3f%% of the diagonal; %d repairs", 100 * m.hausdorff.two_sided() / m.diagonal,
                            remesh_->repairs.total());
-        ImGui::InputText("remesh file", path_, sizeof path_);
+        browser.path_field("remesh file", path_, sizeof path_, file_kinds::kRemesh);
         if (ImGui::Button("Export remesh (.ply .off .obj)")) {
             try {
                 save(path_);

@@ -12,6 +12,7 @@
 #include "remesh/surface_remeshing.h"
 #include "render/scene.h"
 #include "scene/remesh_scene.h"
+#include "file_browser.h"
 
 namespace ccbn::viewer {
 
@@ -32,7 +33,7 @@ public:
     /// Forgets the remesh (a new mesh is loaded).
     void clear();
     /// The panel; `shown` is the snapshot a new remesh would take (the newest).
-    void panel(const std::shared_ptr<const SurfaceMesh>& mesh, const live::Snapshot* shown);
+    void panel(const std::shared_ptr<const SurfaceMesh>& mesh, const live::Snapshot* shown, FileBrowser& browser);
 
 private:
     struct Result {

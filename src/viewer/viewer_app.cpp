@@ -14,6 +14,8 @@
 #include <sstream>
 #include <utility>
 
+#include "config_folder.h"
+#include "file_action.h"
 #include "history_plot.h"
 #include "io/optimizer_report.h"
 #include "io/point_set_io.h"
@@ -30,16 +32,6 @@ namespace ccbn::viewer {
 namespace {
 
 const char* kColorings[] = {"plain", "cells", "error", "valence", "density", "class"};
-
-template <class F>
-void report_errors(std::string& error, F action) {
-    try {
-        action();
-        error.clear();
-    } catch (const std::exception& e) {
-        error = e.what();
-    }
-}
 
 }  // namespace
 
@@ -558,6 +550,7 @@ void ViewerApp::draw_panels(int height) {
                           "where its point goes; add and delete: a click; features: a click or a drag along mesh\n"
                           "edges adds them (or removes them, if the first was one). The optimizer goes on from the edit.");
     panel_tabs();
+    browser_.draw();
     ImGui::End();
 }
 
@@ -592,20 +585,20 @@ void ViewerApp::tab_contents(PanelTab tab) {
             break;
         case PanelTab::Tune: parameters_panel(); break;
         case PanelTab::Edit:
-            if (const std::optional<bool> paint = density_tool_.panel()) set_tool(*paint ? Tool::Paint : Tool::Camera);
-            feature_tool_.panel();
+            if (const std::optional<bool> paint = density_tool_.panel(browser_)) set_tool(*paint ? Tool::Paint : Tool::Camera);
+            feature_tool_.panel(browser_);
             picked_panel();
             break;
         case PanelTab::View:
             view_panel();
-            remesh_.panel(mesh_, newest.get());
+            remesh_.panel(mesh_, newest.get(), browser_);
             break;
     }
 }
 
 void ViewerApp::mesh_panel() {
     section_heading("Mesh");
-    ImGui::InputText("file", path_field_, sizeof path_field_);
+    if (browser_.path_field("file", path_field_, sizeof path_field_, file_kinds::kMesh)) request_load(path_field_);
     if (ImGui::Button("Load")) load_mesh(path_field_);
     ImGui::SameLine();
     ImGui::TextDisabled("(or drop a file on the window)");
@@ -618,8 +611,8 @@ void ViewerApp::mesh_panel() {
                           "gets an equal share of its integral. lfs: 1/lfs^2 (local feature size); curvature:\n"
                           "(k1^2 + k2^2) / 2; both bounded by the max/min ratio. Applied at Apply or Load.");
     if (density_mode_ == 2 || density_mode_ == 3) ImGui::InputFloat("max/min ratio", &density_ratio_, 10, 100, "%.0f");
-    if (density_mode_ == 4) ImGui::InputText("density file", density_file_, sizeof density_file_);
-    ImGui::InputText("features", features_field_, sizeof features_field_);
+    if (density_mode_ == 4) browser_.path_field("density file", density_file_, sizeof density_file_, file_kinds::kDensity);
+    browser_.path_field("features", features_field_, sizeof features_field_, file_kinds::kFeatures);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
     if (features_drawn()) {
         hint(std::to_string(feature_tool_.edge_count()) + " edges drawn: Apply keeps them");
@@ -628,7 +621,7 @@ void ViewerApp::mesh_panel() {
                               "unless the features field above is changed; Save in the Features panel keeps them as a file.");
     }
     if (ImGui::Button("Apply density and features")) apply_mesh_fields();
-    ImGui::InputText("session", session_field_, sizeof session_field_);
+    browser_.path_field("session", session_field_, sizeof session_field_, file_kinds::kSession);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("One JSON file with the mesh path, density, features, n, seed, classes, parameters,\n"
                           "points, weights, pins and the view; `ccbn sample --session FILE` runs it in batch");
@@ -637,6 +630,11 @@ void ViewerApp::mesh_panel() {
     if (ImGui::Button("Open session")) report_errors(error_, [&] { open_session(session_field_); });
     if (!error_.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", error_.c_str());
     if (topology_) ImGui::TextWrapped("%s", describe(*topology_).c_str());
+}
+
+void ViewerApp::remember_between_runs() {
+    recent_ = RecentFiles(config_file("recent-files.txt"));
+    browser_ = FileBrowser(config_file("last-folder.txt"));
 }
 
 void ViewerApp::recent_files_menu() {
@@ -791,7 +789,7 @@ void ViewerApp::view_panel() {
         camera_ = render::Camera{};
         if (shown_) fit_camera(*shown_->scene);
     }
-    ImGui::InputText("view file", view_field_, sizeof view_field_);
+    browser_.path_field("view file", view_field_, sizeof view_field_, file_kinds::kView);
     if (ImGui::Button("Save view")) report_errors(message_, [&] { render::save_camera(camera_, view_field_); });
     ImGui::SameLine();
     if (ImGui::Button("Load view")) report_errors(message_, [&] { camera_ = render::load_camera(view_field_); });
@@ -800,13 +798,13 @@ void ViewerApp::view_panel() {
 void ViewerApp::export_panel() {
     if (!shown_) return;
     section_heading("Export");
-    ImGui::InputText("screenshot", screenshot_field_, sizeof screenshot_field_);
+    browser_.path_field("screenshot", screenshot_field_, sizeof screenshot_field_, file_kinds::kPicture);
     ImGui::Checkbox("with panels", &screenshot_with_panels_);
     ImGui::InputInt2("size", screenshot_size_);
     if (ImGui::Button("Save PNG")) report_errors(message_, [&] { save_screenshot(screenshot_field_, screenshot_with_panels_); });
-    ImGui::InputText("points", points_field_, sizeof points_field_);
+    browser_.path_field("points", points_field_, sizeof points_field_, file_kinds::kPoints);
     if (ImGui::Button("Save points")) report_errors(message_, [&] { save_points(points_field_); });
-    ImGui::InputText("report", report_field_, sizeof report_field_);
+    browser_.path_field("report", report_field_, sizeof report_field_, file_kinds::kReport);
     if (ImGui::Button("Save report"))
         report_errors(message_, [&] {
             nlohmann::json report = optimizer_report(shown_->state, shown_->settings.params, int(shown_->points.size()),

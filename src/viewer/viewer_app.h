@@ -13,6 +13,7 @@
 #include "density_tool.h"
 #include "feature_tool.h"
 #include "panel_layout.h"
+#include "file_browser.h"
 #include "recent_files.h"
 #include "remesh_panel.h"
 #include "edit/edit_history.h"
@@ -31,8 +32,10 @@ class ViewerApp {
 public:
     ViewerApp(GLFWwindow* window, int n, int seed);
 
-    /// Keeps the recent files in `store` between runs (scripted runs keep none).
-    void remember_recent_files(const std::string& store) { recent_ = RecentFiles(store); }
+    /// Keeps the recent files and the file dialog's last folder in the config
+    /// folder between runs (scripted runs keep neither).
+    void remember_between_runs();
+    FileBrowser& file_browser() { return browser_; }
     /// Loads a mesh; on failure keeps the current one and shows the error.
     bool load_mesh(const std::string& path);
     /// The mesh panel's Apply: the mesh again with the panel's density and
@@ -185,6 +188,7 @@ private:
     std::vector<char> pins_;  ///< as last sent to the optimizer; cleared by Reset and Load
     EditHistory history_;     ///< every edit: density strokes and loads, pins
     RecentFiles recent_;
+    FileBrowser browser_;
 
     std::string error_, message_;
     std::string pending_load_;

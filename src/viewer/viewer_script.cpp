@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "density/density_painter.h"
 #include "io/input_file.h"
@@ -31,6 +32,13 @@ double number(const std::string& text, const std::string& what) {
     }
     if (used != text.size() || !std::isfinite(value)) throw std::invalid_argument(what + " '" + text + "' is not a number");
     return value;
+}
+
+/// The arguments as one text, single spaces between them (a label, a file name).
+std::string rest_of_line(const std::vector<std::string>& args) {
+    std::string text;
+    for (const std::string& word : args) text += (text.empty() ? "" : " ") + word;
+    return text;
 }
 
 ViewerApp::Tool parse_tool(const std::string& name) {
@@ -106,6 +114,10 @@ void ViewerScript::check(const Action& a) const {
         if (!(angle > 0 && angle < 180)) throw std::invalid_argument("the angle must be between 0 and 180 degrees");
     } else if (v == "clear-features" || v == "apply" || v == "expect-fit") {
         arity(0, 0);
+    } else if (v == "browse" || v == "browse-folder" || v == "browse-pick" || v == "browse-name") {
+        if (a.args.empty()) throw std::invalid_argument(v + " takes a label, folder or name (the rest of the line)");
+    } else if (v == "browse-ok" || v == "browse-cancel") {
+        arity(0, 0);
     } else if (v == "tab") {
         arity(1, 1);
         if (!parse_tab(a.args[0])) throw std::invalid_argument("unknown tab '" + a.args[0] + "' (mesh, run, tune, edit or view)");
@@ -143,6 +155,12 @@ bool ViewerScript::waiting(ViewerApp& app) {
         --frames_left_;
         return true;
     }
+    if (!waiting_for_dialog_.empty()) {
+        const std::string field = std::exchange(waiting_for_dialog_, "");
+        if (!app.file_browser().is_open())
+            throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": no path field '" + field +
+                                     "' in the shown tab to browse from");
+    }
     if (waiting_for_remesh_) {
         if (app.remesh_panel().busy()) {
             if (glfwGetTime() > wait_until_)
@@ -177,7 +195,7 @@ bool ViewerScript::waiting(ViewerApp& app) {
 
 bool ViewerScript::advance(ViewerApp& app, std::ostream& log) {
     while (next_ < actions_.size() || frames_left_ > 0 || waiting_for_end_ || waiting_for_remesh_ ||
-           !waiting_for_file_.empty()) {
+           !waiting_for_file_.empty() || !waiting_for_dialog_.empty()) {
         if (waiting(app)) return true;
         if (next_ == actions_.size()) break;
         const Action& action = actions_[next_++];
@@ -252,6 +270,22 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
     } else if (v == "tab") {
         app.show_tab(*parse_tab(a.args[0]));
         frames_left_ = 2;  // one to select it, one to lay it out
+    } else if (v == "browse") {
+        app.file_browser().request(rest_of_line(a.args));
+        frames_left_ = 2;
+        waiting_for_dialog_ = rest_of_line(a.args);
+        wait_line_ = a.line;
+    } else if (v == "browse-folder" || v == "browse-pick" || v == "browse-name" || v == "browse-ok" ||
+               v == "browse-cancel") {
+        FileBrowser& browser = app.file_browser();
+        if (!browser.is_open()) throw std::runtime_error("no file dialog is open for " + v);
+        if (v == "browse-folder") browser.go_to(rest_of_line(a.args));
+        else if (v == "browse-pick") browser.pick(rest_of_line(a.args));
+        else if (v == "browse-name") browser.set_name(rest_of_line(a.args));
+        else if (v == "browse-ok") browser.confirm();
+        else browser.cancel();
+        frames_left_ = 2;  // the dialog closes, the field takes the path (and a mesh loads)
+        log << "ccbn-viewer: file dialog in " << browser.folder() << '\n';
     } else if (v == "expect-fit") {
         const char* tab = tab_title(app.shown_tab());
         const ViewerApp::PanelSpare spare = app.panel_spare();

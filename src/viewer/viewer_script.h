@@ -26,6 +26,11 @@
 //   wait-file FILE [SECONDS] let frames pass (and the mouse act) until FILE exists (default 60 s)
 //   apply                    the mesh panel's Apply (edges drawn since the load are kept
 //                            unless the features field changed)
+//   browse LABEL             the "..." of the path field LABEL in the shown tab: its file dialog opens
+//   browse-folder DIR | browse-pick NAME | browse-name NAME | browse-ok | browse-cancel
+//                            in the dialog: go to a folder, click an entry (a folder is
+//                            entered), type a file name, OK (the field takes the path;
+//                            the Mesh tab's file field then loads it), Cancel
 //   tab NAME                 show the sidebar's tab: mesh, run, tune, edit or view (2 frames)
 //   expect-fit               fail unless the shown tab's contents fit in the window unscrolled
 //   save-session FILE | open-session FILE
@@ -71,6 +76,7 @@ private:
     bool waiting_for_end_ = false;
     bool waiting_for_remesh_ = false;
     std::string waiting_for_file_;  ///< wait-file: until this exists
+    std::string waiting_for_dialog_;  ///< browse: the field whose dialog should be open by now
     std::uint64_t wait_from_version_ = 0;
     double wait_until_ = 0;
     int wait_line_ = 0;

@@ -2,7 +2,9 @@
 # Real mouse events, not script calls: xdotool drags and clicks in the
 # viewer's window under a virtual X display while a script waits, and the
 # results are saved. A drag with the paint tool must change the density; a
-# click with the features tool must add one feature edge.
+# click with the features tool must add one feature edge; a click on the
+# "..." beside the mesh file field opens the file dialog, Escape closes it,
+# and a double click on a mesh in it loads that mesh.
 # Arguments: VIEWER MESH WORK. Exits 77 (skipped) without xdotool.
 set -eu
 viewer=$1 mesh=$2 work=$3
@@ -19,7 +21,20 @@ printf '%s\n' \
   "save-density $work/after.ply" \
   "tool features" \
   "wait-file $work/clicked 60" \
-  "save-features $work/f_after.txt" > "$work/script.txt"
+  "save-features $work/f_after.txt" \
+  "tool camera" \
+  "tab mesh" \
+  "wait-file $work/browsed 60" \
+  "expect-dialog open" \
+  "wait-file $work/escaped 60" \
+  "expect-dialog closed" \
+  "wait-file $work/reopened 60" \
+  "browse-folder $work/meshes" \
+  "wait-file $work/chosen 60" \
+  "frames 5" \
+  "expect-dialog closed" > "$work/script.txt"
+mkdir -p "$work/meshes"
+cp "$(dirname "$mesh")/eight.off" "$work/meshes/"  # 634 triangles, to tell it from $mesh
 
 # The viewer and the mouse under one display; the script waits for each
 # file before it saves what the mouse did.
@@ -38,6 +53,22 @@ xvfb-run -a -s "-screen 0 1280x720x24" bash -c '
   xdotool mousemove --window "$window" 830 300 click 1
   sleep 0.5
   touch "$work/clicked"
+  sleep 1
+  xdotool mousemove --window "$window" 237 130 click 1
+  sleep 0.5
+  touch "$work/browsed"
+  sleep 0.5
+  xdotool keydown Escape; sleep 0.1; xdotool keyup Escape  # held as a hand holds it
+  sleep 0.5
+  touch "$work/escaped"
+  sleep 0.5
+  xdotool mousemove --window "$window" 237 130 click 1
+  sleep 0.5
+  touch "$work/reopened"
+  sleep 1
+  xdotool mousemove --window "$window" 360 226 click --repeat 2 --delay 80 1
+  sleep 0.5
+  touch "$work/chosen"
   wait $pid
 ' "$viewer" "$mesh" "$work" || { cat "$work/viewer.log"; echo "the viewer failed"; exit 1; }
 
@@ -52,4 +83,6 @@ after=$(grep -vc '^#' "$work/f_after.txt" || true)
 if [ "$after" -ne $((before + 1)) ]; then
   echo "a click with the features tool gave $after feature edges from $before (expected one more)"; exit 1
 fi
-echo "real mouse: the drag painted the density, the click made $before feature edges $after"
+grep -q "file dialog in $work/meshes" "$work/viewer.log" && grep -q "mesh_triangles 634 " "$work/viewer.log" || {
+  cat "$work/viewer.log"; echo "a double click in the file dialog did not load $work/meshes/eight.off"; exit 1; }
+echo "real mouse: the drag painted the density, the click made $before feature edges $after, the file dialog opened, closed on Escape and loaded a double-clicked mesh"

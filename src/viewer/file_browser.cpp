@@ -137,7 +137,7 @@ void FileBrowser::draw() {
     ImGui::SameLine();
     if (ImGui::Button("OK") || entered) report_errors(error_, [&] { confirm(); });
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGuiKey_Escape)) cancel();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) cancel();
     if (!error_.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", error_.c_str());
     if (!open_) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();

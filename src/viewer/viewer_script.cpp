@@ -118,6 +118,9 @@ void ViewerScript::check(const Action& a) const {
         if (a.args.empty()) throw std::invalid_argument(v + " takes a label, folder or name (the rest of the line)");
     } else if (v == "browse-ok" || v == "browse-cancel") {
         arity(0, 0);
+    } else if (v == "expect-dialog") {
+        arity(1, 1);
+        if (a.args[0] != "open" && a.args[0] != "closed") throw std::invalid_argument("expect-dialog takes open or closed");
     } else if (v == "tab") {
         arity(1, 1);
         if (!parse_tab(a.args[0])) throw std::invalid_argument("unknown tab '" + a.args[0] + "' (mesh, run, tune, edit or view)");
@@ -286,6 +289,9 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         else browser.cancel();
         frames_left_ = 2;  // the dialog closes, the field takes the path (and a mesh loads)
         log << "ccbn-viewer: file dialog in " << browser.folder() << '\n';
+    } else if (v == "expect-dialog") {
+        if (app.file_browser().is_open() != (a.args[0] == "open"))
+            throw std::runtime_error(std::string("the file dialog is ") + (app.file_browser().is_open() ? "open" : "closed"));
     } else if (v == "expect-fit") {
         const char* tab = tab_title(app.shown_tab());
         const ViewerApp::PanelSpare spare = app.panel_spare();

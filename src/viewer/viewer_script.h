@@ -31,6 +31,7 @@
 //                            in the dialog: go to a folder, click an entry (a folder is
 //                            entered), type a file name, OK (the field takes the path;
 //                            the Mesh tab's file field then loads it), Cancel
+//   expect-dialog open|closed   fail unless the file dialog is so
 //   tab NAME                 show the sidebar's tab: mesh, run, tune, edit or view (2 frames)
 //   expect-fit               fail unless the shown tab's contents fit in the window unscrolled
 //   save-session FILE | open-session FILE

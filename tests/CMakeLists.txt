@@ -6,6 +6,7 @@ add_executable(ccbn_tests
   test_density.cpp
   test_density_painting.cpp
   test_features.cpp
+  test_huge_pages.cpp
   test_input_precision.cpp
   test_mesh_loading.cpp
   test_point_set_io.cpp

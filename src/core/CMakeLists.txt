@@ -80,6 +80,7 @@ add_library(ccbn_core STATIC
   spatial/surface_projector.cpp
   util/interruption.cpp
   util/output_files.cpp
+  util/huge_pages.cpp
   util/memory_reuse.cpp
   util/parse_number.cpp)
 add_library(ccbn::core ALIAS ccbn_core)

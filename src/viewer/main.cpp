@@ -17,6 +17,7 @@
 #include "render/image.h"
 #include "render/offscreen_target.h"
 #include "util/errors.h"
+#include "util/huge_pages.h"
 #include "util/interruption.h"
 #include "util/memory_reuse.h"
 #include "viewer_app.h"
@@ -221,6 +222,7 @@ int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerSc
 }  // namespace
 
 int main(int argc, char** argv) {
+    ccbn::restart_with_huge_pages(argv);  // see huge_pages.h
     ccbn::keep_freed_memory_for_reuse(ccbn::LargeBlocks::Mapped);  // see memory_reuse.cpp
     ccbn::install_interrupt_handlers();
     CLI::App cli{"ccbn-viewer: watch, tune and export capacity-constrained blue-noise sampling"};

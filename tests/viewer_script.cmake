@@ -360,24 +360,16 @@ string(REGEX MATCH "mesh_triangles ([0-9]+)" _ "${out}")
 if(NOT rc EQUAL 0 OR NOT CMAKE_MATCH_1 EQUAL 7392 OR NOT out MATCHES "file dialog in ${WORK}/browse/sub")
   message(FATAL_ERROR "the file dialog did not load ${WORK}/browse/sub/finer.off (${rc}):\n${out}\n${err}")
 endif()
-file(WRITE "${WORK}/browse_bad.txt" "
-tab mesh
-browse-pick notes.txt
-")
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/browse_bad.txt
-                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
-if(rc EQUAL 0 OR NOT err MATCHES "no file dialog is open")
-  message(FATAL_ERROR "browse-pick without a dialog was not refused (${rc}):\n${err}")
-endif()
-file(WRITE "${WORK}/browse_bad.txt" "
-tab mesh
-browse file
-browse-folder ${WORK}/browse
-browse-pick notes.txt
-")
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/browse_bad.txt
-                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
-if(rc EQUAL 0 OR NOT err MATCHES "shows no 'notes.txt'")
-  message(FATAL_ERROR "the mesh dialog offered a text file (${rc}):\n${err}")
-endif()
+# Fails unless the viewer refuses `script` with an error matching `reason`.
+function(expect_script_refused script reason what)
+  file(WRITE "${WORK}/refused.txt" "${script}")
+  execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/refused.txt
+                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
+  if(rc EQUAL 0 OR NOT err MATCHES "${reason}")
+    message(FATAL_ERROR "${what} (${rc}):\n${err}")
+  endif()
+endfunction()
+expect_script_refused("tab mesh\nbrowse-pick notes.txt\n" "no file dialog is open" "browse-pick without a dialog was not refused")
+expect_script_refused("tab mesh\nbrowse file\nbrowse-folder ${WORK}/browse\nbrowse-pick notes.txt\n" "shows no 'notes.txt'"
+                      "the mesh dialog offered a text file")
 message(STATUS "the file dialog opened ${WORK}/browse/sub/finer.off (7392 triangles) and offered no text file")

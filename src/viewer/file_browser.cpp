@@ -55,7 +55,6 @@ void FileBrowser::open(unsigned target, const char* field, const FileKind& kind)
     const std::string remembered = last_folder_.paths().empty() ? "" : last_folder_.paths().front();
     folder_ = starting_folder(field, remembered);
     open_ = true;
-    popup_shown_ = false;
     refresh();
 }
 
@@ -104,21 +103,29 @@ void FileBrowser::confirm() {
 }
 
 void FileBrowser::draw() {
-    if (!open_) {
-        if (popup_shown_ && ImGui::IsPopupOpen(kTitle)) ImGui::CloseCurrentPopup();
-        return;
-    }
-    if (!popup_shown_) {
+    if (open_ && !popup_shown_) {
         ImGui::OpenPopup(kTitle);
         popup_shown_ = true;
     }
+    if (!popup_shown_) return;
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowSize(ImVec2(std::min(640.0f, display.x - 40), std::min(480.0f, display.y - 40)), ImGuiCond_Appearing);
     ImGui::SetNextWindowPos(ImVec2(display.x / 2, display.y / 2), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (!ImGui::BeginPopupModal(kTitle, nullptr)) {
-        open_ = false;  // closed by ImGui (Escape)
+        open_ = popup_shown_ = false;  // closed by ImGui itself
         return;
     }
+    if (open_) contents();
+    // Closed by OK, Cancel or Escape, or by a script between frames: the
+    // popup closes from inside, where ImGui expects it.
+    if (!open_) {
+        ImGui::CloseCurrentPopup();
+        popup_shown_ = false;
+    }
+    ImGui::EndPopup();
+}
+
+void FileBrowser::contents() {
     ImGui::TextDisabled("%s", kind_.description);
     if (ImGui::Button("Up")) report_errors(error_, [&] { go_to(parent_folder(folder_)); });
     ImGui::SameLine();
@@ -139,8 +146,6 @@ void FileBrowser::draw() {
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) cancel();
     if (!error_.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", error_.c_str());
-    if (!open_) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
 }
 
 void FileBrowser::entry_list() {

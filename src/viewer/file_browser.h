@@ -64,6 +64,7 @@ public:
 private:
     void open(unsigned target, const char* field, const FileKind& kind);
     void refresh();
+    void contents();  ///< the dialog's widgets, inside its popup
     void entry_list();
 
     RecentFiles last_folder_;

@@ -38,7 +38,7 @@ py::object remesh(py::handle V, py::handle F, const py::object& n, std::uint64_t
     SampleRequest request;
     request.n = n.cast<int>();
     request.seed = seed;
-    request.params = optimizer_params(noise, capacity_tol, options);
+    request.params = optimizer_params("remesh", noise, capacity_tol, options);
     request.features = curves;
     const SampleProgress step_hook = python_progress(progress);
     {

@@ -21,8 +21,9 @@ std::string apply_density_argument(SurfaceMesh& mesh, const py::object& density)
 /// None, 'auto', 'auto:ANGLE', an angle, or (k, 2) vertex index pairs.
 std::shared_ptr<const FeatureCurves> features_argument(const SurfaceMesh& mesh, const py::object& features);
 std::vector<double> ratios_argument(const py::object& values, const char* name);
-/// Keyword arguments named as the command line's options ("max_weight_iterations").
-OptimizerParams optimizer_params(double noise, double capacity_tol, const py::kwargs& options);
+/// Keyword arguments named as the command line's options ("max_weight_iterations");
+/// `function` names the call in the TypeError for an unknown one.
+OptimizerParams optimizer_params(const char* function, double noise, double capacity_tol, const py::kwargs& options);
 std::unique_ptr<tbb::global_control> thread_limit(const py::object& threads);
 /// Between steps, with the GIL: Ctrl-C, then the user's progress callback.
 SampleProgress python_progress(const py::object& progress);

@@ -59,7 +59,7 @@ std::vector<double> ratios_argument(const py::object& values, const char* name) 
 }
 
 /// Keyword arguments named as the command line's options ("max_weight_iterations").
-OptimizerParams optimizer_params(double noise, double capacity_tol, const py::kwargs& options) {
+OptimizerParams optimizer_params(const char* function, double noise, double capacity_tol, const py::kwargs& options) {
     OptimizerParams p;
     p.noise_sigma = noise;
     p.capacity_tolerance = capacity_tol;
@@ -74,7 +74,7 @@ OptimizerParams optimizer_params(double noise, double capacity_tol, const py::kw
             const auto& fields = optimizer_param_fields();
             auto field = std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return option == f.name; });
             if (field == fields.end() || option == "noise" || option == "capacity-tol")
-                throw py::type_error("sample() got an unexpected keyword argument '" + name + "'");
+                throw py::type_error(std::string(function) + "() got an unexpected keyword argument '" + name + "'");
             if (field->real) {
                 p.*field->real = value.cast<double>();
             } else {
@@ -137,7 +137,7 @@ py::object sample(py::handle V, py::handle F, int n, std::uint64_t seed, const p
     request.n = n;
     request.seed = seed;
     request.method = parse_sampling_method(method);
-    request.params = optimizer_params(noise, capacity_tol, options);
+    request.params = optimizer_params("sample", noise, capacity_tol, options);
     request.classes = point_classes(ratios_argument(classes, "classes"), ratios_argument(class_shares, "class_shares"),
                                     "class_shares");
     request.features = features_argument(mesh, features);

@@ -18,6 +18,7 @@
 #include "sample_job.h"
 #include "util/errors.h"
 #include "util/output_files.h"
+#include "util/lowercase.h"
 
 namespace ccbn::cli {
 namespace {
@@ -31,8 +32,7 @@ struct BatchArguments {
 };
 
 bool is_mesh_file(const fs::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    const std::string ext = lowercase(path.extension().string());
     return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
 }
 

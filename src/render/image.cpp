@@ -7,6 +7,7 @@
 
 #include "util/output_files.h"
 #include "util/errors.h"
+#include "util/lowercase.h"
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -39,8 +40,8 @@ Image downsampled(const Image& image, int factor) {
 }
 
 ImageFormat image_format_for(const std::string& path) {
-    std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    const std::string ext =
+        lowercase(path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.')));
     if (ext == ".png") return ImageFormat::Png;
     if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
     throw OutputError(path, "unknown image extension (expected .png, .jpg or .jpeg)");

@@ -5,15 +5,11 @@
 #include <filesystem>
 
 #include "util/errors.h"
+#include "util/lowercase.h"
 
 namespace ccbn::viewer {
 namespace fs = std::filesystem;
 namespace {
-
-std::string lowercase(std::string text) {
-    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
-    return text;
-}
 
 bool has_extension(const std::string& name, const std::vector<std::string>& extensions) {
     if (extensions.empty()) return true;

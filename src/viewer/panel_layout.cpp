@@ -2,18 +2,9 @@
 
 #include <imgui.h>
 
-#include <algorithm>
-#include <cctype>
+#include "util/lowercase.h"
 
 namespace ccbn::viewer {
-namespace {
-
-std::string lowercase(std::string text) {
-    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
-    return text;
-}
-
-}  // namespace
 
 const char* tab_title(PanelTab tab) {
     switch (tab) {

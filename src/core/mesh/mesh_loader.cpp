@@ -10,6 +10,7 @@
 #include "mesh/polygon_triangulation.h"
 #include "util/errors.h"
 #include "util/parse_number.h"
+#include "util/lowercase.h"
 
 namespace ccbn {
 namespace {
@@ -18,9 +19,7 @@ std::string lowercase_extension(const std::string& path) {
     size_t dot = path.find_last_of('.');
     size_t slash = path.find_last_of('/');
     if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-    std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
+    return lowercase(path.substr(dot + 1));
 }
 
 bool only_whitespace(std::string_view bytes) {

@@ -4,13 +4,14 @@
 // most kernels back memory with huge pages only where a program asks
 // (transparent_hugepage=madvise). glibc asks for every block it maps when
 // its tunable glibc.malloc.hugetlb=1 is set, and reads tunables only at
-// start-up: so the binaries start themselves once more with it set. Measured
+// start-up: so the viewer starts itself once more with it set. Measured
 // (bunny, 1M points, 2 threads): the viewer's first frame 5.2-5.4 s -> 2.3-2.9
-// s (llvmpipe allocating its buffers), its start 13.7 -> 7.5-10.2 s, one
-// restricted power diagram on the 1.2M-face bunny 2.85-2.89 -> 2.73-2.75 s;
-// a whole weight optimization, whose memory is reused from diagram to
-// diagram (memory_reuse.h), no faster.
-// Called first thing in main; CCBN_NO_HUGE_PAGES=1 turns it off, and it is
+// s (llvmpipe allocating its buffers), its start 13.7 -> 7.5-10.2 s. The
+// command line does not: one diagram on the 1.2M-face bunny was 4% faster
+// with it, but whole runs, whose memory is reused from diagram to diagram
+// (memory_reuse.h), were 2-4% slower (1M points on that mesh: 167.9 s
+// against 160.8 s of optimizer time, the same bits).
+// Called first thing in the viewer's main; CCBN_NO_HUGE_PAGES=1 turns it off, and it is
 // off under valgrind (whose child would otherwise run without it).
 #include <optional>
 #include <string>

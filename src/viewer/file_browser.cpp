@@ -23,17 +23,19 @@ void copy_into(char* buffer, size_t size, const std::string& text) { std::snprin
 
 FileBrowser::FileBrowser(std::string store) : last_folder_(std::move(store), 1) {}
 
-bool FileBrowser::path_field(const char* label, char* buffer, size_t size, const FileKind& kind) {
+bool FileBrowser::path_field(const char* label, char* buffer, size_t size, const FileKind& kind, const char* tip) {
     ImGui::PushID(label);
     const unsigned id = ImGui::GetID("field");
     const float button = ImGui::GetFrameHeight() * 1.6f;
     ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - button - ImGui::GetStyle().ItemInnerSpacing.x);
     ImGui::InputText("##path", buffer, size);
+    if (tip && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
     ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
     const bool clicked = ImGui::Button("...", ImVec2(button, 0));
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Choose the file in a dialog (%s)", kind.description);
     ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
     ImGui::TextUnformatted(label);
+    if (tip && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
     ImGui::PopID();
     if (clicked || requested_ == label) {
         requested_.clear();

@@ -40,9 +40,10 @@ public:
     /// `store`: where the last folder is kept ("" keeps it for this run only).
     explicit FileBrowser(std::string store = "");
 
-    /// An InputText with "..." beside it. True in the frame the dialog puts
-    /// a chosen path into `buffer` (of `size` bytes).
-    bool path_field(const char* label, char* buffer, size_t size, const FileKind& kind);
+    /// An InputText with "..." beside it, and `tip` (if any) over the text
+    /// and the label. True in the frame the dialog puts a chosen path into
+    /// `buffer` (of `size` bytes).
+    bool path_field(const char* label, char* buffer, size_t size, const FileKind& kind, const char* tip = nullptr);
     /// The dialog, while it is open; once a frame, after every path field.
     void draw();
     bool is_open() const { return open_; }

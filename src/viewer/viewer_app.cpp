@@ -612,8 +612,8 @@ void ViewerApp::mesh_panel() {
                           "(k1^2 + k2^2) / 2; both bounded by the max/min ratio. Applied at Apply or Load.");
     if (density_mode_ == 2 || density_mode_ == 3) ImGui::InputFloat("max/min ratio", &density_ratio_, 10, 100, "%.0f");
     if (density_mode_ == 4) browser_.path_field("density file", density_file_, sizeof density_file_, file_kinds::kDensity);
-    browser_.path_field("features", features_field_, sizeof features_field_, file_kinds::kFeatures);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
+    browser_.path_field("features", features_field_, sizeof features_field_, file_kinds::kFeatures,
+                        "Sharp features: none, auto, auto:ANGLE or a file of vertex pairs");
     if (features_drawn()) {
         hint(std::to_string(feature_tool_.edge_count()) + " edges drawn: Apply keeps them");
         if (ImGui::IsItemHovered())
@@ -621,10 +621,9 @@ void ViewerApp::mesh_panel() {
                               "unless the features field above is changed; Save in the Features panel keeps them as a file.");
     }
     if (ImGui::Button("Apply density and features")) apply_mesh_fields();
-    browser_.path_field("session", session_field_, sizeof session_field_, file_kinds::kSession);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("One JSON file with the mesh path, density, features, n, seed, classes, parameters,\n"
-                          "points, weights, pins and the view; `ccbn sample --session FILE` runs it in batch");
+    browser_.path_field("session", session_field_, sizeof session_field_, file_kinds::kSession,
+                        "One JSON file with the mesh path, density, features, n, seed, classes, parameters,\n"
+                        "points, weights, pins and the view; `ccbn sample --session FILE` runs it in batch");
     if (ImGui::Button("Save session")) report_errors(error_, [&] { save_session(session_field_); });
     ImGui::SameLine();
     if (ImGui::Button("Open session")) report_errors(error_, [&] { open_session(session_field_); });

@@ -60,31 +60,40 @@ void FileBrowser::open(unsigned target, const char* field, const FileKind& kind)
     refresh();
 }
 
+std::vector<std::string> FileBrowser::listed_extensions() const {
+    return all_files_ ? std::vector<std::string>{} : kind_.extensions;
+}
+
+void FileBrowser::show_fields() {
+    copy_into(folder_field_, sizeof folder_field_, folder_);
+    copy_into(name_field_, sizeof name_field_, name_);
+}
+
 void FileBrowser::refresh() {
     try {
-        entries_ = list_folder(folder_, all_files_ ? std::vector<std::string>{} : kind_.extensions);
+        entries_ = list_folder(folder_, listed_extensions());
         error_.clear();
     } catch (const std::exception& e) {
         entries_.clear();
         error_ = e.what();
     }
-    copy_into(folder_field_, sizeof folder_field_, folder_);
-    copy_into(name_field_, sizeof name_field_, name_);
+    show_fields();
 }
 
 void FileBrowser::go_to(const std::string& folder) {
     if (!fs::is_directory(folder)) throw InputError(folder, "no such folder");
     const std::string absolute = absolute_folder(folder);
-    list_folder(absolute, {});  // throws if it cannot be read
+    entries_ = list_folder(absolute, listed_extensions());  // throws before anything changed
     folder_ = absolute;
-    refresh();
+    error_.clear();
+    show_fields();
 }
 
 void FileBrowser::pick(const std::string& name) {
     for (const FolderEntry& e : entries_) {
         if (e.name != name) continue;
         if (e.folder) go_to((fs::path(folder_) / name).string());
-        else name_ = name, refresh();
+        else name_ = name, show_fields();
         return;
     }
     throw std::runtime_error("the dialog shows no '" + name + "' in " + folder_);
@@ -94,9 +103,8 @@ void FileBrowser::confirm() {
     if (name_.empty()) throw std::runtime_error("name a file, or pick one");
     const fs::path path = fs::path(folder_) / name_;
     if (fs::is_directory(path)) {
-        go_to(path.string());
         name_.clear();
-        refresh();
+        go_to(path.string());
         return;
     }
     last_folder_.add(folder_);

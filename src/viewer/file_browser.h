@@ -64,7 +64,10 @@ public:
 
 private:
     void open(unsigned target, const char* field, const FileKind& kind);
+    /// The folder listed again (an unreadable one shows its error).
     void refresh();
+    std::vector<std::string> listed_extensions() const;  ///< the kind's, or none with "all files"
+    void show_fields();  ///< the folder and name fields from folder_ and name_
     void contents();  ///< the dialog's widgets, inside its popup
     void entry_list();
 

@@ -17,8 +17,8 @@
 #include "io/text_lines.h"
 #include "sample_job.h"
 #include "util/errors.h"
-#include "util/output_files.h"
 #include "util/lowercase.h"
+#include "util/output_files.h"
 
 namespace ccbn::cli {
 namespace {

@@ -89,7 +89,7 @@ void ViewerApp::open_mesh(const std::string& path, const Session* session,
     settings_.n = n_field_;
     settings_.seed = static_cast<std::uint64_t>(seed_field_);
     std::optional<live::WarmStart> start;
-    if (session && !session->points.empty()) 
+    if (session && !session->points.empty())
         start = live::WarmStart{session->points, session->weights, session->pinned, session->progress};
     auto live = std::make_unique<live::LiveOptimization>(mesh, settings_, style_, start ? &*start : nullptr);
     live_ = std::move(live);  // the previous run (if any) stops and joins here
@@ -573,7 +573,6 @@ void ViewerApp::panel_tabs() {
 }
 
 void ViewerApp::tab_contents(PanelTab tab) {
-    const std::shared_ptr<const live::Snapshot> newest = live_ ? live_->latest() : nullptr;
     switch (tab) {
         case PanelTab::Mesh:
             mesh_panel();
@@ -589,10 +588,12 @@ void ViewerApp::tab_contents(PanelTab tab) {
             feature_tool_.panel(browser_);
             picked_panel();
             break;
-        case PanelTab::View:
+        case PanelTab::View: {
             view_panel();
+            const std::shared_ptr<const live::Snapshot> newest = live_ ? live_->latest() : nullptr;
             remesh_.panel(mesh_, newest.get(), browser_);
             break;
+        }
     }
 }
 

@@ -3,8 +3,8 @@
 // JSON file that the viewer reopens exactly and `ccbn sample --session`
 // runs in batch. The mesh is named by path (relative to the session file's
 // folder when written so); the density, points, weights and pins are stored
-// in full, with the phase the run had reached, each double with 17 significant digits, so reopening gives the
-// same bits. The viewer's own state (camera, colouring) is kept as an
+// in full, each double with 17 significant digits, so reopening gives the
+// same bits, and with them the phase the run had reached. The viewer's own state (camera, colouring) is kept as an
 // opaque JSON object the core does not read.
 #include <cstdint>
 #include <nlohmann/json.hpp>

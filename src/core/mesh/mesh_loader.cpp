@@ -9,8 +9,8 @@
 #include "io/text_lines.h"
 #include "mesh/polygon_triangulation.h"
 #include "util/errors.h"
-#include "util/parse_number.h"
 #include "util/lowercase.h"
+#include "util/parse_number.h"
 
 namespace ccbn {
 namespace {

@@ -225,7 +225,6 @@ void CapacityOptimizer::resume(const RunProgress& at) {
         case Phase::Randomizing:
             // The weights are those the phase works with: nothing to redo.
             state_.phase = at.phase;
-            state_.phase_iteration = 0;
             break;
         case Phase::Done:
             // A finished run stays finished unless the tolerances it reached

@@ -11,6 +11,7 @@
 #include "render/cached_view.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
+#include "render/gpu_layer.h"
 #include "render/renderer.h"
 #include "optimize/capacity_optimizer.h"
 #include "rpd/restricted_power_diagram.h"
@@ -181,6 +182,7 @@ TEST(HeadlessRendering, AStagedSceneIsCopiedInPiecesAndThenDrawnWhole) {
     const auto old_picture = picture();
     ASSERT_NE(old_picture, new_picture);
 
+    renderer.set_primitives_per_chunk(100);
     renderer.stage_scene(new_scene);
     int pieces = 0;
     while (renderer.upload_piece(10000)) {
@@ -198,6 +200,69 @@ TEST(HeadlessRendering, AStagedSceneIsCopiedInPiecesAndThenDrawnWhole) {
     renderer.stage_scene(std::make_shared<render::Scene>(*new_scene));
     EXPECT_FALSE(renderer.uploading());
     EXPECT_EQ(picture(), new_picture);
+}
+
+TEST(HeadlessRendering, AChunkOfIndexedTrianglesKeepsEveryCornersAttributes) {
+    // Vertices shared within the chunk and beyond it, out of order, with two
+    // attributes of different widths.
+    const std::vector<std::uint32_t> indices = {5, 2, 7, 2, 5, 0, 7, 7, 1, 3, 6, 4};
+    std::vector<float> positions, colors;
+    for (int v = 0; v < 8; ++v) {
+        positions.insert(positions.end(), {float(v), 10.0f + v, 20.0f + v});
+        colors.insert(colors.end(), {-float(v), -2.0f * v});
+    }
+    render::LayerData layer;
+    layer.attributes[0] = {positions.data(), 3};
+    layer.attributes[2] = {colors.data(), 2};
+    layer.vertex_count = 8;
+    layer.indexed = true;
+    layer.indices = indices.data();
+    layer.index_count = indices.size();
+    render::IndexedChunk chunk;
+    chunk.gather(layer, 3, 9);  // triangles 1 and 2
+    EXPECT_EQ(chunk.vertices, (std::vector<std::uint32_t>{0, 1, 2, 5, 7}));
+    ASSERT_EQ(chunk.indices.size(), 6u);
+    EXPECT_TRUE(chunk.attributes[1].empty());
+    for (int k = 0; k < 6; ++k) {
+        const std::uint32_t local = chunk.indices[k], original = indices[3 + k];
+        ASSERT_LT(local, chunk.vertices.size());
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(chunk.attributes[0][3 * local + c], positions[3 * original + c]);
+        for (int c = 0; c < 2; ++c) EXPECT_EQ(chunk.attributes[2][2 * local + c], colors[2 * original + c]);
+    }
+    std::vector<std::uint32_t> broken = indices;
+    broken[4] = 8;
+    layer.indices = broken.data();
+    EXPECT_THROW(chunk.gather(layer, 3, 6), render::GLError);
+}
+
+// The GPU keeps each layer in chunks with their own buffers, the triangles
+// of a chunk re-indexed to the vertices it uses. Cut into chunks of any size,
+// even ones that split a cell's triangles, a scene gives exactly the picture
+// of one chunk per layer, with the mesh's own shared vertices (the whole
+// triangles of a cell) and the cells' pieces alike.
+TEST(HeadlessRendering, ChunksOfAnySizeDrawTheSamePicture) {
+    SurfaceMesh sphere = test::icosphere(3);
+    auto scene = std::make_shared<render::Scene>(sphere_cells(sphere, 60, 4, true));
+    size_t shared = 0;  // triangles on the mesh's own vertices, not a piece's
+    for (std::uint32_t v : scene->surface.indices) shared += v < sphere.positions.size();
+    ASSERT_GT(shared, 300u);
+    ASSERT_LT(shared, scene->surface.indices.size() / 2);
+    const int w = 160, h = 120;
+    headless::OsMesaContext context(w, h);
+    render::Camera camera;
+    camera.fit(scene->bounds_min, scene->bounds_max);
+    render::DrawOptions draw;
+    draw.show_wireframe = true;
+    auto picture = [&](int primitives_per_chunk) {
+        render::Renderer renderer;
+        renderer.set_primitives_per_chunk(primitives_per_chunk);
+        renderer.set_scene(scene);
+        renderer.draw(camera, w, h, draw);
+        return renderer.read_pixels(w, h).rgba;
+    };
+    const auto whole = picture(1 << 30);
+    EXPECT_GT(dark_pixels(whole), 500);
+    for (int per_chunk : {1, 7, 100, 1000}) EXPECT_EQ(picture(per_chunk), whole) << per_chunk << " primitives a chunk";
 }
 
 // Scenes built apart never pass for one another: a second mesh opened in
@@ -312,6 +377,7 @@ TEST(HeadlessRendering, ViewCacheShowsTheOldSceneUntilTheNewOneIsComplete) {
     }
     EXPECT_EQ(renderer.read_pixels(w, h).rgba, old_picture);
     // The new scene is copied to the GPU over some frames, then drawn over some more.
+    renderer.set_primitives_per_chunk(100);
     renderer.stage_scene(new_scene);
     view.set_bytes_per_upload(50000);
     int uploads = 0;

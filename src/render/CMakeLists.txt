@@ -13,6 +13,7 @@ add_library(ccbn_render STATIC
   cached_view.cpp
   camera.cpp
   framebuffer.cpp
+  gpu_layer.cpp
   image.cpp
   offscreen_target.cpp
   renderer.cpp

@@ -15,8 +15,7 @@
 // the view holds still.
 //
 // Before that, a staged scene (Renderer::stage_scene) is copied to the GPU
-// a bounded number of bytes a frame while nothing is being drawn; the copy
-// of a million-cell snapshot took one 200 ms frame.
+// a bounded amount a frame while nothing is being drawn (GpuLayer).
 #include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -57,10 +56,13 @@ private:
     /// Scenes up to this size are redrawn whole when the camera moves (some
     /// 60-80 ms of llvmpipe); larger ones show the preview.
     static constexpr long kPrimitivesDrawnAtOnce = 80000;
-    /// A frame's copy of 24 MiB took 15-20 ms of llvmpipe on this project's
-    /// 2-core machine while the optimizer ran beside it (a million-cell
-    /// snapshot, some 500 MB, in about 20 frames).
-    size_t bytes_per_upload_ = size_t(24) << 20;
+    /// In GpuLayer's cost units (bytes copied, storage allocated counted
+    /// kAllocationCost times more). With a million-cell run going beside it
+    /// on this project's 2-core machine, a frame's upload of 24 MiB took
+    /// 35-50 ms of llvmpipe, of 12 MiB at most 28 ms (bunny00, 7000 frames:
+    /// 2 frames over 50 ms, both by under 5 ms). The run's first snapshot,
+    /// which allocates, was on screen 2.6 s after the load.
+    size_t bytes_per_upload_ = size_t(12) << 20;
 };
 
 }  // namespace ccbn::render

@@ -42,9 +42,11 @@ public:
     /// scene drawn stays the previous one until the last piece is copied.
     /// A scene of the version already drawn needs no copy.
     void stage_scene(SceneHandle scene);
-    /// Copies up to `bytes` more of the staged scene; after the last piece
-    /// it becomes the drawn scene(). True while some of it is left.
-    bool upload_piece(size_t bytes);
+    /// Copies more of the staged scene, whole chunks (GpuLayer) while `cost`
+    /// lasts (bytes copied, allocations counted kAllocationCost times more),
+    /// one at least; after the last it becomes the drawn scene(). True while
+    /// some of it is left.
+    bool upload_piece(size_t cost);
     bool uploading() const { return staged_scene_ != nullptr; }
     /// The scene drawn: complete on the GPU.
     const SceneHandle& scene() const { return scene_; }
@@ -57,6 +59,9 @@ public:
     long primitive_count(const DrawOptions& options) const;
     /// The work bound of a piece, in primitives (triangles, segments, points).
     void set_primitives_per_piece(int primitives) { primitives_per_piece_ = primitives > 0 ? primitives : 1; }
+    /// The GPU storage's unit (GpuLayer), from the next scene staged on; the
+    /// picture does not depend on it.
+    void set_primitives_per_chunk(int primitives) { primitives_per_chunk_ = primitives > 0 ? primitives : 1; }
     void draw_piece(const Camera& camera, int width, int height, const DrawOptions& options, int piece);
     /// The scene's preview (Scene::preview, the bare mesh) alone, for frames
     /// where the camera moves; draw() when the scene has none.
@@ -69,10 +74,9 @@ public:
 
 private:
     struct Gpu;
-    void stage(SceneHandle scene);  ///< into the staged buffers, none copied yet
     void begin_frame(int width, int height, const DrawOptions& options) const;  ///< viewport and clear
     void use_program(const ShaderProgram& program, const Camera& camera, int width, int height) const;
-    const struct GpuArray* layer_array(int layer, const DrawOptions& options) const;
+    const class GpuLayer* layer_array(int layer, const DrawOptions& options) const;
     std::unique_ptr<Gpu> gpu_;
     SceneHandle scene_, staged_scene_;
     std::uint64_t uploaded_version_ = ~0ull;
@@ -83,6 +87,7 @@ private:
     /// With a million-cell optimizer step running beside it, 40K-primitive
     /// frames took 50-80 ms now and then (25 of 9000 frames over 50 ms).
     int primitives_per_piece_ = 30000;
+    int primitives_per_chunk_;
 };
 
 }  // namespace ccbn::render

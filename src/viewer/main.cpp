@@ -105,7 +105,8 @@ void print_frame_times(const ccbn::viewer::ViewerApp& app) {
     double max_ms = times.empty() ? 0 : 1e3 * times.back();
     const auto slow = times.end() - std::upper_bound(times.begin(), times.end(), 0.05);
     std::cout << "ccbn-viewer: " << app.status_line() << " load_ms " << (all.size() > 0 ? 1e3 * all[0] : 0)
-              << " first_frame_ms " << (all.size() > 1 ? 1e3 * all[1] : 0) << " median_frame_ms " << median_ms
+              << " first_frame_ms " << (all.size() > 1 ? 1e3 * all[1] : 0) << " first_picture_ms "
+              << 1e3 * app.first_picture_seconds() << " median_frame_ms " << median_ms
               << " max_frame_ms " << max_ms << " frames_over_50ms " << slow << '\n';
 }
 

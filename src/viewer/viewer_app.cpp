@@ -37,7 +37,7 @@ const char* kColorings[] = {"plain", "cells", "error", "valence", "density", "cl
 
 ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_field_(n), seed_field_(seed) {
     settings_.n = n_field_;
-    last_frame_ = glfwGetTime();
+    started_ = last_frame_ = glfwGetTime();
 }
 
 bool ViewerApp::load_mesh(const std::string& path) {
@@ -206,6 +206,8 @@ void ViewerApp::frame(int width, int height) {
     glClearColor(0.12f, 0.12f, 0.13f, 1.0f);  // under the panels
     glClear(GL_COLOR_BUFFER_BIT);
     view_cache_.draw(renderer_, camera_, view_x_, view_width_, view_height_, draw_);  // redrawn only when something changed
+    if (first_picture_seconds_ < 0 && staged_ && renderer_.scene() == staged_->scene && !view_cache_.busy())
+        first_picture_seconds_ = glfwGetTime() - started_;
     draw_panels(height);
 }
 

@@ -76,6 +76,9 @@ public:
     /// One line: phase, step, capacity error (printed by scripted runs).
     std::string status_line() const;
     const std::vector<double>& frame_times() const { return frame_times_; }
+    /// Seconds from the app's construction to the first snapshot's picture
+    /// complete on screen (negative until then).
+    double first_picture_seconds() const { return first_picture_seconds_; }
     /// Selects the cell under window point (x, y) (from the top left, as the
     /// cursor) for the picked-cell panel; its index, or -1 off the surface.
     int pick(double x, double y);
@@ -221,7 +224,8 @@ private:
     PanelSpare panel_spare_;
     int view_x_ = 0, view_width_ = 1, view_height_ = 1;  ///< the 3D view's rectangle, in framebuffer pixels
     std::vector<double> frame_times_;
-    double last_frame_ = 0;
+    double started_ = 0, last_frame_ = 0;
+    double first_picture_seconds_ = -1;
 };
 
 }  // namespace ccbn::viewer

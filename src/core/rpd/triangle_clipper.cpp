@@ -33,11 +33,11 @@ void TriangleClipper::clip(int t, TriangleBatch& out) {
         int seed = ctx_.vertex_owner[tri[k]];
         if (visited(seed)) continue;
         visited_.push_back(seed);
-        queue_.assign(1, seed);
+        queue_.assign(1, {seed, {-1, -1, -1}});
         while (!queue_.empty()) {
-            int s = queue_.back();
+            const Discovered cell = queue_.back();
             queue_.pop_back();
-            clip_cell(t, s, normal, out);
+            clip_cell(t, cell, normal, out);
         }
     }
 }
@@ -113,7 +113,7 @@ void TriangleClipper::gather_triangle_candidates(const TriangleBound& b) {
 //    nothing. It costs a tenth of a clip and rejects most candidates
 //    when many sites share a triangle (75K sites on the elephant's 5.6K
 //    triangles: 60 of 77 clips per piece cut nothing).
-void TriangleClipper::clip_by_triangle_candidates(int s) {
+void TriangleClipper::clip_by_triangle_candidates(int s, const int* hints) {
     const Vec3& xs = ctx_.sites[s];
     const double ws = ctx_.weights[s];
     double radius_squared = 0;  // R^2: pow_s is convex, so its maximum is at a vertex
@@ -135,17 +135,25 @@ void TriangleClipper::clip_by_triangle_candidates(int s) {
         return true;
     };
     measure();
+    // Clipped first by its likely neighbours, the piece is near its final
+    // shape at once: its smaller R stops the sorted scan sooner and lets the
+    // ball test turn more candidates away. Where many sites share a triangle,
+    // the candidates' order, one for all its sites, cut the piece down slowly
+    // (bunny00, 1M sites: 22 cuts per piece).
+    for (int h = 0; h < 3; ++h)
+        if (hints[h] >= 0 && hints[h] != s && !clip_by(hints[h])) return;
     for (const auto& [lower, j] : candidates_) {
         if (lower >= radius_squared - ws) return;  // sorted: no later candidate can beat s on the piece
-        if (j != s && !clip_by(j)) return;
+        if (j != s && j != hints[0] && j != hints[1] && j != hints[2] && !clip_by(j)) return;
     }
 }
 
-void TriangleClipper::clip_cell(int t, int s, const Vec3& normal, TriangleBatch& out) {
+void TriangleClipper::clip_cell(int t, const Discovered& cell, const Vec3& normal, TriangleBatch& out) {
+    const int s = cell.site;
     front_->assign_triangle(ctx_.mesh, ctx_.positions, t);
     const SiteNeighbourhoods& hoods = ctx_.neighbourhoods;
     if (ctx_.power_tree) {
-        clip_by_triangle_candidates(s);
+        clip_by_triangle_candidates(s, cell.hints);
     } else if (!clip_by_neighbours(s, hoods.begin(s), hoods.count(s), hoods.radius[s])) {
         // Rare: the stored neighbourhood is too small for this piece. Widen
         // the search around s and clip again (clipping twice is harmless).
@@ -159,11 +167,12 @@ void TriangleClipper::clip_cell(int t, int s, const Vec3& normal, TriangleBatch&
     }
     if (front_->empty()) return;
     record_piece(t, s, normal, *front_, out);
-    for (int k = 0; k < front_->size(); ++k) {
+    const int edges = front_->size();
+    for (int k = 0; k < edges; ++k) {
         int j = front_->edge_label[k];
         if (j >= 0 && !visited(j)) {
             visited_.push_back(j);
-            queue_.push_back(j);
+            queue_.push_back({j, {s, front_->edge_label[k == 0 ? edges - 1 : k - 1], front_->edge_label[k + 1 == edges ? 0 : k + 1]}});
         }
     }
 }

@@ -73,9 +73,16 @@ public:
     void clip_run(const int* triangles, int count, TriangleBatch& out);
 
 private:
+    /// A cell to clip, with sites likely to be its neighbours (or -1): the
+    /// site whose piece found it, and the two across that piece's edges
+    /// beside the one they share.
+    struct Discovered {
+        int site;
+        int hints[3];
+    };
     void clip(int t, TriangleBatch& out);
     bool single_owner(int t) const;  ///< one site owns all three corners
-    void clip_cell(int t, int s, const Vec3& normal, TriangleBatch& out);
+    void clip_cell(int t, const Discovered& cell, const Vec3& normal, TriangleBatch& out);
     /// Clips front_ by the neighbours of s in `order`; true once certified.
     bool clip_by_neighbours(int s, const int* order, int count, double radius);
     struct TriangleBound {
@@ -87,14 +94,14 @@ private:
     /// sorted by their lower bound of power over it (into candidates_).
     void gather_triangle_candidates(const TriangleBound& b);
     /// Clips front_ by the triangle's candidates until none left can cut it (always exact).
-    void clip_by_triangle_candidates(int s);
+    void clip_by_triangle_candidates(int s, const int* hints);
     void record_piece(int t, int s, const Vec3& normal, const ClipPolygon& cell, TriangleBatch& out);
     bool visited(int s) const;
     double max_lifted_squared(int s) const;  ///< max over front_'s vertices of |lift(v) - lift_s|^2
 
     const ClipContext& ctx_;
     std::vector<int> visited_;
-    std::vector<int> queue_;
+    std::vector<Discovered> queue_;
     std::vector<int> wide_;
     std::vector<double> wide_squared_;
     std::vector<std::pair<double, int>> candidates_;  ///< power tree: (lower bound over the triangle, site)

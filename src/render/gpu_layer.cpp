@@ -50,7 +50,6 @@ GpuLayer::Chunk& GpuLayer::chunk(int k) {
 void GpuLayer::stage(const LayerData& data, long primitives_per_chunk) {
     data_ = data;
     per_chunk_ = std::max(primitives_per_chunk, 1L);
-    indexed_ = data.indexed;
     const size_t elements = data.indexed ? data.index_count : data.vertex_count;
     primitives_ = static_cast<long>(elements / per_primitive_);
     chunk_count_ = static_cast<int>((primitives_ + per_chunk_ - 1) / per_chunk_);
@@ -99,7 +98,7 @@ void IndexedChunk::gather(const LayerData& layer, size_t begin, size_t end) {
 size_t GpuLayer::upload_chunk(int k) {
     const long first = static_cast<long>(k) * per_chunk_;
     const long primitives = std::min(per_chunk_, primitives_ - first);
-    const bool indexed = indexed_;
+    const bool indexed = data_.indexed;
     const float* attributes[3];
     size_t vertices;
     if (indexed) {
@@ -145,7 +144,7 @@ void GpuLayer::draw(GLenum mode, long first, long count) const {
         const GLsizei n = static_cast<GLsizei>((chunk_end - p) * per_primitive_);
         if (k >= static_cast<int>(chunks_.size())) break;  // not uploaded
         glBindVertexArray(chunks_[k]->vao);
-        if (indexed_)
+        if (data_.indexed)
             glDrawElements(mode, n, GL_UNSIGNED_INT, reinterpret_cast<const void*>(sizeof(std::uint32_t) * from));
         else
             glDrawArrays(mode, from, n);

@@ -82,10 +82,9 @@ private:
 
     int per_primitive_;
     long per_chunk_ = kPrimitivesPerChunk;
-    LayerData data_;
+    LayerData data_;  ///< as staged (draw() reads only whether it is indexed)
     long primitives_ = 0;
     int chunk_count_ = 0, next_chunk_ = 0;
-    bool indexed_ = false;
     std::vector<std::unique_ptr<Chunk>> chunks_;  ///< may hold more than chunk_count_, for later scenes
     IndexedChunk scratch_;  ///< the chunk of indexed triangles being copied
 };

@@ -22,7 +22,7 @@ struct GpuScene {
     /// A vertical strip of quads at the right edge of the view.
     void stage_color_bar(const std::vector<Rgb>& ramp, long primitives_per_chunk);
 
-    /// In upload order: what is drawn first is copied first.
+    /// Every layer, in the order upload_piece copies them (the scene is drawn only once all are).
     std::array<GpuLayer*, 7> layers() {
         return {&surface, &preview, &boundaries, &wireframe, &features, &points, &color_bar};
     }
@@ -58,6 +58,14 @@ LayerData lines(const LineSet& set) {
     LayerData d;
     d.attributes[0] = {floats(set.endpoints), 3};
     d.vertex_count = set.endpoints.size();
+    return d;
+}
+
+LayerData points(const PointCloud& cloud) {
+    LayerData d;
+    d.attributes[0] = {floats(cloud.positions), 3};
+    d.attributes[2] = {floats(cloud.colors), 3};  // no normals: location 1 stays off
+    d.vertex_count = cloud.positions.size();
     return d;
 }
 
@@ -110,11 +118,7 @@ void Renderer::stage_scene(SceneHandle scene) {
     gpu.boundaries.stage(lines(s.cell_boundaries), primitives_per_chunk_);
     gpu.wireframe.stage(lines(s.wireframe), primitives_per_chunk_);
     gpu.features.stage(lines(s.feature_curves), primitives_per_chunk_);
-    LayerData points;
-    points.attributes[0] = {floats(s.points.positions), 3};
-    points.attributes[2] = {floats(s.points.colors), 3};
-    points.vertex_count = s.points.positions.size();
-    gpu.points.stage(points, primitives_per_chunk_);
+    gpu.points.stage(points(s.points), primitives_per_chunk_);
 
     gpu.stage_color_bar(s.color_bar.ramp, primitives_per_chunk_);
 

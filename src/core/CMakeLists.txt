@@ -61,6 +61,7 @@ add_library(ccbn_core STATIC
   remesh/triangle_quality.cpp
   rpd/clip_polygon.cpp
   rpd/lifted_sites.cpp
+  rpd/owner_envelope.cpp
   rpd/polygon_integrals.cpp
   rpd/power_tree.cpp
   rpd/regular_triangulation_neighbourhoods.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rpd/owner_envelope.h"
 #include "rpd/polygon_integrals.h"
 
 namespace ccbn {
@@ -77,24 +78,22 @@ bool TriangleClipper::clip_by_neighbours(int s, const int* order, int count, dou
 }
 
 // No site can own a point of a triangle above the lower envelope there, and
-// the envelope lies below pow_o for each corner owner o, whose maximum over
-// the triangle is at a corner (pow_o is convex). So every site that owns a
-// piece has its lower bound over the triangle's box at most
-// U = min_o max_corner pow_o.
+// the envelope lies below the corner owners' own (owner_envelope.h). So every
+// site that owns a piece has its lower bound over the triangle's box at most
+// that envelope's maximum.
 TriangleClipper::TriangleBound TriangleClipper::triangle_bound(int t) const {
     const Triangle& tri = ctx_.mesh.triangles[t];
     TriangleBound b;
     b.lo = b.hi = ctx_.positions[tri[0]];
     for (int k = 1; k < 3; ++k)
         b.lo = b.lo.cwiseMin(ctx_.positions[tri[k]]), b.hi = b.hi.cwiseMax(ctx_.positions[tri[k]]);
-    b.envelope = INFINITY;
+    Vec3 corners[3], owner_x[3];
+    double owner_w[3];
     for (int k = 0; k < 3; ++k) {
         const int o = ctx_.vertex_owner[tri[k]];
-        double top = -INFINITY;
-        for (int c = 0; c < 3; ++c)
-            top = std::max(top, (ctx_.positions[tri[c]] - ctx_.sites[o]).squaredNorm() - ctx_.weights[o]);
-        b.envelope = std::min(b.envelope, top);
+        corners[k] = ctx_.positions[tri[k]], owner_x[k] = ctx_.sites[o], owner_w[k] = ctx_.weights[o];
     }
+    b.envelope = owner_envelope_maximum(corners, owner_x, owner_w);
     return b;
 }
 

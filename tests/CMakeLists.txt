@@ -38,7 +38,8 @@ gtest_discover_tests(ccbn_threaded_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 
 # Headless pictures through OSMesa.
 add_executable(ccbn_render_tests
-  test_headless_rendering.cpp)
+  test_headless_rendering.cpp
+  test_preview_mesh.cpp)
 target_link_libraries(ccbn_render_tests PRIVATE ccbn_core ccbn_scene ccbn_headless GTest::gtest_main)
 ccbn_warnings(ccbn_render_tests)
 gtest_discover_tests(ccbn_render_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,9 @@
 #include "live/live_optimization.h"
 
+#include <tbb/parallel_invoke.h>
 #include <chrono>
+
+#include "scene/preview_mesh.h"
 
 namespace ccbn::live {
 namespace {
@@ -53,7 +56,10 @@ LiveOptimization::LiveOptimization(std::shared_ptr<const SurfaceMesh> mesh, RunS
     : mesh_(std::move(mesh)), settings_(settings), style_(style) {
     arena_ = std::make_unique<tbb::task_arena>(optimizer_threads(settings_.threads));
     // The first snapshot is published here, so latest() is never empty.
-    arena_->execute([&] { optimizer_ = make_optimizer(settings_, start); });
+    arena_->execute([&] {
+        tbb::parallel_invoke([&] { optimizer_ = make_optimizer(settings_, start); },
+                             [&] { preview_mesh_ = std::make_shared<const SurfaceMesh>(scene::preview_mesh(*mesh_)); });
+    });
     publish();
     thread_ = std::thread([this] { thread_main(); });
 }
@@ -277,6 +283,7 @@ void LiveOptimization::publish(const std::string& error) {
     if (!snapshot->point_class.empty()) data.site_class = &snapshot->point_class;
     if (!snapshot->pinned.empty()) data.pinned = &snapshot->pinned;
     data.features = settings_.features.get();
+    data.preview_mesh = preview_mesh_.get();
     auto scene = std::make_shared<render::Scene>(scene::build_scene(data, style_));
     snapshot->scene = std::move(scene);
     {

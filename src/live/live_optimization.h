@@ -129,6 +129,9 @@ private:
     void publish(const std::string& error = "");
 
     std::shared_ptr<const SurfaceMesh> mesh_;
+    /// The coarse copy drawn while the camera moves; a density edit keeps the
+    /// geometry, so it stays.
+    std::shared_ptr<const SurfaceMesh> preview_mesh_;
     mutable std::mutex mutex_;
     mutable std::condition_variable changed_;
     Pending pending_;  ///< guarded by mutex_

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "scene/colormaps.h"
 #include "util/errors.h"
@@ -25,8 +26,8 @@ std::vector<Vec3> vertex_normals(const SurfaceMesh& mesh) {
     return normals;
 }
 
-/// The mesh itself, plainly shaded with smooth normals: the preview, and the
-/// start of every surface (whose first vertices are the mesh's).
+/// The mesh itself, plainly shaded with smooth normals: the start of every
+/// surface (whose first vertices are the mesh's), and the preview.
 render::TriangleMesh bare_mesh(const SurfaceMesh& mesh, const Rgb& color) {
     render::TriangleMesh bare;
     std::vector<Vec3> normals = vertex_normals(mesh);
@@ -40,8 +41,8 @@ render::TriangleMesh bare_mesh(const SurfaceMesh& mesh, const Rgb& color) {
     return bare;
 }
 
-void add_mesh_surface(const SurfaceMesh& mesh, bool by_density, render::Scene& scene) {
-    scene.surface = scene.preview;
+void add_mesh_surface(const SurfaceMesh& mesh, render::TriangleMesh bare, bool by_density, render::Scene& scene) {
+    scene.surface = std::move(bare);
     if (!by_density) return;
     auto [lo, hi] = std::minmax_element(mesh.density.begin(), mesh.density.end());
     // Adaptive densities span up to 1:100: a log scale shows the whole range.
@@ -103,11 +104,12 @@ bool is_whole_triangle(const RestrictedPowerDiagram& rpd, const CellPiece& piece
 
 /// Whole triangles in one cell reuse the mesh's vertices (a vertex lies in
 /// one cell, so its colour is that cell's); split triangles get their pieces.
-void add_cell_pieces(const SceneData& data, const std::vector<Rgb>& colors, render::Scene& scene) {
+void add_cell_pieces(const SceneData& data, render::TriangleMesh bare, const std::vector<Rgb>& colors,
+                     render::Scene& scene) {
     const RestrictedPowerDiagram& rpd = *data.rpd;
     const SurfaceMesh& mesh = *data.mesh;
-    scene.surface.positions = scene.preview.positions;  // the mesh's vertices first
-    scene.surface.normals = scene.preview.normals;
+    scene.surface.positions = std::move(bare.positions);  // the mesh's vertices first
+    scene.surface.normals = std::move(bare.normals);
     scene.surface.colors.assign(mesh.positions.size(), {0.7f, 0.7f, 0.7f});
     for (const CellPiece& piece : rpd.pieces) {
         if (is_whole_triangle(rpd, piece)) {
@@ -181,11 +183,12 @@ render::Scene build_scene(const SceneData& data, const SceneStyle& style) {
     scene.bounds_min = to_float(lo);
     scene.bounds_max = to_float(hi);
 
-    scene.preview = bare_mesh(mesh, style.plain_color);
+    render::TriangleMesh bare = bare_mesh(mesh, style.plain_color);
+    scene.preview = data.preview_mesh ? bare_mesh(*data.preview_mesh, style.plain_color) : bare;
     bool draw_cells = data.rpd && !data.rpd->pieces.empty() && style.coloring != CellColoring::Plain &&
                       style.coloring != CellColoring::Density;
-    if (draw_cells) add_cell_pieces(data, cell_colors(data, style, scene), scene);
-    else add_mesh_surface(mesh, style.coloring == CellColoring::Density, scene);
+    if (draw_cells) add_cell_pieces(data, std::move(bare), cell_colors(data, style, scene), scene);
+    else add_mesh_surface(mesh, std::move(bare), style.coloring == CellColoring::Density, scene);
     if (data.rpd) add_cell_boundaries(*data.rpd, scene);
     add_wireframe(mesh, scene);
     if (data.features) add_features(mesh, *data.features, scene);

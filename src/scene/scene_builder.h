@@ -31,6 +31,9 @@ struct SceneData {
     const std::vector<int>* site_class = nullptr;         ///< optional
     const std::vector<char>* pinned = nullptr;            ///< optional: pinned sites are drawn red
     const FeatureCurves* features = nullptr;              ///< optional: curves as lines, corners as points
+    /// Optional: the coarse copy of the mesh (preview_mesh) shown while the
+    /// camera moves; without it the mesh itself.
+    const SurfaceMesh* preview_mesh = nullptr;
 };
 
 render::Scene build_scene(const SceneData& data, const SceneStyle& style);

@@ -95,19 +95,29 @@ bool write_panel_screenshot(ccbn::viewer::ViewerApp& app, const ccbn::viewer::Vi
     }
 }
 
-void print_frame_times(const ccbn::viewer::ViewerApp& app) {
+double median_ms(std::vector<double> seconds) {
+    if (seconds.empty()) return 0;
+    std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
+    return 1e3 * seconds[seconds.size() / 2];
+}
+
+/// `orbit_from`: the first frame in which the camera turned (-1: none).
+void print_frame_times(const ccbn::viewer::ViewerApp& app, int orbit_from) {
     // The first two are the load (the app's construction to the first frame)
     // and the first frame, which copies the first snapshot to the GPU.
     const std::vector<double>& all = app.frame_times();
     std::vector<double> times(all.begin() + std::min<size_t>(2, all.size()), all.end());
     std::sort(times.begin(), times.end());
-    double median_ms = times.empty() ? 0 : 1e3 * times[times.size() / 2];
     double max_ms = times.empty() ? 0 : 1e3 * times.back();
     const auto slow = times.end() - std::upper_bound(times.begin(), times.end(), 0.05);
     std::cout << "ccbn-viewer: " << app.status_line() << " load_ms " << (all.size() > 0 ? 1e3 * all[0] : 0)
               << " first_frame_ms " << (all.size() > 1 ? 1e3 * all[1] : 0) << " first_picture_ms "
-              << 1e3 * app.first_picture_seconds() << " median_frame_ms " << median_ms
-              << " max_frame_ms " << max_ms << " frames_over_50ms " << slow << '\n';
+              << 1e3 * app.first_picture_seconds() << " median_frame_ms " << median_ms(times)
+              << " max_frame_ms " << max_ms << " frames_over_50ms " << slow;
+    // Frame k is all[k + 1], after the load.
+    if (orbit_from >= 0 && static_cast<size_t>(orbit_from) + 1 < all.size())
+        std::cout << " orbit_median_frame_ms " << median_ms({all.begin() + orbit_from + 1, all.end()});
+    std::cout << '\n';
 }
 
 /// A scripted click: the cell picked and how long the pick took.
@@ -156,7 +166,7 @@ bool advance_script(ccbn::viewer::ViewerScript& script, ccbn::viewer::ViewerApp&
         status = 1;
         return false;
     }
-    print_frame_times(app);
+    print_frame_times(app, -1);
     return false;
 }
 
@@ -192,7 +202,7 @@ int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerSc
             if (auto shot = app.take_panel_screenshot()) write_panel_screenshot(app, *shot);
             if (script && !advance_script(*script, app, status)) break;
             if (args.frames > 0 && frame + 1 >= args.frames) {
-                print_frame_times(app);  // before the screenshot's own frame
+                print_frame_times(app, args.orbit != 0 ? (args.frames + 1) / 2 : -1);  // before the screenshot's own frame
                 if (!args.pick.empty()) print_pick(app, args.pick[0], args.pick[1]);
                 if (!args.screenshot.empty()) {
                     const auto [w, h] = args.screenshot_pixels;

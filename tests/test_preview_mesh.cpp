@@ -7,6 +7,7 @@
 #include <map>
 
 #include "scene/preview_mesh.h"
+#include "scene/remesh_scene.h"
 #include "scene/scene_builder.h"
 #include "test_meshes.h"
 
@@ -102,6 +103,18 @@ TEST(PreviewMesh, TheSceneShowsItWhileTheSurfaceStaysWhole) {
     EXPECT_EQ(previewed.preview.positions.size(), coarse.positions.size());
     EXPECT_EQ(previewed.surface.indices, plain.surface.indices);
     EXPECT_EQ(previewed.surface.positions, plain.surface.positions);
+}
+
+TEST(PreviewMesh, ARemeshShowsItWhileItsTrianglesStayWhole) {
+    const SurfaceMesh sphere = test::icosphere(4);
+    const SurfaceMesh coarse = scene::preview_mesh(sphere, 500);
+    const auto angle = scene::RemeshColoring::MinAngle;
+    const render::Scene plain = scene::build_remesh_scene(sphere.positions, sphere.triangles, angle);
+    const render::Scene previewed = scene::build_remesh_scene(sphere.positions, sphere.triangles, angle, &coarse);
+    EXPECT_EQ(plain.preview.indices.size(), 3 * size_t(sphere.triangle_count()));
+    EXPECT_EQ(previewed.preview.indices.size(), 3 * size_t(coarse.triangle_count()));
+    EXPECT_EQ(previewed.surface.positions, plain.surface.positions);
+    EXPECT_EQ(previewed.surface.colors, plain.surface.colors);
 }
 
 }  // namespace

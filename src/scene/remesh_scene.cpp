@@ -6,6 +6,7 @@
 
 #include "remesh/triangle_quality.h"
 #include "scene/colormaps.h"
+#include "scene/scene_builder.h"
 #include "util/errors.h"
 
 namespace ccbn::scene {
@@ -26,7 +27,7 @@ RemeshColoring parse_remesh_coloring(const std::string& name) {
 
 // Three vertices of its own per triangle: flat normals, and a colour per triangle.
 render::Scene build_remesh_scene(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
-                                 RemeshColoring coloring) {
+                                 RemeshColoring coloring, const SurfaceMesh* preview) {
     render::Scene scene;
     if (positions.empty()) return scene;
     Vec3 lo = positions[0], hi = lo;
@@ -56,7 +57,7 @@ render::Scene build_remesh_scene(const std::vector<Vec3>& positions, const std::
             scene.wireframe.endpoints.push_back(to_float(positions[t[(k + 1) % 3]]));
         }
     }
-    scene.preview = scene.surface;
+    scene.preview = preview ? bare_mesh(*preview, plain) : scene.surface;
     for (const Vec3& p : positions) {
         scene.points.positions.push_back(to_float(p));
         scene.points.colors.push_back({0.12f, 0.12f, 0.14f});

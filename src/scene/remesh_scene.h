@@ -16,7 +16,9 @@ enum class RemeshColoring { Plain, MinAngle, Valence };
 RemeshColoring parse_remesh_coloring(const std::string& name);
 
 /// Flat-shaded triangles, the edges as the wireframe, the vertices as points.
+/// `preview`: the coarse copy shown while the camera moves (preview_mesh);
+/// without it the triangles themselves.
 render::Scene build_remesh_scene(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
-                                 RemeshColoring coloring);
+                                 RemeshColoring coloring, const SurfaceMesh* preview = nullptr);
 
 }  // namespace ccbn::scene

@@ -26,8 +26,8 @@ std::vector<Vec3> vertex_normals(const SurfaceMesh& mesh) {
     return normals;
 }
 
-/// The mesh itself, plainly shaded with smooth normals: the start of every
-/// surface (whose first vertices are the mesh's), and the preview.
+}  // namespace
+
 render::TriangleMesh bare_mesh(const SurfaceMesh& mesh, const Rgb& color) {
     render::TriangleMesh bare;
     std::vector<Vec3> normals = vertex_normals(mesh);
@@ -40,6 +40,8 @@ render::TriangleMesh bare_mesh(const SurfaceMesh& mesh, const Rgb& color) {
         for (int v : t) bare.indices.push_back(static_cast<std::uint32_t>(v));
     return bare;
 }
+
+namespace {
 
 void add_mesh_surface(const SurfaceMesh& mesh, render::TriangleMesh bare, bool by_density, render::Scene& scene) {
     scene.surface = std::move(bare);

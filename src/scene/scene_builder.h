@@ -38,4 +38,8 @@ struct SceneData {
 
 render::Scene build_scene(const SceneData& data, const SceneStyle& style);
 
+/// The mesh itself, plainly shaded with smooth normals: the start of every
+/// surface (whose first vertices are the mesh's), and the preview.
+render::TriangleMesh bare_mesh(const SurfaceMesh& mesh, const render::Rgb& color);
+
 }  // namespace ccbn::scene

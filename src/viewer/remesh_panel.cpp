@@ -5,6 +5,7 @@
 
 #include "panel_layout.h"
 #include "io/triangle_mesh_writer.h"
+#include "scene/preview_mesh.h"
 #include "util/errors.h"
 #include "util/output_files.h"
 
@@ -25,8 +26,12 @@ void RemeshPanel::start(std::shared_ptr<const SurfaceMesh> mesh, const live::Sna
         Result result;
         result.remesh = remesh_from_points(*mesh, points, weights, targets,
                                            remesh_features(*mesh, features ? *features : FeatureCurves()));
-        result.scene = std::make_shared<const render::Scene>(
-            scene::build_remesh_scene(result.remesh.positions, result.remesh.triangles, coloring));
+        SurfaceMesh remeshed;
+        remeshed.positions = result.remesh.positions;
+        remeshed.triangles = result.remesh.triangles;
+        result.preview = std::make_shared<const SurfaceMesh>(scene::preview_mesh(remeshed));
+        result.scene = std::make_shared<const render::Scene>(scene::build_remesh_scene(
+            result.remesh.positions, result.remesh.triangles, coloring, result.preview.get()));
         return result;
     });
     message_.clear();
@@ -37,6 +42,7 @@ void RemeshPanel::poll() {
     try {
         Result result = job_.get();
         remesh_ = std::move(result.remesh);
+        preview_ = std::move(result.preview);
         scene_ = std::move(result.scene);
     } catch (const std::exception& e) {
         message_ = e.what();
@@ -48,7 +54,7 @@ void RemeshPanel::set_coloring(scene::RemeshColoring coloring) {
         if (kColorings[k] == coloring) coloring_ = k;
     if (remesh_)
         scene_ = std::make_shared<const render::Scene>(
-            scene::build_remesh_scene(remesh_->positions, remesh_->triangles, kColorings[coloring_]));
+            scene::build_remesh_scene(remesh_->positions, remesh_->triangles, kColorings[coloring_], preview_.get()));
 }
 
 void RemeshPanel::save(const std::string& path) const {
@@ -59,6 +65,7 @@ void RemeshPanel::save(const std::string& path) const {
 
 void RemeshPanel::clear() {
     remesh_.reset();
+    preview_.reset();
     scene_.reset();
 }
 

@@ -38,10 +38,12 @@ public:
 private:
     struct Result {
         Remesh remesh;
+        std::shared_ptr<const SurfaceMesh> preview;  ///< made once, kept for every colouring
         render::SceneHandle scene;
     };
     std::future<Result> job_;
     std::optional<Remesh> remesh_;
+    std::shared_ptr<const SurfaceMesh> preview_;
     render::SceneHandle scene_;
     bool show_ = true;
     int coloring_ = 1;  ///< index into the panel's colourings: plain, angle, valence

@@ -35,6 +35,16 @@ TEST(PreviewMesh, AMeshSmallEnoughIsCopiedAsItIs) {
     EXPECT_EQ(preview.triangles, sphere.triangles);
 }
 
+TEST(PreviewMesh, ASurfaceWithoutExtentIsCopied) {
+    // Every corner at one point: no grid to cluster on, and nothing to draw anyway.
+    SurfaceMesh point;
+    point.positions.assign(3, Vec3(1, 2, 3));
+    point.triangles.assign(4, Triangle{0, 1, 2});
+    const SurfaceMesh preview = scene::preview_mesh(point, 2);
+    EXPECT_EQ(preview.positions, point.positions);
+    EXPECT_EQ(preview.triangles, point.triangles);
+}
+
 TEST(PreviewMesh, ACoarseSphereKeepsToTheSphereWithoutHoles) {
     const SurfaceMesh sphere = test::icosphere(5);  // 20480 triangles
     const SurfaceMesh preview = scene::preview_mesh(sphere, 2000);

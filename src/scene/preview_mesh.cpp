@@ -87,14 +87,15 @@ std::vector<Vec3> cluster_points(const SurfaceMesh& mesh, const Clustering& c, d
 
 SurfaceMesh preview_mesh(const SurfaceMesh& mesh, int max_triangles) {
     SurfaceMesh coarse;
-    if (mesh.triangle_count() <= max_triangles) {
-        coarse.positions = mesh.positions;
+    Vec3 lo = Vec3::Zero(), hi = lo;
+    if (!mesh.positions.empty()) lo = hi = mesh.positions[0];
+    for (const Vec3& p : mesh.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const double extent = (hi - lo).maxCoeff();
+    if (mesh.triangle_count() <= max_triangles || !(extent > 0 && std::isfinite(extent))) {
+        coarse.positions = mesh.positions;  // nothing to gain, or no grid to lay
         coarse.triangles = mesh.triangles;
         return coarse;
     }
-    Vec3 lo = mesh.positions[0], hi = lo;
-    for (const Vec3& p : mesh.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    const double extent = (hi - lo).maxCoeff();
     // A closed surface clustered on cells of side h has about 2 A / h^2
     // triangles; the guess is refined by what a pass gives.
     double cell = std::max(std::sqrt(2 * surface_area(mesh) / std::max(max_triangles, 1)), extent * 0x1p-20);

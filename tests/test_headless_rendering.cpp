@@ -441,6 +441,35 @@ TEST(HeadlessRendering, AMovingCameraShowsThePreviewThenTheWholeScene) {
     }
 }
 
+TEST(HeadlessRendering, TheFirstSceneIsCopiedWhileTheCameraMoves) {
+    // A new snapshot waits for the camera to hold still, since there is a
+    // picture to show meanwhile. The first one has none: a user who turns the
+    // view as soon as a mesh loads must not look at an empty window.
+    SurfaceMesh sphere = test::icosphere(3);
+    auto scene = std::make_shared<render::Scene>(sphere_cells(sphere, 150, 1, true));
+    const int w = 160, h = 120;
+    headless::OsMesaContext context(w, h);
+    render::Renderer renderer;
+    render::Camera camera;
+    render::DrawOptions draw;
+    camera.fit(scene->bounds_min, scene->bounds_max);
+    renderer.set_primitives_per_chunk(100);
+    renderer.stage_scene(scene);
+    render::CachedView view;
+    view.set_bytes_per_upload(20000);
+    int frames = 0;
+    for (; renderer.uploading() && frames < 1000; ++frames) {
+        camera.orbit(0.01f, 0);
+        view.draw(renderer, camera, 0, w, h, draw);
+    }
+    EXPECT_GT(frames, 3) << "copied in pieces";
+    ASSERT_FALSE(renderer.uploading()) << "still not on the GPU after " << frames << " frames of a moving camera";
+    camera.orbit(0.01f, 0);
+    view.draw(renderer, camera, 0, w, h, draw);
+    while (view.busy()) view.draw(renderer, camera, 0, w, h, draw);
+    EXPECT_GT(covered_share(renderer.read_pixels(w, h)), 0.2);
+}
+
 TEST(HeadlessRendering, ErrorHeatmapIsUniformAfterConvergenceAndNotBefore) {
     // Cells coloured by relative capacity error on a fixed +-1% scale: white
     // is on target. Random points give strongly coloured cells; the

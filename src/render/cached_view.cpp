@@ -49,6 +49,9 @@ void CachedView::draw(Renderer& renderer, const Camera& camera, int x, int width
         redraws_ = 0;  // force a draw into the new buffers
     }
     if (!same_view(camera, width, height, options)) {
+        // A new scene waits for the camera to hold still, as there is a
+        // picture meanwhile; the first has none, so it is copied regardless.
+        if (!renderer.scene() && renderer.uploading()) renderer.upload_piece(bytes_per_upload_);
         glBindFramebuffer(GL_FRAMEBUFFER, front_.id());  // at once
         if (renderer.primitive_count(options) <= kPrimitivesDrawnAtOnce) {
             renderer.draw(camera, width, height, options);

@@ -15,7 +15,8 @@
 // the view holds still.
 //
 // Before that, a staged scene (Renderer::stage_scene) is copied to the GPU
-// a bounded amount a frame while nothing is being drawn (GpuLayer).
+// a bounded amount a frame while nothing is being drawn (GpuLayer); the
+// first scene also while the camera moves, as there is nothing else to show.
 #include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>

@@ -16,6 +16,7 @@ add_executable(ccbn_tests
   test_remesh.cpp
   test_restricted_power_diagram.cpp
   test_owner_envelope.cpp
+  test_power_tree.cpp
   test_session_file.cpp
   test_rpd_threads.cpp
   test_spatial_order.cpp

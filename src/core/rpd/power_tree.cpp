@@ -27,7 +27,7 @@ PowerTree::PowerTree(const std::vector<Vec3>& sites, const std::vector<double>& 
 
 void PowerTree::pack_sites() {
     packed_.resize(order_.size());
-    for (size_t k = 0; k < order_.size(); ++k) packed_[k] = {sites_[order_[k]], weights_[order_[k]]};
+    for (size_t k = 0; k < order_.size(); ++k) packed_[k] = {sites_[order_[k]], weights_[order_[k]], order_[k]};
 }
 
 // Node `index` gets its subtree's nodes right after it, the left child's
@@ -85,7 +85,7 @@ int PowerTree::nearest(const Vec3& x, int guess, std::vector<std::pair<double, i
         if (node_bound > best) continue;
         const Node& leaf = nodes_[k];
         for (int i = leaf.begin; i < leaf.end; ++i) {
-            const int j = order_[i];
+            const int j = packed_[i].index;
             const double power = (x - packed_[i].x).squaredNorm() - packed_[i].w;
             if (power < best || (power == best && (best_site < 0 || j < best_site))) best = power, best_site = j;
         }
@@ -93,8 +93,8 @@ int PowerTree::nearest(const Vec3& x, int guess, std::vector<std::pair<double, i
     return best_site;
 }
 
-void PowerTree::collect(const Vec3& box_lo, const Vec3& box_hi, double bound, std::vector<std::pair<double, int>>& out,
-                        std::vector<int>& stack) const {
+void PowerTree::collect_leaves(const Vec3& box_lo, const Vec3& box_hi, double bound, std::vector<int>& leaves,
+                               std::vector<int>& stack) const {
     if (nodes_.empty()) return;
     stack.assign(1, 0);
     while (!stack.empty()) {
@@ -102,14 +102,22 @@ void PowerTree::collect(const Vec3& box_lo, const Vec3& box_hi, double bound, st
         stack.pop_back();
         if (node_bound(k, box_lo, box_hi) > bound) continue;
         const Node& node = nodes_[k];
-        if (node.left >= 0) {
+        if (node.left < 0) {
+            leaves.push_back(k);
+        } else {
             stack.push_back(node.right);
             stack.push_back(node.left);
-            continue;
         }
-        for (int i = node.begin; i < node.end; ++i) {
+    }
+}
+
+void PowerTree::collect_from_leaves(const std::vector<int>& leaves, const Vec3& box_lo, const Vec3& box_hi,
+                                    double bound, std::vector<std::pair<double, int>>& out) const {
+    for (const int k : leaves) {
+        if (node_bound(k, box_lo, box_hi) > bound) continue;
+        for (int i = nodes_[k].begin; i < nodes_[k].end; ++i) {
             const double lower = box_distance_squared(box_lo, box_hi, packed_[i].x, packed_[i].x) - packed_[i].w;
-            if (lower <= bound) out.emplace_back(lower, order_[i]);
+            if (lower <= bound) out.emplace_back(lower, packed_[i].index);
         }
     }
 }

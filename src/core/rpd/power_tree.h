@@ -24,7 +24,7 @@ public:
 
     PowerTree(const std::vector<Vec3>& sites, const std::vector<double>& weights);
 
-    static constexpr int kLeafSize = 16;
+    static constexpr int kLeafSize = 8;
 
     /// Lower bound of pow_j over a box, for every j in node k.
     double node_bound(int k, const Vec3& box_lo, const Vec3& box_hi) const;
@@ -34,21 +34,29 @@ public:
     /// search up; `stack` is scratch space.
     int nearest(const Vec3& x, int guess, std::vector<std::pair<double, int>>& stack) const;
 
-    /// Every site j whose lower bound of pow_j over the box, |box - x_j|^2 - w_j,
-    /// is at most `bound`, as (lower bound, j) pairs appended to `out`.
-    void collect(const Vec3& box_lo, const Vec3& box_hi, double bound, std::vector<std::pair<double, int>>& out,
-                 std::vector<int>& stack) const;
+    /// Every leaf whose node_bound over the box is at most `bound`, appended
+    /// to `leaves`: they hold every site j whose lower bound of pow_j over
+    /// the box, |box - x_j|^2 - w_j, is at most `bound`.
+    void collect_leaves(const Vec3& box_lo, const Vec3& box_hi, double bound, std::vector<int>& leaves,
+                        std::vector<int>& stack) const;
+
+    /// Every site j of the given leaves whose lower bound of pow_j over the
+    /// box is at most `bound`, as (lower bound, j) pairs appended to `out`.
+    /// Leaves found for a larger box (and bound) give all of them.
+    void collect_from_leaves(const std::vector<int>& leaves, const Vec3& box_lo, const Vec3& box_hi, double bound,
+                             std::vector<std::pair<double, int>>& out) const;
 
 private:
     void build(int index, int begin, int end);
 
-    /// The sites in tree order, so that a leaf's are read in one sweep
-    /// rather than looked up one by one through order_ (the searches from
-    /// a million mesh triangles spent a quarter of a diagram's clipping in
-    /// the tree).
+    /// The sites with their weights and indices in tree order, so that a
+    /// leaf's are read in one sweep rather than looked up one by one through
+    /// order_ (the searches from a million mesh triangles spent a quarter of
+    /// a diagram's clipping in the tree).
     struct PackedSite {
         Vec3 x;
         double w;
+        int index;
     };
     void pack_sites();
 

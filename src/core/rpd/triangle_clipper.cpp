@@ -9,7 +9,11 @@
 namespace ccbn {
 
 void TriangleClipper::clip_run(const int* triangles, int count, TriangleBatch& out) {
-    for (int k = 0; k < count; ++k) clip(triangles[k], out);
+    for (int first = 0; first < count; first += kBlockTriangles) {
+        const int size = std::min(kBlockTriangles, count - first);
+        if (ctx_.power_tree) gather_block_candidates(triangles + first, size);
+        for (int k = 0; k < size; ++k) clip(triangles[first + k], k, out);
+    }
 }
 
 bool TriangleClipper::single_owner(int t) const {
@@ -18,7 +22,7 @@ bool TriangleClipper::single_owner(int t) const {
     return o0 == ctx_.vertex_owner[tri[1]] && o0 == ctx_.vertex_owner[tri[2]];
 }
 
-void TriangleClipper::clip(int t, TriangleBatch& out) {
+void TriangleClipper::clip(int t, int slot, TriangleBatch& out) {
     const Triangle& tri = ctx_.mesh.triangles[t];
     if (single_owner(t)) {
         // Power cells are convex in space: a triangle whose corners one site
@@ -28,7 +32,7 @@ void TriangleClipper::clip(int t, TriangleBatch& out) {
         return;
     }
     const Vec3 normal = triangle_normal(ctx_.mesh, t);
-    if (ctx_.power_tree) gather_triangle_candidates(triangle_bound(t));
+    if (ctx_.power_tree) select_triangle_candidates(block_bounds_[slot]);
     visited_.clear();
     for (int k = 0; k < 3; ++k) {
         int seed = ctx_.vertex_owner[tri[k]];
@@ -97,9 +101,31 @@ TriangleClipper::TriangleBound TriangleClipper::triangle_bound(int t) const {
     return b;
 }
 
-void TriangleClipper::gather_triangle_candidates(const TriangleBound& b) {
+// One search for the block's box and largest envelope finds every leaf
+// that any of its triangles' own search would: a node's lower bound over the
+// block's box is at most its bound over each triangle's box, in floating
+// point too (the box's sides are the triangles' own coordinates). At a
+// million sites, a search per triangle was a fifth of a diagram's work.
+void TriangleClipper::gather_block_candidates(const int* triangles, int count) {
+    block_leaves_.clear();
+    Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+    double envelope = -INFINITY;
+    bool any = false;
+    for (int k = 0; k < count; ++k) {
+        if (single_owner(triangles[k])) continue;
+        const TriangleBound& b = block_bounds_[k] = triangle_bound(triangles[k]);
+        lo = lo.cwiseMin(b.lo), hi = hi.cwiseMax(b.hi);
+        envelope = std::max(envelope, b.envelope);
+        any = true;
+    }
+    if (any) ctx_.power_tree->collect_leaves(lo, hi, envelope, block_leaves_, stack_);
+}
+
+// The same tests and the same numbers as a search of the tree for this
+// triangle alone, so the same candidates in the same order.
+void TriangleClipper::select_triangle_candidates(const TriangleBound& b) {
     candidates_.clear();
-    ctx_.power_tree->collect(b.lo, b.hi, b.envelope, candidates_, stack_);
+    ctx_.power_tree->collect_from_leaves(block_leaves_, b.lo, b.hi, b.envelope, candidates_);
     std::sort(candidates_.begin(), candidates_.end());  // by lower bound, ties by index
 }
 

@@ -80,7 +80,8 @@ private:
         int site;
         int hints[3];
     };
-    void clip(int t, TriangleBatch& out);
+    /// Clips triangle t, the `slot`-th of the current block.
+    void clip(int t, int slot, TriangleBatch& out);
     bool single_owner(int t) const;  ///< one site owns all three corners
     void clip_cell(int t, const Discovered& cell, const Vec3& normal, TriangleBatch& out);
     /// Clips front_ by the neighbours of s in `order`; true once certified.
@@ -90,9 +91,15 @@ private:
         double envelope;  ///< an upper bound of the power envelope over the triangle
     };
     TriangleBound triangle_bound(int t) const;
-    /// The power tree's sites that may own part of the triangle with bound b,
+    /// Triangles that share one search of the power tree: consecutive in
+    /// the surface's spatial order, so they lie close together.
+    static constexpr int kBlockTriangles = 8;
+    /// The bounds of the block's triangles that need clipping, and the
+    /// tree's leaves that may own part of any of them (into block_leaves_).
+    void gather_block_candidates(const int* triangles, int count);
+    /// The block's sites that may own part of the triangle with bound b,
     /// sorted by their lower bound of power over it (into candidates_).
-    void gather_triangle_candidates(const TriangleBound& b);
+    void select_triangle_candidates(const TriangleBound& b);
     /// Clips front_ by the triangle's candidates until none left can cut it (always exact).
     void clip_by_triangle_candidates(int s, const int* hints);
     void record_piece(int t, int s, const Vec3& normal, const ClipPolygon& cell, TriangleBatch& out);
@@ -104,6 +111,8 @@ private:
     std::vector<Discovered> queue_;
     std::vector<int> wide_;
     std::vector<double> wide_squared_;
+    TriangleBound block_bounds_[kBlockTriangles];
+    std::vector<int> block_leaves_;
     std::vector<std::pair<double, int>> candidates_;  ///< power tree: (lower bound over the triangle, site)
     std::vector<int> stack_;
     ClipPolygon buffers_[2];

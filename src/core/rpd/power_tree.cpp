@@ -27,7 +27,7 @@ PowerTree::PowerTree(const std::vector<Vec3>& sites, const std::vector<double>& 
 
 void PowerTree::pack_sites() {
     packed_.resize(order_.size());
-    for (size_t k = 0; k < order_.size(); ++k) packed_[k] = {sites_[order_[k]], weights_[order_[k]], order_[k]};
+    for (size_t k = 0; k < order_.size(); ++k) packed_[k] = {sites_[order_[k]], weights_[order_[k]]};
 }
 
 // Node `index` gets its subtree's nodes right after it, the left child's
@@ -85,7 +85,7 @@ int PowerTree::nearest(const Vec3& x, int guess, std::vector<std::pair<double, i
         if (node_bound > best) continue;
         const Node& leaf = nodes_[k];
         for (int i = leaf.begin; i < leaf.end; ++i) {
-            const int j = packed_[i].index;
+            const int j = order_[i];
             const double power = (x - packed_[i].x).squaredNorm() - packed_[i].w;
             if (power < best || (power == best && (best_site < 0 || j < best_site))) best = power, best_site = j;
         }
@@ -115,10 +115,16 @@ void PowerTree::collect_from_leaves(const std::vector<int>& leaves, const Vec3& 
                                     double bound, std::vector<std::pair<double, int>>& out) const {
     for (const int k : leaves) {
         if (node_bound(k, box_lo, box_hi) > bound) continue;
-        for (int i = nodes_[k].begin; i < nodes_[k].end; ++i) {
+        // Branch-free: about a third of the sites pass, in no pattern.
+        const int begin = nodes_[k].begin, count = nodes_[k].end - begin;
+        size_t size = out.size();
+        out.resize(size + count);
+        for (int i = begin; i < begin + count; ++i) {
             const double lower = box_distance_squared(box_lo, box_hi, packed_[i].x, packed_[i].x) - packed_[i].w;
-            if (lower <= bound) out.emplace_back(lower, packed_[i].index);
+            out[size] = {lower, order_[i]};
+            size += lower <= bound;
         }
+        out.resize(size);
     }
 }
 

@@ -49,14 +49,13 @@ public:
 private:
     void build(int index, int begin, int end);
 
-    /// The sites with their weights and indices in tree order, so that a
+    /// The sites with their weights in tree order, so that a
     /// leaf's are read in one sweep rather than looked up one by one through
     /// order_ (the searches from a million mesh triangles spent a quarter of
     /// a diagram's clipping in the tree).
     struct PackedSite {
         Vec3 x;
         double w;
-        int index;
     };
     void pack_sites();
 

@@ -24,8 +24,9 @@ Clustering cluster_vertices(const SurfaceMesh& mesh, const Vec3& origin, double 
         const Vec3 i = ((mesh.positions[v] - origin) / cell).array().floor();
         // 21 bits an axis: the cell is never below 2^-20 of the box's extent.
         const std::int64_t key = (std::int64_t(i.x()) << 42) | (std::int64_t(i.y()) << 21) | std::int64_t(i.z());
-        c.cluster_of[v] = by_cell.try_emplace(key, c.clusters).first->second;
-        if (c.cluster_of[v] == c.clusters) ++c.clusters;
+        const auto [entry, inserted] = by_cell.try_emplace(key, c.clusters);
+        c.cluster_of[v] = entry->second;
+        c.clusters += inserted;
     }
     return c;
 }

@@ -24,6 +24,9 @@ public:
 
     PowerTree(const std::vector<Vec3>& sites, const std::vector<double>& weights);
 
+    /// Smaller leaves prune the clipping's candidate searches finer: 8
+    /// against 16 took 1.5% fewer instructions for a diagram of 250K random
+    /// sites on a 300K-face bunny (callgrind, one thread); 4 took 1.5% more.
     static constexpr int kLeafSize = 8;
 
     /// Lower bound of pow_j over a box, for every j in node k.
@@ -49,10 +52,10 @@ public:
 private:
     void build(int index, int begin, int end);
 
-    /// The sites with their weights in tree order, so that a
-    /// leaf's are read in one sweep rather than looked up one by one through
-    /// order_ (the searches from a million mesh triangles spent a quarter of
-    /// a diagram's clipping in the tree).
+    /// The sites in tree order, so that a leaf's are read in one sweep
+    /// rather than looked up one by one through order_ (the searches from
+    /// a million mesh triangles spent a quarter of a diagram's clipping in
+    /// the tree).
     struct PackedSite {
         Vec3 x;
         double w;

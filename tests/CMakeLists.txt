@@ -12,6 +12,7 @@ add_executable(ccbn_tests
   test_point_set_io.cpp
   test_optimizer.cpp
   test_newton_direction.cpp
+  test_single_precision_factor.cpp
   test_weight_system_solver.cpp
   test_remesh.cpp
   test_restricted_power_diagram.cpp
@@ -22,7 +23,7 @@ add_executable(ccbn_tests
   test_spatial_order.cpp
   test_surface_projector.cpp)
 # OpenMesh: an independent reader the mesh loading tests compare with.
-target_link_libraries(ccbn_tests PRIVATE ccbn_core ccbn::openmesh TBB::tbb GTest::gtest_main)
+target_link_libraries(ccbn_tests PRIVATE ccbn_core ccbn::openmesh ccbn::cholmod TBB::tbb GTest::gtest_main)
 target_compile_definitions(ccbn_tests PRIVATE
   CCBN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   CCBN_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")

@@ -66,6 +66,7 @@ nlohmann::json optimizer_report(const OptimizerState& s, const OptimizerParams& 
           {"line_search_halvings", s.line_search_halvings},
           {"factorizations", s.solves.factorizations},
           {"preconditioned_solves", s.solves.preconditioned_solves},
+          {"single_precision_factors", s.solves.single_precision_factors},
           {"cg_iterations", s.solves.cg_iterations},
           {"bridges", s.bridges}}},
         {"timings",

@@ -7,6 +7,7 @@ namespace ccbn {
 struct WeightSolverStats {
     int factorizations = 0;         ///< Cholesky factorizations of the weight Hessian
     int preconditioned_solves = 0;  ///< Newton systems solved by CG with an earlier factor
+    int single_precision_factors = 0;  ///< factors kept in floats for CG (supernodal ones)
     int cg_iterations = 0;          ///< in those solves
     double analysis_seconds = 0;     ///< fill-reducing orderings and symbolic factorizations
     double factorization_seconds = 0;///< numeric factorizations (with their first solve)

@@ -4,6 +4,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <cmath>
 
+#include "optimize/single_precision_factor.h"
 #include "util/errors.h"
 #include "util/stopwatch.h"
 
@@ -11,9 +12,27 @@ namespace ccbn {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
+namespace {
+
+/// Eigen's CHOLMOD wrapper with its factor in sight, to copy it.
+class Cholesky : public Eigen::CholmodDecomposition<SparseMatrix> {
+public:
+    const cholmod_factor* factor() const { return m_cholmodFactor; }
+};
+
+}  // namespace
+
+// The factor of the last L factorized: CHOLMOD's, or once its first solve
+// is done, its copy in single precision when it is supernodal (large L).
 struct WeightSystemSolver::Factor {
-    Eigen::CholmodDecomposition<SparseMatrix> cholesky;
+    std::unique_ptr<Cholesky> cholesky = std::make_unique<Cholesky>();
+    std::optional<SinglePrecisionFactor> single;
     Eigen::Index size = 0;
+
+    void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
+        if (single) single->solve(r, z);
+        else z = cholesky->solve(r);
+    }
 };
 
 WeightSystemSolver::WeightSystemSolver(LinearSolver kind, int reuse_from_sites)
@@ -49,7 +68,7 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
     // entry, the simplicial factorization took 9 ms against 26-33 ms
     // supernodal; at 100K, 261 per entry, supernodal is faster.
     factor_ = std::make_unique<Factor>();
-    Eigen::CholmodDecomposition<SparseMatrix>& cholesky = factor_->cholesky;
+    Cholesky& cholesky = *factor_->cholesky;
     cholesky.setMode(Eigen::CholmodAuto);
     cholesky.cholmod().nmethods = 1;
     cholesky.cholmod().method[0].ordering = CHOLMOD_AMD;
@@ -67,17 +86,22 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
     factor_->size = L.rows();
     factor_stale_ = false;
     Eigen::VectorXd x = cholesky.solve(b);
+    factor_->single = SinglePrecisionFactor::copy_of(*cholesky.factor());
+    if (factor_->single) {
+        factor_->cholesky.reset();  // half its memory is enough from now on
+        ++stats_.single_precision_factors;
+    }
     stats_.factorization_seconds += seconds_since(start);
     return x;
 }
 
 bool WeightSystemSolver::preconditioned_cg(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual,
                                            Eigen::VectorXd& x, int& iterations) const {
-    const Eigen::CholmodDecomposition<SparseMatrix>& preconditioner = factor_->cholesky;
     const double goal = relative_residual * b.norm();
     x = Eigen::VectorXd::Zero(b.size());
     Eigen::VectorXd r = b;
-    Eigen::VectorXd z = preconditioner.solve(r);
+    Eigen::VectorXd z;
+    factor_->apply(r, z);
     Eigen::VectorXd p = z, q;
     double rz = r.dot(z);
     for (iterations = 0; iterations < 2 * kIterationsBeforeRefactor; ++iterations) {
@@ -88,7 +112,7 @@ bool WeightSystemSolver::preconditioned_cg(const SparseMatrix& L, const Eigen::V
         const double alpha = rz / curvature;
         x += alpha * p;
         r -= alpha * q;
-        z = preconditioner.solve(r);
+        factor_->apply(r, z);
         const double rz_next = r.dot(z);
         p = z + (rz_next / rz) * p;
         rz = rz_next;

@@ -5,7 +5,8 @@
 // a weight phase and the weights change little after the first steps. At a
 // million sites a Cholesky factorization costs 5-8 s and a solve with it
 // 0.15 s, so from `reuse_from_sites` sites on, the factor of an earlier L
-// preconditions conjugate gradients on the new one, and L is factorized
+// preconditions conjugate gradients on the new one (in single precision
+// when it is supernodal: single_precision_factor.h), and L is factorized
 // again only when that takes too many iterations.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>

@@ -1,0 +1,44 @@
+#pragma once
+// A copy in single precision of CHOLMOD's supernodal Cholesky factor, to
+// precondition the weight phase's conjugate gradients (weight_system_solver.h).
+//
+// Why: a CG iteration at a million sites is two triangular solves with a
+// factor of some 60M entries, bound by the memory it reads (0.2 s, most of
+// a CG iteration). In floats the factor is half the bytes. A preconditioner
+// needs no more than single precision: CG itself, in double, reaches the
+// residual asked of it, only perhaps in an iteration more.
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+struct cholmod_factor_struct;
+
+namespace ccbn {
+
+class SinglePrecisionFactor {
+public:
+    /// The copy of a supernodal LL' factor; empty for any other kind (a
+    /// simplicial factor, chosen for small systems, stays in double).
+    static std::optional<SinglePrecisionFactor> copy_of(const cholmod_factor_struct& factor);
+
+    /// z with A z = r up to single precision, where P A P' = L L'.
+    void solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
+    /// Bytes held: what the copy costs in memory.
+    size_t bytes() const;
+
+private:
+    struct Supernode {
+        int first_column, columns;  ///< the columns [first, first + columns) of L
+        std::int64_t first_row;     ///< its rows' indices in rows_, the first `columns` its own
+        int row_count;
+        std::int64_t first_value;   ///< its values in values_, column-major, row_count by columns
+    };
+    std::vector<int> permutation_;  ///< row k of L is row permutation_[k] of A
+    std::vector<Supernode> supernodes_;
+    std::vector<int> rows_;
+    std::vector<float> values_;
+    mutable Eigen::VectorXf work_, gathered_;
+};
+
+}  // namespace ccbn

@@ -6,8 +6,8 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
 #include <cmath>
-#include <random>
 
+#include "grid_laplacian.h"
 #include "optimize/single_precision_factor.h"
 #include "optimize/weight_system_solver.h"
 
@@ -23,42 +23,13 @@ public:
     const cholmod_factor& factor() const { return *this->m_cholmodFactor; }
 };
 
-/// A shifted Laplacian of a w x h grid with diagonals and random edge
-/// weights in [0.5, 2], nodes numbered at random (so that the ordering matters).
+/// Nodes numbered at random, so that the ordering matters; a shift that
+/// keeps the condition number near 1e4, so that single precision is enough.
 SparseMatrix shuffled_grid_laplacian(int w, int h, std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> weight(0.5, 2.0);
-    const int n = w * h;
-    std::vector<int> label(n);
-    for (int i = 0; i < n; ++i) label[i] = i;
-    std::shuffle(label.begin(), label.end(), rng);
-    std::vector<Eigen::Triplet<double>> entries;
-    std::vector<double> diagonal(n, 1e-3);
-    auto edge = [&](int a, int b) {
-        const double c = weight(rng);
-        entries.emplace_back(label[a], label[b], -c), entries.emplace_back(label[b], label[a], -c);
-        diagonal[label[a]] += c, diagonal[label[b]] += c;
-    };
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const int i = y * w + x;
-            if (x + 1 < w) edge(i, i + 1);
-            if (y + 1 < h) edge(i, i + w);
-            if (x + 1 < w && y + 1 < h) edge(i, i + w + 1);
-        }
-    for (int i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal[i]);
-    SparseMatrix L(n, n);
-    L.setFromTriplets(entries.begin(), entries.end());
-    return L;
+    return test::grid_laplacian({w, h, 0.5, 2.0, 1e-3, true}, seed);
 }
 
-Eigen::VectorXd random_vector(int n, std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> normal;
-    Eigen::VectorXd b(n);
-    for (int i = 0; i < n; ++i) b[i] = normal(rng);
-    return b;
-}
+using test::random_vector;
 
 TEST(SinglePrecisionFactor, SolvesLikeADenseSolveToSinglePrecision) {
     const SparseMatrix L = shuffled_grid_laplacian(40, 30, 1);

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "grid_laplacian.h"
 #include "optimize/weight_system_solver.h"
 
 namespace ccbn {
@@ -14,39 +15,13 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-/// A shifted weighted Laplacian of a w x h grid graph with diagonals, its
-/// edge weights drawn from [lo, hi] (the shape of a diagram's Hessian).
+/// A shifted weighted Laplacian of a w x h grid with diagonals, its
+/// edge weights drawn from [lo, hi].
 SparseMatrix grid_laplacian(int w, int h, double lo, double hi, std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> weight(lo, hi);
-    const int n = w * h;
-    std::vector<Eigen::Triplet<double>> entries;
-    std::vector<double> diagonal(n, 1e-6);
-    auto edge = [&](int a, int b) {
-        const double c = weight(rng);
-        entries.emplace_back(a, b, -c), entries.emplace_back(b, a, -c);
-        diagonal[a] += c, diagonal[b] += c;
-    };
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const int i = y * w + x;
-            if (x + 1 < w) edge(i, i + 1);
-            if (y + 1 < h) edge(i, i + w);
-            if (x + 1 < w && y + 1 < h) edge(i, i + w + 1);
-        }
-    for (int i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal[i]);
-    SparseMatrix L(n, n);
-    L.setFromTriplets(entries.begin(), entries.end());
-    return L;
+    return test::grid_laplacian({w, h, lo, hi}, seed);
 }
 
-Eigen::VectorXd random_rhs(int n, std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> normal;
-    Eigen::VectorXd b(n);
-    for (int i = 0; i < n; ++i) b[i] = normal(rng);
-    return b;
-}
+Eigen::VectorXd random_rhs(int n, std::uint64_t seed) { return test::random_vector(n, seed); }
 
 double relative_residual(const SparseMatrix& L, const Eigen::VectorXd& x, const Eigen::VectorXd& b) {
     return (L * x - b).norm() / b.norm();

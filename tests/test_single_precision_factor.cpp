@@ -53,7 +53,6 @@ TEST(SinglePrecisionFactor, SolvesLikeADenseSolveToSinglePrecision) {
         EXPECT_LT((z - x).norm() / x.norm(), 1e-3);
         EXPECT_LT((L * z - b).norm() / b.norm(), 1e-4);
     }
-    EXPECT_GT(single->bytes(), 0u);
 }
 
 TEST(SinglePrecisionFactor, CopiesOnlySupernodalFactors) {

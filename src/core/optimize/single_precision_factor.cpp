@@ -3,11 +3,6 @@
 #include <cholmod.h>
 
 namespace ccbn {
-namespace {
-
-using ColumnBlock = Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>>;
-
-}  // namespace
 
 std::optional<SinglePrecisionFactor> SinglePrecisionFactor::copy_of(const cholmod_factor_struct& L) {
     if (!L.is_super || !L.is_ll || L.xtype != CHOLMOD_REAL || L.dtype != CHOLMOD_DOUBLE || L.itype != CHOLMOD_INT)
@@ -31,9 +26,8 @@ std::optional<SinglePrecisionFactor> SinglePrecisionFactor::copy_of(const cholmo
     return f;
 }
 
-size_t SinglePrecisionFactor::bytes() const {
-    return values_.size() * sizeof(float) + rows_.size() * sizeof(int) + supernodes_.size() * sizeof(Supernode) +
-           permutation_.size() * sizeof(int);
+SinglePrecisionFactor::ColumnBlock SinglePrecisionFactor::values_of(const Supernode& s) const {
+    return ColumnBlock(values_.data() + s.first_value, s.row_count, s.columns, Eigen::OuterStride<>(s.row_count));
 }
 
 void SinglePrecisionFactor::solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
@@ -43,24 +37,24 @@ void SinglePrecisionFactor::solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) 
     // L y' = y, supernode by supernode: the diagonal block's triangle, then
     // its rows below update the columns further on.
     for (const Supernode& s : supernodes_) {
-        const ColumnBlock block(values_.data() + s.first_value, s.row_count, s.columns, Eigen::OuterStride<>(s.row_count));
+        const ColumnBlock block = values_of(s);
         auto own = y.segment(s.first_column, s.columns);
         block.topRows(s.columns).triangularView<Eigen::Lower>().solveInPlace(own);
-        const int below = s.row_count - s.columns;
+        const int below = s.rows_below();
         if (below == 0) continue;
         gathered_.noalias() = block.bottomRows(below) * own;
-        const int* rows = rows_.data() + s.first_row + s.columns;
+        const int* rows = rows_below(s);
         for (int k = 0; k < below; ++k) y[rows[k]] -= gathered_[k];
     }
     // L' y'' = y', in reverse.
     for (auto it = supernodes_.rbegin(); it != supernodes_.rend(); ++it) {
         const Supernode& s = *it;
-        const ColumnBlock block(values_.data() + s.first_value, s.row_count, s.columns, Eigen::OuterStride<>(s.row_count));
+        const ColumnBlock block = values_of(s);
         auto own = y.segment(s.first_column, s.columns);
-        const int below = s.row_count - s.columns;
+        const int below = s.rows_below();
         if (below > 0) {
             gathered_.resize(below);
-            const int* rows = rows_.data() + s.first_row + s.columns;
+            const int* rows = rows_below(s);
             for (int k = 0; k < below; ++k) gathered_[k] = y[rows[k]];
             own.noalias() -= block.bottomRows(below).transpose() * gathered_;
         }

@@ -24,8 +24,6 @@ public:
 
     /// z with A z = r up to single precision, where P A P' = L L'.
     void solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
-    /// Bytes held: what the copy costs in memory.
-    size_t bytes() const;
 
 private:
     struct Supernode {
@@ -33,7 +31,13 @@ private:
         std::int64_t first_row;     ///< its rows' indices in rows_, the first `columns` its own
         int row_count;
         std::int64_t first_value;   ///< its values in values_, column-major, row_count by columns
+        int rows_below() const { return row_count - columns; }
     };
+    using ColumnBlock = Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>>;
+    ColumnBlock values_of(const Supernode& s) const;
+    /// The indices of the rows below s's own.
+    const int* rows_below(const Supernode& s) const { return rows_.data() + s.first_row + s.columns; }
+
     std::vector<int> permutation_;  ///< row k of L is row permutation_[k] of A
     std::vector<Supernode> supernodes_;
     std::vector<int> rows_;

@@ -68,6 +68,8 @@ nlohmann::json optimizer_report(const OptimizerState& s, const OptimizerParams& 
           {"preconditioned_solves", s.solves.preconditioned_solves},
           {"single_precision_factors", s.solves.single_precision_factors},
           {"cg_iterations", s.solves.cg_iterations},
+          {"factor_entries", s.solves.factor_entries},
+          {"factor_flops", s.solves.factor_flops},
           {"bridges", s.bridges}}},
         {"timings",
          {{"rpd", s.timings.rpd},

@@ -9,6 +9,8 @@ struct WeightSolverStats {
     int preconditioned_solves = 0;  ///< Newton systems solved by CG with an earlier factor
     int single_precision_factors = 0;  ///< factors kept in floats for CG (supernodal ones)
     int cg_iterations = 0;          ///< in those solves
+    double factor_entries = 0;       ///< nonzeros of all the factors made, summed
+    double factor_flops = 0;         ///< floating-point operations of those factorizations
     double analysis_seconds = 0;     ///< fill-reducing orderings and symbolic factorizations
     double factorization_seconds = 0;///< numeric factorizations (with their first solve)
     double cg_seconds = 0;           ///< preconditioned CG

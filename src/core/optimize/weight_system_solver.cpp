@@ -4,6 +4,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <cmath>
 
+#include "optimize/breadth_first_numbering.h"
 #include "optimize/single_precision_factor.h"
 #include "util/errors.h"
 #include "util/stopwatch.h"
@@ -22,16 +23,21 @@ public:
 
 }  // namespace
 
-// The factor of the last L factorized: CHOLMOD's, or once its first solve
-// is done, its copy in single precision when it is supernodal (large L).
+// The factor of the last L factorized, with its nodes renumbered breadth
+// first (breadth_first_numbering.h): CHOLMOD's, or once its first solve is
+// done, its copy in single precision when it is supernodal (large L).
 struct WeightSystemSolver::Factor {
     std::unique_ptr<Cholesky> cholesky = std::make_unique<Cholesky>();
     std::optional<SinglePrecisionFactor> single;
+    NodeNumbering numbering;
     Eigen::Index size = 0;
 
     void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
-        if (single) single->solve(r, z);
-        else z = cholesky->solve(r);
+        const Eigen::VectorXd renumbered = numbering.to_new(r);
+        Eigen::VectorXd solution;
+        if (single) single->solve(renumbered, solution);
+        else solution = cholesky->solve(renumbered);
+        z = numbering.to_old(solution);
     }
 };
 
@@ -74,10 +80,14 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
     cholesky.cholmod().method[0].ordering = CHOLMOD_AMD;
     cholesky.cholmod().supernodal_switch = 150;
     auto start = Clock::now();
-    cholesky.analyzePattern(L);
+    factor_->numbering = breadth_first_numbering(L);
+    const SparseMatrix lower = renumbered_lower_triangle(L, factor_->numbering);
+    cholesky.analyzePattern(lower);
     stats_.analysis_seconds += seconds_since(start);
+    stats_.factor_entries += cholesky.cholmod().lnz;
+    stats_.factor_flops += cholesky.cholmod().fl;
     start = Clock::now();
-    cholesky.factorize(L);
+    cholesky.factorize(lower);
     ++stats_.factorizations;
     if (cholesky.info() != Eigen::Success) {
         factor_.reset();
@@ -85,7 +95,7 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
     }
     factor_->size = L.rows();
     factor_stale_ = false;
-    Eigen::VectorXd x = cholesky.solve(b);
+    Eigen::VectorXd x = factor_->numbering.to_old(cholesky.solve(factor_->numbering.to_new(b)));
     factor_->single = SinglePrecisionFactor::copy_of(*cholesky.factor());
     if (factor_->single) {
         factor_->cholesky.reset();  // half its memory is enough from now on

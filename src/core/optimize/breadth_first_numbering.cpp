@@ -1,0 +1,74 @@
+#include "optimize/breadth_first_numbering.h"
+
+#include <algorithm>
+#include <numeric>
+#include <utility>
+
+namespace ccbn {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+Eigen::VectorXd NodeNumbering::to_new(const Eigen::VectorXd& v) const {
+    Eigen::VectorXd out(v.size());
+    for (Eigen::Index k = 0; k < v.size(); ++k) out[k] = v[old_of_new[k]];
+    return out;
+}
+
+Eigen::VectorXd NodeNumbering::to_old(const Eigen::VectorXd& v) const {
+    Eigen::VectorXd out(v.size());
+    for (Eigen::Index k = 0; k < v.size(); ++k) out[old_of_new[k]] = v[k];
+    return out;
+}
+
+NodeNumbering breadth_first_numbering(const SparseMatrix& A) {
+    const int n = static_cast<int>(A.rows());
+    NodeNumbering numbering;
+    numbering.new_of_old.assign(n, -1);
+    std::vector<int>& queue = numbering.old_of_new;  // the search's queue is the order itself
+    queue.reserve(n);
+    for (int root = 0; root < n; ++root) {
+        if (numbering.new_of_old[root] >= 0) continue;
+        numbering.new_of_old[root] = static_cast<int>(queue.size());
+        queue.push_back(root);
+        for (std::size_t head = queue.size() - 1; head < queue.size(); ++head)
+            for (SparseMatrix::InnerIterator it(A, queue[head]); it; ++it) {
+                const int j = static_cast<int>(it.row());
+                if (numbering.new_of_old[j] >= 0) continue;
+                numbering.new_of_old[j] = static_cast<int>(queue.size());
+                queue.push_back(j);
+            }
+    }
+    return numbering;
+}
+
+SparseMatrix renumbered_lower_triangle(const SparseMatrix& A, const NodeNumbering& numbering) {
+    const int n = static_cast<int>(A.rows());
+    const std::vector<int>& to_new = numbering.new_of_old;
+    // Each entry of A's lower triangle lands in the column of its smaller new index.
+    std::vector<int> count(n, 0);
+    for (int c = 0; c < n; ++c)
+        for (SparseMatrix::InnerIterator it(A, c); it; ++it)
+            if (it.row() >= c) ++count[std::min(to_new[it.row()], to_new[c])];
+    SparseMatrix lower(n, n);
+    lower.resizeNonZeros(std::accumulate(count.begin(), count.end(), Eigen::Index(0)));
+    int* start = lower.outerIndexPtr();
+    start[0] = 0;
+    for (int c = 0; c < n; ++c) start[c + 1] = start[c] + count[c];
+    std::vector<int> next(start, start + n);
+    int* row = lower.innerIndexPtr();
+    double* value = lower.valuePtr();
+    for (int c = 0; c < n; ++c)
+        for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
+            if (it.row() < c) continue;
+            const int a = to_new[it.row()], b = to_new[c];
+            const int k = next[std::min(a, b)]++;
+            row[k] = std::max(a, b), value[k] = it.value();
+        }
+    for (int c = 0; c < n; ++c)  // a handful of rows each: insertion sort
+        for (int k = start[c] + 1; k < start[c + 1]; ++k)
+            for (int m = k; m > start[c] && row[m - 1] > row[m]; --m)
+                std::swap(row[m - 1], row[m]), std::swap(value[m - 1], value[m]);
+    return lower;
+}
+
+}  // namespace ccbn

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "optimize/breadth_first_numbering.h"
 #include "optimize/newton_direction.h"
 #include "rpd/restricted_power_diagram.h"
 #include "sampling/random_surface_points.h"
@@ -42,6 +43,16 @@ TEST(WeightLaplacian, IsTheNeighbourPairsLaplacianInSortedColumns) {
         reference[p.j] += p.hessian * (v[p.j] - v[p.i]);
     }
     EXPECT_LT((L * v - reference).norm(), 1e-12 * reference.norm());
+
+    // Built in a numbering (the factor's, in a weight phase): the same
+    // products with every node renumbered, and sorted columns still.
+    const NodeNumbering numbering = breadth_first_numbering(L);
+    const Eigen::SparseMatrix<double> renumbered = weight_laplacian(rpd, shift, &numbering);
+    ASSERT_EQ(renumbered.nonZeros(), L.nonZeros());
+    for (int c = 0; c < n; ++c)
+        for (int k = renumbered.outerIndexPtr()[c] + 1; k < renumbered.outerIndexPtr()[c + 1]; ++k)
+            ASSERT_LT(renumbered.innerIndexPtr()[k - 1], renumbered.innerIndexPtr()[k]) << "column " << c;
+    EXPECT_LT((numbering.to_old(renumbered * numbering.to_new(v)) - reference).norm(), 1e-12 * reference.norm());
 }
 
 }  // namespace

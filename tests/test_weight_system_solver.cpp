@@ -8,6 +8,7 @@
 #include <random>
 
 #include "grid_laplacian.h"
+#include "optimize/breadth_first_numbering.h"
 #include "optimize/weight_system_solver.h"
 
 namespace ccbn {
@@ -90,6 +91,51 @@ TEST(WeightSystemSolver, AFactorTooFarOffIsReplacedAndTheSolveStaysExact) {
     EXPECT_EQ(solver.stats().factorizations, 3);
 }
 
+/// L with its nodes renumbered: node i becomes numbering.new_of_old[i].
+SparseMatrix renumbered(const SparseMatrix& L, const NodeNumbering& numbering) {
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(L.rows());
+    for (int i = 0; i < L.rows(); ++i) P.indices()[i] = numbering.new_of_old[i];
+    SparseMatrix out;
+    out = L.twistedBy(P);
+    return out;
+}
+
+// The path a weight phase takes: each system built in the numbering of the
+// factor before it (numbering_for), the right-hand side and the solution
+// in the sites' order, through CG and through a refactorization.
+TEST(WeightSystemSolver, SystemsBuiltInTheFactorsNumberingAreSolvedInTheSitesOrder) {
+    const SparseMatrix first = test::grid_laplacian({30, 30, 1.0, 1.0, 1e-6, true}, 15);
+    WeightSystemSolver solver = solver_holding_factor_of(first);
+    ASSERT_EQ(solver.numbering_for(first.rows() + 1), nullptr);
+    const NodeNumbering* numbering = solver.numbering_for(first.rows());
+    ASSERT_NE(numbering, nullptr);
+    EXPECT_NE(numbering->new_of_old[0], 1) << "a shuffled grid's numbering is not the identity";
+
+    const SparseMatrix next = test::grid_laplacian({30, 30, 0.8, 1.25, 1e-6, true}, 15);  // same graph, other weights
+    const Eigen::VectorXd b = random_rhs(next.rows(), 16);
+    const Eigen::VectorXd x = solver.solve(renumbered(next, *numbering), b, 1e-8, numbering);
+    EXPECT_LE(relative_residual(next, x, b), 1e-8);
+    EXPECT_EQ(solver.stats().preconditioned_solves, 1);
+    EXPECT_EQ(solver.stats().factorizations, 1);
+
+    // Far off: refactorized, from a system in the old factor's numbering.
+    const SparseMatrix far = test::grid_laplacian({30, 30, 1e-4, 1e4, 1e-6, true}, 15);
+    numbering = solver.numbering_for(far.rows());
+    const NodeNumbering before = *numbering;
+    const Eigen::VectorXd y = solver.solve(renumbered(far, before), b, 1e-10, numbering);
+    const Eigen::VectorXd dense = Eigen::MatrixXd(far).ldlt().solve(b);
+    EXPECT_LE(relative_residual(far, y, b), std::max(1e-10, 10 * relative_residual(far, dense, b)));
+    EXPECT_EQ(solver.stats().factorizations, 2);
+    EXPECT_EQ(solver.stats().preconditioned_solves, 2);
+    // The new factor's numbering is of the sites, not of the old numbering:
+    // with it, the same system is solved by CG again, to its rounding.
+    const SparseMatrix again = renumbered(far, *solver.numbering_for(far.rows()));
+    const Eigen::VectorXd z = solver.solve(again, b, 1e-8, solver.numbering_for(far.rows()));
+    EXPECT_LE(relative_residual(far, z, b), std::max(1e-8, 10 * relative_residual(far, dense, b)));
+    EXPECT_EQ(solver.stats().factorizations, 2);
+    EXPECT_EQ(solver.stats().preconditioned_solves, 3);
+}
+
 TEST(WeightSystemSolver, BelowTheSizeThresholdEverySystemIsFactorized) {
     WeightSystemSolver solver(LinearSolver::Cholesky, 10000);
     const SparseMatrix L = grid_laplacian(20, 20, 0.5, 2.0, 13);
@@ -98,6 +144,7 @@ TEST(WeightSystemSolver, BelowTheSizeThresholdEverySystemIsFactorized) {
     const Eigen::VectorXd x = solver.solve(L, b, 1e-4);
     EXPECT_LE(relative_residual(L, x, b), 1e-10) << "an exact solve, not a 1e-4 one";
     EXPECT_EQ(solver.stats().factorizations, 2);
+    EXPECT_EQ(solver.numbering_for(L.rows()), nullptr) << "built in the sites' order, as a fresh solver's are";
 }
 
 }  // namespace

@@ -20,6 +20,16 @@ Eigen::VectorXd NodeNumbering::to_old(const Eigen::VectorXd& v) const {
     return out;
 }
 
+NodeNumbering composed(const NodeNumbering& first, const NodeNumbering& second) {
+    const std::size_t n = first.new_of_old.size();
+    NodeNumbering both;
+    both.new_of_old.resize(n);
+    both.old_of_new.resize(n);
+    for (std::size_t i = 0; i < n; ++i) both.new_of_old[i] = second.new_of_old[first.new_of_old[i]];
+    for (std::size_t k = 0; k < n; ++k) both.old_of_new[k] = first.old_of_new[second.old_of_new[k]];
+    return both;
+}
+
 NodeNumbering breadth_first_numbering(const SparseMatrix& A) {
     const int n = static_cast<int>(A.rows());
     NodeNumbering numbering;

@@ -9,7 +9,9 @@
 // renumbering it breadth first took the analysis from 7.8-9.7 s to 1.1-2.0 s
 // and the factor from 78.7M entries and 56 Gflop to 67.8M and 41 Gflop; the
 // numbering itself costs 0.25 s. (A Morton order of the points did no better:
-// 72.6M entries, 43 Gflop.)
+// 72.6M entries, 43 Gflop.) The systems that CG then solves with that factor
+// are built in its numbering too: a product with the 1M-site bunny's
+// Laplacian took 0.13-0.15 s in the sites' order, 0.04 s renumbered.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <vector>
@@ -24,6 +26,9 @@ struct NodeNumbering {
     /// The inverse of to_new.
     Eigen::VectorXd to_old(const Eigen::VectorXd& v) const;
 };
+
+/// `second` after `first`: node i goes to second.new_of_old[first.new_of_old[i]].
+NodeNumbering composed(const NodeNumbering& first, const NodeNumbering& second);
 
 /// Nodes in the order a breadth-first search reaches them (the lowest
 /// unreached node starts each connected part). Deterministic.

@@ -1,4 +1,5 @@
 #include "optimize/newton_direction.h"
+#include "optimize/breadth_first_numbering.h"
 #include "util/disjoint_sets.h"
 
 #include <Eigen/SparseCore>
@@ -45,11 +46,12 @@ Eigen::VectorXd remove_piece_means(Eigen::VectorXd& v, const std::vector<int>& p
 /// sites, going through triplets took 0.6 s per Newton step. The pairs come
 /// in the diagram's order, not by index, so each column's few rows are
 /// sorted after.
-SparseMatrix weight_laplacian(const RestrictedPowerDiagram& rpd, double shift) {
+SparseMatrix weight_laplacian(const RestrictedPowerDiagram& rpd, double shift, const NodeNumbering* numbering) {
     const int n = rpd.site_count();
     const std::vector<NeighbourPair>& pairs = rpd.neighbours;
+    auto node = [numbering](int site) { return numbering ? numbering->new_of_old[site] : site; };
     std::vector<int> degree(n, 0);
-    for (const NeighbourPair& p : pairs) ++degree[p.i], ++degree[p.j];
+    for (const NeighbourPair& p : pairs) ++degree[node(p.i)], ++degree[node(p.j)];
     SparseMatrix L(n, n);
     L.resizeNonZeros(static_cast<Eigen::Index>(2 * pairs.size() + n));
     int* start = L.outerIndexPtr();
@@ -60,10 +62,11 @@ SparseMatrix weight_laplacian(const RestrictedPowerDiagram& rpd, double shift) {
     double* value = L.valuePtr();
     std::vector<double> diagonal(n, shift);
     for (const NeighbourPair& p : pairs) {
-        row[next[p.j]] = p.i, value[next[p.j]++] = -p.hessian;
-        row[next[p.i]] = p.j, value[next[p.i]++] = -p.hessian;
-        diagonal[p.i] += p.hessian;
-        diagonal[p.j] += p.hessian;
+        const int i = node(p.i), j = node(p.j);
+        row[next[j]] = i, value[next[j]++] = -p.hessian;
+        row[next[i]] = j, value[next[i]++] = -p.hessian;
+        diagonal[i] += p.hessian;
+        diagonal[j] += p.hessian;
     }
     for (int c = 0; c < n; ++c) {
         row[next[c]] = c, value[next[c]] = diagonal[c];
@@ -86,9 +89,10 @@ NewtonDirection newton_direction(const RestrictedPowerDiagram& rpd, const Eigen:
     double scale = 0;
     for (const NeighbourPair& p : rpd.neighbours) scale = std::max(scale, p.hessian);
     const double shift = std::max(scale, 1e-300) * 1e-10;
-    SparseMatrix L = weight_laplacian(rpd, shift);
+    const NodeNumbering* numbering = solver.numbering_for(rpd.site_count());
+    SparseMatrix L = weight_laplacian(rpd, shift, numbering);
 
-    out.dw = solver.solve(L, b, relative_residual);
+    out.dw = solver.solve(L, b, relative_residual, numbering);
     remove_piece_means(out.dw, out.piece_of_site, out.pieces);
     return out;
 }

@@ -22,8 +22,10 @@ struct NewtonDirection {
 };
 
 /// L + shift I as a compressed column-major matrix, both triangles stored and
-/// each column's rows sorted (as CHOLMOD requires).
-Eigen::SparseMatrix<double> weight_laplacian(const RestrictedPowerDiagram& rpd, double shift);
+/// each column's rows sorted (as CHOLMOD requires); its nodes renumbered by
+/// `numbering` if there is one (site i is node numbering->new_of_old[i]).
+Eigen::SparseMatrix<double> weight_laplacian(const RestrictedPowerDiagram& rpd, double shift,
+                                             const NodeNumbering* numbering = nullptr);
 
 /// `relative_residual`: how closely L dw must match the reachable part of
 /// rhs (an inexact Newton step; see WeightSystemSolver).

@@ -29,15 +29,20 @@ public:
 struct WeightSystemSolver::Factor {
     std::unique_ptr<Cholesky> cholesky = std::make_unique<Cholesky>();
     std::optional<SinglePrecisionFactor> single;
-    NodeNumbering numbering;
+    NodeNumbering numbering;  ///< of the sites
     Eigen::Index size = 0;
 
-    void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
-        const Eigen::VectorXd renumbered = numbering.to_new(r);
-        Eigen::VectorXd solution;
-        if (single) single->solve(renumbered, solution);
-        else solution = cholesky->solve(renumbered);
-        z = numbering.to_old(solution);
+    /// z = A^-1 r, r and z in the factor's numbering.
+    void solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
+        if (single) single->solve(r, z);
+        else z = cholesky->solve(r);
+    }
+    /// The same, r and z in the sites' order or in the factor's numbering.
+    void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z, bool in_factor_numbering) const {
+        if (in_factor_numbering) return solve(r, z);
+        Eigen::VectorXd renumbered;
+        solve(numbering.to_new(r), renumbered);
+        z = numbering.to_old(renumbered);
     }
 };
 
@@ -47,24 +52,39 @@ WeightSystemSolver::~WeightSystemSolver() = default;
 WeightSystemSolver::WeightSystemSolver(WeightSystemSolver&&) noexcept = default;
 WeightSystemSolver& WeightSystemSolver::operator=(WeightSystemSolver&&) noexcept = default;
 
-Eigen::VectorXd WeightSystemSolver::solve(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual) {
-    if (kind_ == LinearSolver::ConjugateGradient) return iterative_solve(L, b);
-    const bool reuse = L.rows() >= reuse_from_sites_ && factor_ && factor_->size == L.rows() && !factor_stale_;
+// Only where CG may use the factor: below that size every system is
+// factorized afresh from the sites' order, so that the factor, and the
+// answer, do not depend on which systems came before (a resumed run is
+// the run it resumes).
+const NodeNumbering* WeightSystemSolver::numbering_for(Eigen::Index sites) const {
+    const bool reusable = factor_ && factor_->size == sites && sites >= reuse_from_sites_;
+    return reusable ? &factor_->numbering : nullptr;
+}
+
+Eigen::VectorXd WeightSystemSolver::solve(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual,
+                                          const NodeNumbering* numbering) {
+    if (kind_ == LinearSolver::ConjugateGradient)
+        return numbering ? numbering->to_old(iterative_solve(L, numbering->to_new(b))) : iterative_solve(L, b);
+    const bool in_factor_numbering = factor_ && numbering == &factor_->numbering;
+    const bool reuse = L.rows() >= reuse_from_sites_ && factor_ && factor_->size == L.rows() && !factor_stale_ &&
+                       (in_factor_numbering || !numbering);
     if (reuse) {
         Eigen::VectorXd x;
         int iterations = 0;
         const auto start = Clock::now();
-        const bool converged = preconditioned_cg(L, b, relative_residual, x, iterations);
+        const bool converged = preconditioned_cg(L, numbering ? numbering->to_new(b) : b, relative_residual,
+                                                 in_factor_numbering, x, iterations);
         ++stats_.preconditioned_solves;
         stats_.cg_iterations += iterations;
         stats_.cg_seconds += seconds_since(start);
         factor_stale_ = iterations > kIterationsBeforeRefactor;
-        if (converged) return x;
+        if (converged) return numbering ? numbering->to_old(x) : x;
     }
-    return factorize_and_solve(L, b);
+    return factorize_and_solve(L, b, numbering);
 }
 
-Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, const Eigen::VectorXd& b) {
+Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, const Eigen::VectorXd& b,
+                                                        const NodeNumbering* numbering) {
     // CHOLMOD's automatic choice, with two settings measured on the bunny
     // (2 threads): AMD alone, because its default also tries METIS when AMD
     // fills much, which cost 500 ms of analysis at 100K sites for a 20%
@@ -73,15 +93,17 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
     // flops per factor entry up (CHOLMOD: 40). At 10K sites, 78 flops per
     // entry, the simplicial factorization took 9 ms against 26-33 ms
     // supernodal; at 100K, 261 per entry, supernodal is faster.
-    factor_ = std::make_unique<Factor>();
-    Cholesky& cholesky = *factor_->cholesky;
+    // `numbering` may be the old factor's: it is read before that goes.
+    auto factor = std::make_unique<Factor>();
+    Cholesky& cholesky = *factor->cholesky;
     cholesky.setMode(Eigen::CholmodAuto);
     cholesky.cholmod().nmethods = 1;
     cholesky.cholmod().method[0].ordering = CHOLMOD_AMD;
     cholesky.cholmod().supernodal_switch = 150;
     auto start = Clock::now();
-    factor_->numbering = breadth_first_numbering(L);
-    const SparseMatrix lower = renumbered_lower_triangle(L, factor_->numbering);
+    const NodeNumbering breadth_first = breadth_first_numbering(L);
+    const SparseMatrix lower = renumbered_lower_triangle(L, breadth_first);
+    factor->numbering = numbering ? composed(*numbering, breadth_first) : breadth_first;
     cholesky.analyzePattern(lower);
     stats_.analysis_seconds += seconds_since(start);
     stats_.factor_entries += cholesky.cholmod().lnz;
@@ -93,25 +115,26 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
         factor_.reset();
         throw SolverError("the weight Hessian could not be factorized");
     }
-    factor_->size = L.rows();
+    factor->size = L.rows();
     factor_stale_ = false;
-    Eigen::VectorXd x = factor_->numbering.to_old(cholesky.solve(factor_->numbering.to_new(b)));
-    factor_->single = SinglePrecisionFactor::copy_of(*cholesky.factor());
-    if (factor_->single) {
-        factor_->cholesky.reset();  // half its memory is enough from now on
+    Eigen::VectorXd x = factor->numbering.to_old(cholesky.solve(factor->numbering.to_new(b)));
+    factor->single = SinglePrecisionFactor::copy_of(*cholesky.factor());
+    if (factor->single) {
+        factor->cholesky.reset();  // half its memory is enough from now on
         ++stats_.single_precision_factors;
     }
+    factor_ = std::move(factor);
     stats_.factorization_seconds += seconds_since(start);
     return x;
 }
 
 bool WeightSystemSolver::preconditioned_cg(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual,
-                                           Eigen::VectorXd& x, int& iterations) const {
+                                           bool in_factor_numbering, Eigen::VectorXd& x, int& iterations) const {
     const double goal = relative_residual * b.norm();
     x = Eigen::VectorXd::Zero(b.size());
     Eigen::VectorXd r = b;
     Eigen::VectorXd z;
-    factor_->apply(r, z);
+    factor_->apply(r, z, in_factor_numbering);
     Eigen::VectorXd p = z, q;
     double rz = r.dot(z);
     for (iterations = 0; iterations < 2 * kIterationsBeforeRefactor; ++iterations) {
@@ -122,7 +145,7 @@ bool WeightSystemSolver::preconditioned_cg(const SparseMatrix& L, const Eigen::V
         const double alpha = rz / curvature;
         x += alpha * p;
         r -= alpha * q;
-        factor_->apply(r, z);
+        factor_->apply(r, z, in_factor_numbering);
         const double rz_next = r.dot(z);
         p = z + (rz_next / rz) * p;
         rz = rz_next;

@@ -7,7 +7,9 @@
 // 0.15 s, so from `reuse_from_sites` sites on, the factor of an earlier L
 // preconditions conjugate gradients on the new one (in single precision
 // when it is supernodal: single_precision_factor.h), and L is factorized
-// again only when that takes too many iterations.
+// again only when that takes too many iterations. A factor is made with its
+// nodes renumbered breadth first (breadth_first_numbering.h), and the
+// systems it then preconditions are best built in that numbering.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <memory>
@@ -16,6 +18,8 @@
 #include "optimize/weight_solver_stats.h"
 
 namespace ccbn {
+
+struct NodeNumbering;
 
 class WeightSystemSolver {
 public:
@@ -31,18 +35,27 @@ public:
     WeightSystemSolver& operator=(WeightSystemSolver&&) noexcept;
 
     /// x with |L x - b| <= relative_residual |b| (exact up to rounding when
-    /// L is factorized afresh).
+    /// L is factorized afresh), where L's nodes are the sites renumbered by
+    /// `numbering` (nullptr: in their own order); b and x are in the sites'
+    /// order.
     /// \throw SolverError if L cannot be factorized (or CG diverges).
-    Eigen::VectorXd solve(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b, double relative_residual);
+    Eigen::VectorXd solve(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b, double relative_residual,
+                          const NodeNumbering* numbering = nullptr);
+    /// The numbering to build the next system of `sites` unknowns in: the
+    /// current factor's if CG may reuse it (from `reuse_from_sites` on),
+    /// else nullptr. Valid until the next solve.
+    const NodeNumbering* numbering_for(Eigen::Index sites) const;
     const WeightSolverStats& stats() const { return stats_; }
     LinearSolver kind() const { return kind_; }
 
 private:
     struct Factor;
-    Eigen::VectorXd factorize_and_solve(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b);
-    /// Empty if CG has not converged within the iteration limit.
+    Eigen::VectorXd factorize_and_solve(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b,
+                                        const NodeNumbering* numbering);
+    /// False if CG has not converged within the iteration limit. L, b and x
+    /// in the factor's numbering if `in_factor_numbering`, else the sites'.
     bool preconditioned_cg(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b, double relative_residual,
-                           Eigen::VectorXd& x, int& iterations) const;
+                           bool in_factor_numbering, Eigen::VectorXd& x, int& iterations) const;
     Eigen::VectorXd iterative_solve(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b) const;
 
     LinearSolver kind_;

@@ -1,8 +1,8 @@
 #include "optimize/breadth_first_numbering.h"
+#include "util/sparse_columns.h"
 
 #include <algorithm>
 #include <numeric>
-#include <utility>
 
 namespace ccbn {
 
@@ -74,10 +74,7 @@ SparseMatrix renumbered_lower_triangle(const SparseMatrix& A, const NodeNumberin
             const int k = next[std::min(a, b)]++;
             row[k] = std::max(a, b), value[k] = it.value();
         }
-    for (int c = 0; c < n; ++c)  // a handful of rows each: insertion sort
-        for (int k = start[c] + 1; k < start[c + 1]; ++k)
-            for (int m = k; m > start[c] && row[m - 1] > row[m]; --m)
-                std::swap(row[m - 1], row[m]), std::swap(value[m - 1], value[m]);
+    sort_rows_in_columns(lower);
     return lower;
 }
 

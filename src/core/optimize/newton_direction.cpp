@@ -1,11 +1,11 @@
 #include "optimize/newton_direction.h"
 #include "optimize/breadth_first_numbering.h"
 #include "util/disjoint_sets.h"
+#include "util/sparse_columns.h"
 
 #include <Eigen/SparseCore>
 #include <cmath>
 #include <numeric>
-#include <utility>
 
 namespace ccbn {
 namespace {
@@ -68,11 +68,8 @@ SparseMatrix weight_laplacian(const RestrictedPowerDiagram& rpd, double shift, c
         diagonal[i] += p.hessian;
         diagonal[j] += p.hessian;
     }
-    for (int c = 0; c < n; ++c) {
-        row[next[c]] = c, value[next[c]] = diagonal[c];
-        for (int k = start[c] + 1; k < start[c + 1]; ++k)  // a handful of rows: insertion sort
-            for (int m = k; m > start[c] && row[m - 1] > row[m]; --m) std::swap(row[m - 1], row[m]), std::swap(value[m - 1], value[m]);
-    }
+    for (int c = 0; c < n; ++c) row[next[c]] = c, value[next[c]] = diagonal[c];
+    sort_rows_in_columns(L);
     return L;
 }
 

@@ -19,6 +19,7 @@ add_executable(ccbn_tests
   test_restricted_power_diagram.cpp
   test_owner_envelope.cpp
   test_power_tree.cpp
+  test_candidate_grid.cpp
   test_session_file.cpp
   test_rpd_threads.cpp
   test_spatial_order.cpp

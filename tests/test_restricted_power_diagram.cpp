@@ -92,6 +92,15 @@ TEST(RestrictedPowerDiagram, ManySitesPerTriangleMatchBruteForce) {
     expect_matches_brute_force(mesh, random_sites(mesh, 120, 12, 0.3));
 }
 
+TEST(RestrictedPowerDiagram, HundredsOfCandidatesPerTriangleMatchBruteForce) {
+    // Enough sites a triangle that the power tree's candidates are bucketed
+    // (TriangleClipper::kGridCandidates), with small and widely spread weights.
+    SurfaceMesh mesh = test::icosahedron();
+    test::randomize_density(mesh, 5);
+    expect_matches_brute_force(mesh, random_sites(mesh, 700, 31, 0.3, 0.2));
+    expect_matches_brute_force(mesh, random_sites(mesh, 400, 32, 10.0));
+}
+
 TEST(RestrictedPowerDiagram, TinyNeighbourhoodsStillGiveTheExactDiagram) {
     // With 2 neighbours per site the certificate fails almost everywhere and
     // the wider searches must still find every cell.

@@ -61,6 +61,7 @@ add_library(ccbn_core STATIC
   remesh/surface_remeshing.cpp
   remesh/triangle_mesh_topology.cpp
   remesh/triangle_quality.cpp
+  rpd/candidate_grid.cpp
   rpd/clip_polygon.cpp
   rpd/lifted_sites.cpp
   rpd/owner_envelope.cpp

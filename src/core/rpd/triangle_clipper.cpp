@@ -32,7 +32,7 @@ void TriangleClipper::clip(int t, int slot, TriangleBatch& out) {
         return;
     }
     const Vec3 normal = triangle_normal(ctx_.mesh, t);
-    if (ctx_.power_tree) select_triangle_candidates(block_bounds_[slot]);
+    if (ctx_.power_tree) select_triangle_candidates(block_bounds_[slot], normal);
     visited_.clear();
     for (int k = 0; k < 3; ++k) {
         int seed = ctx_.vertex_owner[tri[k]];
@@ -123,54 +123,82 @@ void TriangleClipper::gather_block_candidates(const int* triangles, int count) {
 
 // The same tests and the same numbers as a search of the tree for this
 // triangle alone, so the same candidates in the same order.
-void TriangleClipper::select_triangle_candidates(const TriangleBound& b) {
+void TriangleClipper::select_triangle_candidates(const TriangleBound& b, const Vec3& normal) {
     candidates_.clear();
     ctx_.power_tree->collect_from_leaves(block_leaves_, b.lo, b.hi, b.envelope, candidates_);
-    std::sort(candidates_.begin(), candidates_.end());  // by lower bound, ties by index
+    use_grid_ = static_cast<int>(candidates_.size()) >= kGridCandidates;
+    if (use_grid_) candidate_grid_.build(candidates_, ctx_.sites, ctx_.weights, normal);
+    else std::sort(candidates_.begin(), candidates_.end());  // by lower bound, ties by index
 }
 
-// Two tests before a candidate j is clipped with, both exact:
-//  - the sorted stop: its lower bound over the triangle is not below the
-//    piece's largest power of s, nor is any later one's;
+// The candidates near s come first (candidate_grid.h), and three tests
+// rule candidates j out before a clip, all exact:
+//  - the reach: with R the piece's largest distance from x_s, j can cut it
+//    only if |x_j - x_s| < R + sqrt(R^2 + w_j - w_s) (the ball test below,
+//    solved for |e|), which rules out whole buckets at once;
+//  - the lower bound: its lower bound over the triangle is not below the
+//    piece's largest power of s;
 //  - the ball test: with e = x_j - x_s and R the piece's largest distance
 //    from x_s, pow_j - pow_s = |e|^2 + w_s - w_j - 2 (x - x_s).e >= a - 2 R |e|
 //    on the piece, a = |e|^2 + w_s - w_j; so a >= 2 R |e| means j cuts
 //    nothing. It costs a tenth of a clip and rejects most candidates
 //    when many sites share a triangle (75K sites on the elephant's 5.6K
 //    triangles: 60 of 77 clips per piece cut nothing).
-void TriangleClipper::clip_by_triangle_candidates(int s, const int* hints) {
+inline double TriangleClipper::radius_squared(const Vec3& xs) const {
+    double r = 0;  // pow_s is convex, so its maximum is at a vertex
+    for (int k = 0; k < front_->count; ++k) r = std::max(r, (front_->points[k] - xs).squaredNorm());
+    return r;
+}
+
+inline bool TriangleClipper::clip_unless_far(int s, int j, double& radius_squared) {
     const Vec3& xs = ctx_.sites[s];
     const double ws = ctx_.weights[s];
-    double radius_squared = 0;  // R^2: pow_s is convex, so its maximum is at a vertex
-    auto measure = [&] {
-        radius_squared = 0;
-        for (int k = 0; k < front_->count; ++k)
-            radius_squared = std::max(radius_squared, (front_->points[k] - xs).squaredNorm());
-    };
-    auto clip_by = [&](int j) {  // false once the piece is empty
-        const Vec3 e = ctx_.sites[j] - xs;
-        const double e_squared = e.squaredNorm();
-        const double a = e_squared + ws - ctx_.weights[j];
-        // The margin keeps the test on the safe side of rounding.
-        if (a > 0 && a * a > 4 * radius_squared * e_squared * (1 + 1e-9)) return true;
-        if (!clip_by_bisector(*front_, xs, ws, ctx_.sites[j], ctx_.weights[j], j, *back_)) return true;
-        std::swap(front_, back_);
-        if (front_->empty()) return false;
-        measure();
-        return true;
-    };
-    measure();
+    const Vec3 e = ctx_.sites[j] - xs;
+    const double e_squared = e.squaredNorm();
+    const double a = e_squared + ws - ctx_.weights[j];
+    // The margin keeps the test on the safe side of rounding.
+    if (a > 0 && a * a > 4 * radius_squared * e_squared * (1 + 1e-9)) return true;
+    if (!clip_by_bisector(*front_, xs, ws, ctx_.sites[j], ctx_.weights[j], j, *back_)) return true;
+    std::swap(front_, back_);
+    if (front_->empty()) return false;
+    radius_squared = this->radius_squared(xs);
+    return true;
+}
+
+void TriangleClipper::clip_by_triangle_candidates(int s, const int* hints) {
+    const double ws = ctx_.weights[s];
+    double r2 = radius_squared(ctx_.sites[s]);
     // Clipped first by its likely neighbours, the piece is near its final
     // shape at once: its smaller R stops the sorted scan sooner and lets the
     // ball test turn more candidates away. Where many sites share a triangle,
     // the candidates' order, one for all its sites, cut the piece down slowly
     // (bunny00, 1M sites: 22 cuts per piece).
     for (int h = 0; h < 3; ++h)
-        if (hints[h] >= 0 && hints[h] != s && !clip_by(hints[h])) return;
+        if (hints[h] >= 0 && hints[h] != s && !clip_unless_far(s, hints[h], r2)) return;
+    if (use_grid_) return clip_by_nearby_candidates(s, hints, r2);
     for (const auto& [lower, j] : candidates_) {
-        if (lower >= radius_squared - ws) return;  // sorted: no later candidate can beat s on the piece
-        if (j != s && j != hints[0] && j != hints[1] && j != hints[2] && !clip_by(j)) return;
+        if (lower >= r2 - ws) return;  // sorted: no later candidate can beat s on the piece
+        if (j != s && j != hints[0] && j != hints[1] && j != hints[2] && !clip_unless_far(s, j, r2)) return;
     }
+}
+
+void TriangleClipper::clip_by_nearby_candidates(int s, const int* hints, double r2) {
+    const Vec3& xs = ctx_.sites[s];
+    const double ws = ctx_.weights[s];
+    // Recomputed only when a cut changed R; the margin covers rounding.
+    const double max_weight = candidate_grid_.max_weight();
+    double reach_of = -1, reach_value = 0;
+    auto reach = [&] {
+        if (r2 != reach_of) {
+            reach_of = r2;
+            reach_value = (std::sqrt(r2) + std::sqrt(std::max(r2 + max_weight - ws, 0.0))) * (1 + 1e-9);
+        }
+        return reach_value;
+    };
+    candidate_grid_.visit_near(xs, reach, [&](double lower, int j) {
+        if (lower >= r2 - ws || j == s || j == hints[0] || j == hints[1] || j == hints[2]) return true;
+        return clip_unless_far(s, j, r2);
+    });
 }
 
 void TriangleClipper::clip_cell(int t, const Discovered& cell, const Vec3& normal, TriangleBatch& out) {

@@ -9,8 +9,8 @@
 // sites, in one of three ways (RpdOptions::search):
 //  - power tree (the default): the sites whose lower bound of power over the
 //    triangle is below an upper bound of the power envelope there (see
-//    triangle_bound), by increasing bound, until the next bound exceeds the
-//    piece's largest power: no later site can cut it;
+//    triangle_bound), nearest the cell's site first, until no bucket of
+//    them left is near enough to cut the piece (candidate_grid.h);
 //  - lifted k-NN: the site's 4D neighbours, nearest first. A neighbour j at
 //    lifted distance d_j >= 2 max_{v in piece} |lift(v) - lift_s| cannot cut
 //    the piece (|lift(x) - lift_j| >= d_j - |lift(x) - lift_s|), nor can any
@@ -19,6 +19,7 @@
 //  - regular triangulation: the exact power neighbours, all of them.
 #include <vector>
 
+#include "rpd/candidate_grid.h"
 #include "rpd/clip_polygon.h"
 #include "rpd/power_tree.h"
 #include "rpd/site_neighbourhoods.h"
@@ -97,11 +98,17 @@ private:
     /// The bounds of the block's triangles that need clipping, and the
     /// tree's leaves that may own part of any of them (into block_leaves_).
     void gather_block_candidates(const int* triangles, int count);
-    /// The block's sites that may own part of the triangle with bound b,
-    /// sorted by their lower bound of power over it (into candidates_).
-    void select_triangle_candidates(const TriangleBound& b);
+    /// The block's sites that may own part of the triangle with bound b and
+    /// the given normal (into candidates_ and candidate_grid_).
+    void select_triangle_candidates(const TriangleBound& b, const Vec3& normal);
     /// Clips front_ by the triangle's candidates until none left can cut it (always exact).
     void clip_by_triangle_candidates(int s, const int* hints);
+    /// The same with the candidates in candidate_grid_, nearest first; R^2 = r2.
+    void clip_by_nearby_candidates(int s, const int* hints, double r2);
+    /// Clips front_ by the bisector of s and j unless the ball test (R^2 =
+    /// radius_squared, updated after a cut) rules j out; false once empty.
+    bool clip_unless_far(int s, int j, double& radius_squared);
+    double radius_squared(const Vec3& xs) const;  ///< R^2: front_'s largest squared distance from xs
     void record_piece(int t, int s, const Vec3& normal, const ClipPolygon& cell, TriangleBatch& out);
     bool visited(int s) const;
     double max_lifted_squared(int s) const;  ///< max over front_'s vertices of |lift(v) - lift_s|^2
@@ -114,6 +121,14 @@ private:
     TriangleBound block_bounds_[kBlockTriangles];
     std::vector<int> block_leaves_;
     std::vector<std::pair<double, int>> candidates_;  ///< power tree: (lower bound over the triangle, site)
+    /// From this many candidates on, a triangle's are bucketed: callgrind,
+    /// one thread, 100K random sites on the elephant (5.6K triangles, about
+    /// 200 candidates each): 11% fewer instructions than sorted; 250K on the
+    /// 300K-face bunny (11 each): the same within 1.5%. 48 and 24 were no
+    /// better on the first and worse on the second.
+    static constexpr int kGridCandidates = 96;
+    bool use_grid_ = false;  ///< the candidates are in candidate_grid_, not sorted in candidates_
+    CandidateGrid candidate_grid_;
     std::vector<int> stack_;
     ClipPolygon buffers_[2];
     ClipPolygon* front_ = &buffers_[0];  ///< the piece being clipped

@@ -42,13 +42,10 @@ TEST(CandidateGrid, VisitsEveryCandidateWithinTheReachOnce) {
         const Candidates c = random_candidates(seed % 2 ? 40 : 300, seed);
         CandidateGrid grid;
         grid.build(c.list, c.sites, c.weights, c.normal);
-        double max_weight = -INFINITY;
-        for (double w : c.weights) max_weight = std::max(max_weight, w);
-        EXPECT_EQ(grid.max_weight(), max_weight);
         for (const double reach : {0.05, 0.2, 0.7}) {
             for (int s = 0; s < static_cast<int>(c.sites.size()); s += 3) {
                 std::vector<int> seen(c.sites.size(), 0);
-                grid.visit_near(c.sites[s], [&] { return reach; }, [&](double lower, int j) {
+                grid.visit_near(c.sites[s], [&](double d2, double, double) { return d2 >= reach * reach; }, [&](double lower, int j) {
                     ++seen[j];
                     const auto it = std::find(c.list.begin(), c.list.end(), std::make_pair(lower, j));
                     EXPECT_NE(it, c.list.end()) << "a visit must carry the candidate's own lower bound";
@@ -73,7 +70,7 @@ TEST(CandidateGrid, AShrinkingReachStillFindsEverythingWithinItsLastValue) {
     for (int s = 0; s < 400; s += 7) {
         double reach = 2.0;
         std::vector<int> seen(c.sites.size(), 0);
-        grid.visit_near(c.sites[s], [&] { return reach; }, [&](double, int j) {
+        grid.visit_near(c.sites[s], [&](double d2, double, double) { return d2 >= reach * reach; }, [&](double, int j) {
             ++seen[j];
             reach = std::max(0.15, reach * 0.7);  // as a piece shrinks with every cut
             return true;
@@ -85,12 +82,34 @@ TEST(CandidateGrid, AShrinkingReachStillFindsEverythingWithinItsLastValue) {
     }
 }
 
+TEST(CandidateGrid, AReachThatGrowsWithTheWeightFindsTheHeavySitesFarOut) {
+    // As the clipper asks: sites of weight w reach d < R + sqrt(R^2 + w - w_s).
+    Candidates c = random_candidates(300, 12);
+    std::mt19937 engine(3);
+    for (size_t j = 0; j < c.weights.size(); j += 13) c.weights[j] = 0.5 * std::generate_canonical<double, 53>(engine);
+    CandidateGrid grid;
+    grid.build(c.list, c.sites, c.weights, c.normal);
+    const double r = 0.1;
+    auto reaches = [&](double d, double w, double ws) { return r * r + w - ws >= 0 && d < r + std::sqrt(r * r + w - ws); };
+    for (int s = 0; s < 300; s += 5) {
+        const double ws = c.weights[s];
+        std::vector<int> seen(c.sites.size(), 0);
+        grid.visit_near(c.sites[s], [&](double d2, double w, double) { return !reaches(std::sqrt(d2), w, ws); },
+                        [&](double, int j) { return ++seen[j], true; });
+        for (size_t j = 0; j < c.sites.size(); ++j) {
+            if (reaches((c.sites[j] - c.sites[s]).norm(), c.weights[j], ws)) {
+                EXPECT_EQ(seen[j], 1) << "site " << j << " (weight " << c.weights[j] << ") from " << s;
+            }
+        }
+    }
+}
+
 TEST(CandidateGrid, StopsAtOnceWhenTheVisitSaysSo) {
     const Candidates c = random_candidates(200, 4);
     CandidateGrid grid;
     grid.build(c.list, c.sites, c.weights, c.normal);
     int visits = 0;
-    grid.visit_near(c.sites[0], [] { return 10.0; }, [&](double, int) { return ++visits < 5; });
+    grid.visit_near(c.sites[0], [](double d2, double, double) { return d2 >= 100.0; }, [&](double, int) { return ++visits < 5; });
     EXPECT_EQ(visits, 5);
 }
 
@@ -106,7 +125,7 @@ TEST(CandidateGrid, HandlesCandidatesThatAllShareACoordinate) {
     CandidateGrid grid;
     grid.build(c.list, c.sites, c.weights, c.normal);
     int visits = 0;
-    grid.visit_near(Vec3(0, 0, 0), [] { return 1.0; }, [&](double, int) { return ++visits, true; });
+    grid.visit_near(Vec3(0, 0, 0), [](double d2, double, double) { return d2 >= 1.0; }, [&](double, int) { return ++visits, true; });
     EXPECT_EQ(visits, 50);
 }
 

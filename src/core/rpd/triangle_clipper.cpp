@@ -126,9 +126,9 @@ void TriangleClipper::gather_block_candidates(const int* triangles, int count) {
 void TriangleClipper::select_triangle_candidates(const TriangleBound& b, const Vec3& normal) {
     candidates_.clear();
     ctx_.power_tree->collect_from_leaves(block_leaves_, b.lo, b.hi, b.envelope, candidates_);
-    use_grid_ = static_cast<int>(candidates_.size()) >= kGridCandidates;
-    if (use_grid_) candidate_grid_.build(candidates_, ctx_.sites, ctx_.weights, normal);
-    else std::sort(candidates_.begin(), candidates_.end());  // by lower bound, ties by index
+    use_grid_ = static_cast<int>(candidates_.size()) >= kGridCandidates &&
+                candidate_grid_.build(candidates_, ctx_.sites, ctx_.weights, normal, kGridWeightSpread);
+    if (!use_grid_) std::sort(candidates_.begin(), candidates_.end());  // by lower bound, ties by index
 }
 
 // The candidates near s come first (candidate_grid.h), and three tests
@@ -185,17 +185,18 @@ void TriangleClipper::clip_by_triangle_candidates(int s, const int* hints) {
 void TriangleClipper::clip_by_nearby_candidates(int s, const int* hints, double r2) {
     const Vec3& xs = ctx_.sites[s];
     const double ws = ctx_.weights[s];
-    // Recomputed only when a cut changed R; the margin covers rounding.
-    const double max_weight = candidate_grid_.max_weight();
-    double reach_of = -1, reach_value = 0;
-    auto reach = [&] {
-        if (r2 != reach_of) {
-            reach_of = r2;
-            reach_value = (std::sqrt(r2) + std::sqrt(std::max(r2 + max_weight - ws, 0.0))) * (1 + 1e-9);
-        }
-        return reach_value;
+    // Sites of weight at most w can cut only within R + S, S^2 = R^2 + w - w_s
+    // (none if S^2 < 0); d >= R + S is q = d^2 - R^2 - S^2 >= 2 R S, squared
+    // here to spare two square roots a bucket. The margins only widen the reach.
+    auto out_of_reach = [&](double d2, double w, double lower) {
+        if (lower >= r2 - ws) return true;  // as the sorted stop: none can beat s on the piece
+        const double r2_wide = r2 * (1 + 1e-9);
+        const double s2 = r2_wide + (w - ws) + 1e-9 * std::abs(w - ws);
+        if (s2 < 0) return true;
+        const double q = d2 * (1 - 1e-9) - r2_wide - s2;
+        return q > 0 && q * q > 4 * r2_wide * s2;
     };
-    candidate_grid_.visit_near(xs, reach, [&](double lower, int j) {
+    candidate_grid_.visit_near(xs, out_of_reach, [&](double lower, int j) {
         if (lower >= r2 - ws || j == s || j == hints[0] || j == hints[1] || j == hints[2]) return true;
         return clip_unless_far(s, j, r2);
     });

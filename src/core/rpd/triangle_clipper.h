@@ -127,6 +127,13 @@ private:
     /// 300K-face bunny (11 each): the same within 1.5%. 48 and 24 were no
     /// better on the first and worse on the second.
     static constexpr int kGridCandidates = 96;
+    /// Sites of weight w_j reach about sqrt(w_j - w_s) beyond a piece: with
+    /// weights spread over more than a bucket's area, most buckets are in
+    /// reach of most pieces, and the sorted scan, heaviest sites first, does
+    /// better (callgrind: the weights of a camel weights-only run, 250K
+    /// sites, 9% more instructions with buckets).
+    /// 0.25 and 4 gave the same counts on both cases measured.
+    static constexpr double kGridWeightSpread = 1.0;
     bool use_grid_ = false;  ///< the candidates are in candidate_grid_, not sorted in candidates_
     CandidateGrid candidate_grid_;
     std::vector<int> stack_;

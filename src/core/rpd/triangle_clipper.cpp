@@ -131,19 +131,6 @@ void TriangleClipper::select_triangle_candidates(const TriangleBound& b, const V
     if (!use_grid_) std::sort(candidates_.begin(), candidates_.end());  // by lower bound, ties by index
 }
 
-// The candidates near s come first (candidate_grid.h), and three tests
-// rule candidates j out before a clip, all exact:
-//  - the reach: with R the piece's largest distance from x_s, j can cut it
-//    only if |x_j - x_s| < R + sqrt(R^2 + w_j - w_s) (the ball test below,
-//    solved for |e|), which rules out whole buckets at once;
-//  - the lower bound: its lower bound over the triangle is not below the
-//    piece's largest power of s;
-//  - the ball test: with e = x_j - x_s and R the piece's largest distance
-//    from x_s, pow_j - pow_s = |e|^2 + w_s - w_j - 2 (x - x_s).e >= a - 2 R |e|
-//    on the piece, a = |e|^2 + w_s - w_j; so a >= 2 R |e| means j cuts
-//    nothing. It costs a tenth of a clip and rejects most candidates
-//    when many sites share a triangle (75K sites on the elephant's 5.6K
-//    triangles: 60 of 77 clips per piece cut nothing).
 inline double TriangleClipper::radius_squared(const Vec3& xs) const {
     double r = 0;  // pow_s is convex, so its maximum is at a vertex
     for (int k = 0; k < front_->count; ++k) r = std::max(r, (front_->points[k] - xs).squaredNorm());
@@ -165,6 +152,17 @@ inline bool TriangleClipper::clip_unless_far(int s, int j, double& radius_square
     return true;
 }
 
+// The candidates in order of their lower bound, or near s first where they
+// are bucketed (clip_by_nearby_candidates), and these tests rule candidates
+// j out before a clip, all exact:
+//  - the lower bound: its lower bound over the triangle is not below the
+//    piece's largest power of s (in sorted order, nor is any later one's);
+//  - the ball test: with e = x_j - x_s and R the piece's largest distance
+//    from x_s, pow_j - pow_s = |e|^2 + w_s - w_j - 2 (x - x_s).e >= a - 2 R |e|
+//    on the piece, a = |e|^2 + w_s - w_j; so a >= 2 R |e| means j cuts
+//    nothing. It costs a tenth of a clip and rejects most candidates
+//    when many sites share a triangle (75K sites on the elephant's 5.6K
+//    triangles: 60 of 77 clips per piece cut nothing).
 void TriangleClipper::clip_by_triangle_candidates(int s, const int* hints) {
     const double ws = ctx_.weights[s];
     double r2 = radius_squared(ctx_.sites[s]);
@@ -182,6 +180,9 @@ void TriangleClipper::clip_by_triangle_candidates(int s, const int* hints) {
     }
 }
 
+// The reach: with R the piece's largest distance from x_s, j can cut it only
+// if |x_j - x_s| < R + sqrt(R^2 + w_j - w_s) (the ball test, solved for |e|),
+// which rules out whole buckets at once (candidate_grid.h).
 void TriangleClipper::clip_by_nearby_candidates(int s, const int* hints, double r2) {
     const Vec3& xs = ctx_.sites[s];
     const double ws = ctx_.weights[s];

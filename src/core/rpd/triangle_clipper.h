@@ -9,8 +9,11 @@
 // sites, in one of three ways (RpdOptions::search):
 //  - power tree (the default): the sites whose lower bound of power over the
 //    triangle is below an upper bound of the power envelope there (see
-//    triangle_bound), nearest the cell's site first, until no bucket of
-//    them left is near enough to cut the piece (candidate_grid.h);
+//    triangle_bound), by increasing bound, until the next bound exceeds the
+//    piece's largest power: no later site can cut it; or, where a triangle
+//    has many candidates of similar weights, nearest the cell's site first,
+//    until no bucket of them left is near enough to cut the piece
+//    (candidate_grid.h);
 //  - lifted k-NN: the site's 4D neighbours, nearest first. A neighbour j at
 //    lifted distance d_j >= 2 max_{v in piece} |lift(v) - lift_s| cannot cut
 //    the piece (|lift(x) - lift_j| >= d_j - |lift(x) - lift_s|), nor can any
@@ -125,14 +128,15 @@ private:
     /// one thread, 100K random sites on the elephant (5.6K triangles, about
     /// 200 candidates each): 11% fewer instructions than sorted; 250K on the
     /// 300K-face bunny (11 each): the same within 1.5%. 48 and 24 were no
-    /// better on the first and worse on the second.
+    /// better on the first and worse on the second (measured before the
+    /// weight spread test below).
     static constexpr int kGridCandidates = 96;
     /// Sites of weight w_j reach about sqrt(w_j - w_s) beyond a piece: with
     /// weights spread over more than a bucket's area, most buckets are in
     /// reach of most pieces, and the sorted scan, heaviest sites first, does
     /// better (callgrind: the weights of a camel weights-only run, 250K
-    /// sites, 9% more instructions with buckets).
-    /// 0.25 and 4 gave the same counts on both cases measured.
+    /// sites, 9% more instructions with buckets). 0.25 and 4 gave the same
+    /// counts as 1 on both cases measured.
     static constexpr double kGridWeightSpread = 1.0;
     bool use_grid_ = false;  ///< the candidates are in candidate_grid_, not sorted in candidates_
     CandidateGrid candidate_grid_;

@@ -299,6 +299,30 @@ TEST(CapacityOptimizer, BadArgumentsAreRefused) {
     EXPECT_THROW(CapacityOptimizer(mesh, bad), InputError);
 }
 
+SurfaceMesh moved(SurfaceMesh mesh, const Vec3& offset) {
+    for (Vec3& p : mesh.positions) p += offset;
+    return mesh;
+}
+
+TEST(CapacityOptimizer, ConvergesFarFromTheOrigin) {
+    // 1e9 from the origin, double steps are 1e-7: a surveyed scan's
+    // coordinates. The capacities are checked by a fresh diagram.
+    expect_converges(moved(test::icosphere(3), Vec3(1e9, -2e9, 5e8)), setup_for(300));
+}
+
+TEST(CapacityOptimizer, PointsCloserThanTheCoordinatesCanTellApartAreRefused) {
+    // At 1e15, doubles step by 0.125, and 300 points on the unit sphere lie
+    // 0.2 apart: refused before any work, with the reason.
+    const SurfaceMesh far = moved(test::icosphere(3), Vec3(1e15, 0, 0));
+    try {
+        CapacityOptimizer optimizer(far, setup_for(300));
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("nearer the origin"), std::string::npos) << e.what();
+    }
+    EXPECT_NO_THROW(validate_point_count(far, 20));  // 0.8 apart: steps of 0.16 spacings
+}
+
 }  // namespace
 }  // namespace ccbn
 

@@ -15,6 +15,14 @@ namespace {
 // More points than this per triangle vertex is no longer sampling a surface.
 constexpr int kMaxPointsPerVertex = 64;
 constexpr int kMaxPoints = 20'000'000;
+// The points are held in the mesh's own coordinates, which far from the
+// origin step coarsely: points snapped to a grid of a quarter of their
+// spacing are no longer blue noise, and nearer the spacing they no longer
+// lie on the surface either (one triangle 1e15 from the origin, 50 points,
+// steps of 1.25 spacings: the weight phases stalled at a relative capacity
+// std of 4; at 1e14, 1000 points, 0.7 spacings, the same; 300 points, 0.38
+// spacings, still converged).
+constexpr double kMaxCoordinateStep = 0.25;  ///< in point spacings
 
 std::string scientific(double value) {
     char text[32];
@@ -49,6 +57,15 @@ void validate_point_count(const SurfaceMesh& mesh, int n) {
     if (n > kMaxPoints || n > static_cast<long>(kMaxPointsPerVertex) * std::max(mesh.vertex_count(), 16))
         throw InputError("-n", std::to_string(n) + " points are more than this mesh (" +
                                    std::to_string(mesh.vertex_count()) + " vertices) can hold sensibly");
+    double farthest = 0;
+    for (const Vec3& p : mesh.positions) farthest = std::max(farthest, p.cwiseAbs().maxCoeff());
+    const double step = std::nextafter(farthest, INFINITY) - farthest;
+    const double spacing = std::sqrt(surface_area(mesh) / n);
+    if (step > kMaxCoordinateStep * spacing)
+        throw InputError("-n", std::to_string(n) + " points on this mesh lie about " + scientific(spacing) +
+                                   " apart, but its coordinates (up to " + scientific(farthest) +
+                                   ") are held in steps of " + scientific(step) +
+                                   ": move the mesh nearer the origin, or ask for fewer points");
 }
 
 CapacityOptimizer::CapacityOptimizer(std::shared_ptr<const SurfaceMesh> mesh_ptr, OptimizerSetup setup)

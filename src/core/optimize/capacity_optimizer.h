@@ -46,7 +46,8 @@ struct OptimizerSetup {
     std::shared_ptr<const FeatureCurves> features;
 };
 
-/// \throw InputError("-n", ...) for n < 1 or more points than the mesh can hold sensibly.
+/// \throw InputError("-n", ...) for n < 1, more points than the mesh can hold
+/// sensibly, or points closer together than its coordinates can tell apart.
 void validate_point_count(const SurfaceMesh& mesh, int n);
 
 class CapacityOptimizer {

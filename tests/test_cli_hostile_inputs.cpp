@@ -119,6 +119,20 @@ TEST(CliHostileInputs, BadOptionValuesAreOneLine) {
                           dir.path("none.txt"), "no such file");
     expect_one_line_error(run_ccbn({"rpd", kSphere, "--points", dir.path("")}, dir.path("")), dir.path(""),
                           "is a directory");
+    // Counts past int's range: once refused by CLI11 as "could not convert",
+    // in two lines, exit 104, without the limit.
+    expect_one_line_error(run_ccbn({"sample", kSphere, "-n", "100000000000", "-o", out}, dir.path("")), "-n",
+                          "more than ccbn takes (at most 20000000)");
+    expect_one_line_error(run_ccbn({"rpd", kSphere, "--random", "99999999999999999999999"}, dir.path("")), "--random",
+                          "more than ccbn takes");
+    expect_one_line_error(run_ccbn({"sample", kSphere, "-n", "-99999999999999999999", "-o", out}, dir.path("")), "-n",
+                          "at least 1");
+    expect_one_line_error(run_ccbn({"sample", kSphere, "-n", "1e4", "-o", out}, dir.path("")), "-n",
+                          "'1e4' is not a whole number");
+    expect_one_line_error(run_ccbn({"sample", kSphere, "-n", "10", "-o", out, "--seed", "x"}, dir.path("")), "--seed",
+                          "Could not convert");
+    expect_one_line_error(run_ccbn({"sample", kSphere, "-n", "10", "-o", out, "--no-such-option"}, dir.path("")),
+                          "--no-such-option", "not expected");
     EXPECT_FALSE(fs::exists(out));
 }
 

@@ -305,7 +305,7 @@ SurfaceMesh moved(SurfaceMesh mesh, const Vec3& offset) {
 }
 
 TEST(CapacityOptimizer, ConvergesFarFromTheOrigin) {
-    // 1e9 from the origin, double steps are 1e-7: a surveyed scan's
+    // 1e9 from the origin, double steps are 2.4e-7 (at 2e9): a surveyed scan's
     // coordinates. The capacities are checked by a fresh diagram.
     expect_converges(moved(test::icosphere(3), Vec3(1e9, -2e9, 5e8)), setup_for(300));
 }

@@ -170,7 +170,7 @@ void add_bench_command(CLI::App& app) {
     auto args = std::make_shared<BenchRpdArguments>();
     CLI::App* rpd = bench->add_subcommand("rpd", "Time one restricted power diagram");
     rpd->add_option("mesh", args->mesh, "Mesh file")->required();
-    rpd->add_option("--random", args->random, "Number of random sites (random small weights)");
+    rpd->add_option("--random", args->random, "Number of random sites (random small weights)")->check(point_count_check());
     rpd->add_option("--points", args->points, "Sites from a file instead (e.g. the output of ccbn sample, with its weights)");
     rpd->add_option("--seed", args->seed, "Seed");
     rpd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
@@ -184,7 +184,7 @@ void add_bench_command(CLI::App& app) {
     auto options = std::make_shared<OptimizerOptions>();
     CLI::App* sample = bench->add_subcommand("sample", "Time ccbn sample and the weight optimization alone");
     sample->add_option("mesh", sample_args->mesh, "Mesh file")->required();
-    sample->add_option("-n", sample_args->n, "Number of points");
+    sample->add_option("-n", sample_args->n, "Number of points")->check(point_count_check());
     sample->add_option("--seed", sample_args->seed, "Seed");
     sample->add_option("--threads", sample_args->threads, "Worker threads (0: all cores)");
     sample->add_option("--runs", sample_args->runs, "Number of timed runs");

@@ -1,5 +1,6 @@
 #pragma once
 // Pieces every subcommand of the command line shares.
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 #include <tbb/global_control.h>
@@ -10,6 +11,12 @@
 #include "util/output_files.h"
 
 namespace ccbn::cli {
+
+/// The check of a point-count option (-n, --random): a whole number of at
+/// most kMaxPointCount. Without it a count past int's range is refused as
+/// "could not convert", without the limit; counts below 1 are left to
+/// validate_point_count, which says why.
+CLI::Validator point_count_check();
 
 /// Limits TBB to `threads` workers for the life of the object (0: all cores).
 std::unique_ptr<tbb::global_control> limit_threads(int threads);

@@ -127,7 +127,7 @@ void add_compare_command(CLI::App& app) {
     auto args = std::make_shared<CompareArguments>();
     CLI::App* cmd = app.add_subcommand("compare", "Compare ccbn with the baselines: table, spectra, figures (report.md)");
     cmd->add_option("mesh", args->mesh, "Mesh file")->required();
-    cmd->add_option("-n", args->n, "Number of points")->required();
+    cmd->add_option("-n", args->n, "Number of points")->required()->check(point_count_check());
     cmd->add_option("--methods", args->methods, "Comma-separated: ccbn, mps, fpo, cvt, capcvt, poisson, random");
     cmd->add_option("--points", args->points, "NAME=FILE: a point set from another tool as one more column (repeatable)");
     cmd->add_option("--out", args->out, "Output folder (created if missing)")->required();

@@ -36,7 +36,11 @@ int main(int argc, char** argv) {
     } catch (const CLI::RuntimeError& e) {
         return e.get_exit_code();  // the command has said why
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        // Help and version go to CLI11's printer; a bad argument is an
+        // error like any other: one line, exit 1.
+        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+        std::cerr << "ccbn: " << e.what() << '\n';
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "ccbn: " << e.what() << '\n';
         return 1;

@@ -70,7 +70,7 @@ void add_rpd_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("rpd", "Restricted power diagram of weighted points on a mesh");
     cmd->add_option("mesh", args->mesh, "Mesh file (.off .obj .ply .stl)")->required();
     cmd->add_option("--points", args->points, "Sites: PLY (x y z [weight]) or text lines 'x y z [w]'");
-    cmd->add_option("--random", args->random, "Use N random sites on the surface instead");
+    cmd->add_option("--random", args->random, "Use N random sites on the surface instead")->check(point_count_check());
     cmd->add_option("--seed", args->seed, "Seed for --random");
     cmd->add_option("--density", args->density, kDensityHelp);
     cmd->add_option("--cells-out", args->cells_out, "Write one capacity per line, in input order");

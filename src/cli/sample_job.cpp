@@ -48,7 +48,7 @@ SampleProgress cli_progress(bool quiet) {
 }
 
 void add_sample_options(CLI::App* cmd, SampleOptions& o) {
-    cmd->add_option("-n", o.n, "Number of points");
+    cmd->add_option("-n", o.n, "Number of points")->check(point_count_check());
     cmd->add_option("--seed", o.seed, "Random seed (same seed, same points)");
     cmd->add_option("--method", o.method, "ccbn (the paper's), cvt, capcvt, poisson or random");
     cmd->add_option(

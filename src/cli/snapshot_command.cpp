@@ -101,7 +101,7 @@ void add_snapshot_command(CLI::App& app) {
     cmd->add_option("mesh", args->mesh, "Mesh file")->required();
     cmd->add_option("--points", args->points, "Sites (PLY or text, with optional weights)");
     cmd->add_option("--density", args->density, kDensityHelp);
-    cmd->add_option("--random", args->random, "Use N random sites instead");
+    cmd->add_option("--random", args->random, "Use N random sites instead")->check(point_count_check());
     cmd->add_option("--seed", args->seed, "Seed for --random");
     cmd->add_option("--color", args->color, "plain, cells, error, valence, density or class; angle or mesh-valence: the mesh's own triangles by their smallest angle, its vertices by their valence (a remesh)");
     cmd->add_option("--view", args->view, "Camera JSON (as saved by the viewer or --save-view)");

@@ -255,7 +255,13 @@ int main(int argc, char** argv) {
     cli.add_option("--script", args.script, "Replay the UI actions in this file (see viewer_script.h), then exit");
     cli.add_option("--width", args.width, "Window width");
     cli.add_option("--height", args.height, "Window height");
-    CLI11_PARSE(cli, argc, argv);
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return cli.exit(e);
+        std::cerr << "ccbn-viewer: " << e.what() << '\n';  // one line, like every other error
+        return 1;
+    }
     try {
         if (!args.screenshot_size.empty())
             args.screenshot_pixels = ccbn::render::parse_image_size(args.screenshot_size, "--screenshot-size");

@@ -14,7 +14,6 @@ namespace {
 
 // More points than this per triangle vertex is no longer sampling a surface.
 constexpr int kMaxPointsPerVertex = 64;
-constexpr int kMaxPoints = 20'000'000;
 // The points are held in the mesh's own coordinates, which far from the
 // origin step coarsely: points snapped to a grid of a quarter of their
 // spacing are no longer blue noise, and nearer the spacing they no longer
@@ -54,7 +53,7 @@ std::optional<Phase> parse_phase(const std::string& name) {
 
 void validate_point_count(const SurfaceMesh& mesh, int n) {
     if (n < 1) throw InputError("-n", "the number of points must be at least 1");
-    if (n > kMaxPoints || n > static_cast<long>(kMaxPointsPerVertex) * std::max(mesh.vertex_count(), 16))
+    if (n > kMaxPointCount || n > static_cast<long>(kMaxPointsPerVertex) * std::max(mesh.vertex_count(), 16))
         throw InputError("-n", std::to_string(n) + " points are more than this mesh (" +
                                    std::to_string(mesh.vertex_count()) + " vertices) can hold sensibly");
     double farthest = 0;

@@ -46,6 +46,10 @@ struct OptimizerSetup {
     std::shared_ptr<const FeatureCurves> features;
 };
 
+/// The most points any run takes, whatever the mesh (front ends check their
+/// options against it before they read anything).
+inline constexpr int kMaxPointCount = 20'000'000;
+
 /// \throw InputError("-n", ...) for n < 1, more points than the mesh can hold
 /// sensibly, or points closer together than its coordinates can tell apart.
 void validate_point_count(const SurfaceMesh& mesh, int n);

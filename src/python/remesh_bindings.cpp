@@ -36,7 +36,7 @@ py::object remesh(py::handle V, py::handle F, const py::object& n, std::uint64_t
     }
     if (n.is_none()) throw InputError("n", "give the number of points (or points=)");
     SampleRequest request;
-    request.n = n.cast<int>();
+    request.n = point_count_argument(n);
     request.seed = seed;
     request.params = optimizer_params("remesh", noise, capacity_tol, options);
     request.features = curves;

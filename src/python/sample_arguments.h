@@ -15,6 +15,10 @@ namespace ccbn::python {
 
 namespace py = pybind11;
 
+/// `n` as a point count: an int (or anything with __index__, numpy's ints),
+/// not a float or a bool, of at most kMaxPointCount, however large, so that
+/// n=10**11 is a ValueError naming the limit, not pybind11's TypeError.
+int point_count_argument(const py::object& n);
 /// `density`: None (1), a mode string as --density takes, or one value per
 /// vertex; returns its name for reports.
 std::string apply_density_argument(SurfaceMesh& mesh, const py::object& density);

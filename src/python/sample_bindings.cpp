@@ -10,12 +10,27 @@
 #include "density/density_field.h"
 #include "io/sample_output.h"
 #include "numpy_arrays.h"
+#include "optimize/capacity_optimizer.h"
 #include "optimize/optimizer_param_table.h"
 #include "sampling/point_classes.h"
 #include "sampling/surface_sampling.h"
 #include "util/errors.h"
 
 namespace ccbn::python {
+
+int point_count_argument(const py::object& n) {
+    if (py::isinstance<py::bool_>(n) || !PyIndex_Check(n.ptr()))
+        throw py::type_error("n must be a whole number, not " + py::type::of(n).attr("__name__").cast<std::string>());
+    const auto whole = py::reinterpret_steal<py::int_>(PyNumber_Index(n.ptr()));
+    if (!whole) throw py::error_already_set();
+    int overflow = 0;
+    const long long count = PyLong_AsLongLongAndOverflow(whole.ptr(), &overflow);
+    if (overflow < 0 || count < 1) throw InputError("n", "the number of points must be at least 1");
+    if (overflow > 0 || count > kMaxPointCount)
+        throw InputError("n", py::repr(whole).cast<std::string>() + " points are more than ccbn takes (at most " +
+                                  std::to_string(kMaxPointCount) + ")");
+    return static_cast<int>(count);
+}
 
 /// `density`: None (1), a mode string as --density takes, or one value per vertex.
 std::string apply_density_argument(SurfaceMesh& mesh, const py::object& density) {
@@ -126,7 +141,7 @@ struct PySample {
     py::object report;  ///< computed on first access
 };
 
-py::object sample(py::handle V, py::handle F, int n, std::uint64_t seed, const py::object& density,
+py::object sample(py::handle V, py::handle F, const py::object& n, std::uint64_t seed, const py::object& density,
                   const std::string& method, const py::object& classes, const py::object& class_shares,
                   const py::object& features, double noise, double capacity_tol, const py::object& threads,
                   const py::object& progress, const py::kwargs& options) {
@@ -134,7 +149,7 @@ py::object sample(py::handle V, py::handle F, int n, std::uint64_t seed, const p
     SampleRequest& request = owned->request;
     SurfaceMesh mesh = mesh_from_arrays(V, F);
     owned->density_name = apply_density_argument(mesh, density);
-    request.n = n;
+    request.n = point_count_argument(n);
     request.seed = seed;
     request.method = parse_sampling_method(method);
     request.params = optimizer_params("sample", noise, capacity_tol, options);

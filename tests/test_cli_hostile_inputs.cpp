@@ -127,6 +127,9 @@ TEST(CliHostileInputs, BadOptionValuesAreOneLine) {
                           "more than ccbn takes");
     expect_one_line_error(run_ccbn({"sample", kSphere, "-n", "-99999999999999999999", "-o", out}, dir.path("")), "-n",
                           "at least 1");
+    // Past int's range below zero: once "could not convert".
+    expect_one_line_error(run_ccbn({"remesh", kSphere, "-n", "-10000000000", "-o", dir.path("r.off")}, dir.path("")),
+                          "-n", "at least 1");
     expect_one_line_error(run_ccbn({"sample", kSphere, "-n", "1e4", "-o", out}, dir.path("")), "-n",
                           "'1e4' is not a whole number");
     expect_one_line_error(run_ccbn({"sample", kSphere, "-n", "10", "-o", out, "--seed", "x"}, dir.path("")), "--seed",

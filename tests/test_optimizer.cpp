@@ -304,6 +304,20 @@ SurfaceMesh moved(SurfaceMesh mesh, const Vec3& offset) {
     return mesh;
 }
 
+TEST(PointCountText, IsRefusedWithItsReasonHoweverManyDigits) {
+    EXPECT_EQ(point_count_text_problem("10"), "");
+    EXPECT_EQ(point_count_text_problem("+50"), "");
+    EXPECT_EQ(point_count_text_problem(std::to_string(kMaxPointCount)), "");
+    const std::string too_many = " points are more than ccbn takes (at most 20000000)";
+    EXPECT_EQ(point_count_text_problem(std::to_string(kMaxPointCount + 1)), std::to_string(kMaxPointCount + 1) + too_many);
+    EXPECT_EQ(point_count_text_problem("100000000000"), "100000000000" + too_many);  // past int, fits 64 bits
+    EXPECT_EQ(point_count_text_problem("99999999999999999999999"), "99999999999999999999999" + too_many);
+    for (const char* low : {"0", "-0", "-5", "-10000000000", "-99999999999999999999"})
+        EXPECT_EQ(point_count_text_problem(low), "the number of points must be at least 1") << low;
+    for (const char* odd : {"", "+", "-", "1e4", "10.0", "abc", " 10", "10 ", "0x10"})
+        EXPECT_EQ(point_count_text_problem(odd), "'" + std::string(odd) + "' is not a whole number") << odd;
+}
+
 TEST(CapacityOptimizer, ConvergesFarFromTheOrigin) {
     // 1e9 from the origin, double steps are 2.4e-7 (at 2e9): a surveyed scan's
     // coordinates. The capacities are checked by a fresh diagram.

@@ -25,4 +25,22 @@ string(FIND "${header}" "element vertex 2000" count)
 if(count EQUAL -1)
   message(FATAL_ERROR "ccbn-points.ply does not hold 2000 points:\n${header}")
 endif()
+
+# A bad -n is refused in one line, before the fallback says it samples, as
+# the command line refuses it, and leaves no file.
+file(REMOVE "${WORK}/ccbn-snapshot.png" "${WORK}/ccbn-points.ply")
+foreach(bad "100000000000|more than ccbn takes" "-10000000000|at least 1" "1e4|not a whole number")
+  string(REPLACE "|" ";" bad "${bad}")
+  list(GET bad 0 n)
+  list(GET bad 1 reason)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${VIEWER} ${MESH} -n ${n}
+                  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 60)
+  string(STRIP "${err}" err)
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "^ccbn-viewer: -n: .*${reason}" OR err MATCHES "\n")
+    message(FATAL_ERROR "-n ${n} gave rc ${rc} and: ${err}")
+  endif()
+endforeach()
+if(EXISTS "${WORK}/ccbn-snapshot.png" OR EXISTS "${WORK}/ccbn-points.ply")
+  message(FATAL_ERROR "a refused -n left a file")
+endif()
 message(STATUS "headless fallback wrote its snapshot and point set")

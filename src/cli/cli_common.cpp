@@ -3,7 +3,6 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <charconv>
 #include <iostream>
 #include <random>
 
@@ -15,20 +14,7 @@
 namespace ccbn::cli {
 
 CLI::Validator point_count_check() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            const char* begin = text.data() + (text.rfind('+', 0) == 0 ? 1 : 0);
-            const char* end = text.data() + text.size();
-            long long count = 0;
-            const auto [rest, error] = std::from_chars(begin, end, count);
-            if (rest != end || error == std::errc::invalid_argument) return "'" + text + "' is not a whole number";
-            const bool out_of_range = error == std::errc::result_out_of_range;
-            if (*begin == '-' && out_of_range) return "the number of points must be at least 1";
-            if (out_of_range || count > kMaxPointCount)
-                return text + " points are more than ccbn takes (at most " + std::to_string(kMaxPointCount) + ")";
-            return "";
-        },
-        "");
+    return CLI::Validator([](std::string& text) { return point_count_text_problem(text); }, "");
 }
 
 LoadedMesh load_mesh_with_density(const std::string& path, const std::string& density) {

@@ -12,10 +12,9 @@
 
 namespace ccbn::cli {
 
-/// The check of a point-count option (-n, --random): a whole number of at
-/// most kMaxPointCount. Without it a count past int's range is refused as
-/// "could not convert", without the limit; counts below 1 are left to
-/// validate_point_count, which says why.
+/// The check of a point-count option (-n, --random): point_count_text_problem,
+/// before CLI11 converts the value (which would refuse a count past int's
+/// range as "could not convert", without the reason).
 CLI::Validator point_count_check();
 
 /// Limits TBB to `threads` workers for the life of the object (0: all cores).

@@ -23,13 +23,9 @@ int point_count_argument(const py::object& n) {
         throw py::type_error("n must be a whole number, not " + py::type::of(n).attr("__name__").cast<std::string>());
     const auto whole = py::reinterpret_steal<py::int_>(PyNumber_Index(n.ptr()));
     if (!whole) throw py::error_already_set();
-    int overflow = 0;
-    const long long count = PyLong_AsLongLongAndOverflow(whole.ptr(), &overflow);
-    if (overflow < 0 || count < 1) throw InputError("n", "the number of points must be at least 1");
-    if (overflow > 0 || count > kMaxPointCount)
-        throw InputError("n", py::repr(whole).cast<std::string>() + " points are more than ccbn takes (at most " +
-                                  std::to_string(kMaxPointCount) + ")");
-    return static_cast<int>(count);
+    const std::string problem = point_count_text_problem(py::repr(whole).cast<std::string>());
+    if (!problem.empty()) throw InputError("n", problem);
+    return whole.cast<int>();
 }
 
 /// `density`: None (1), a mode string as --density takes, or one value per vertex.

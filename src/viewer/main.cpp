@@ -14,6 +14,7 @@
 
 #include "config_folder.h"
 #include "headless_fallback.h"
+#include "optimize/capacity_optimizer.h"
 #include "render/image.h"
 #include "render/offscreen_target.h"
 #include "util/errors.h"
@@ -241,7 +242,8 @@ int main(int argc, char** argv) {
     cli.add_option("mesh", args.mesh, "Mesh file to open");
     cli.add_option("--frames", args.frames, "Run this many frames, then exit (scripted checks)");
     cli.add_option("--screenshot", args.screenshot, "With --frames: save the window to this PNG at the end");
-    cli.add_option("-n", args.n, "Number of points");
+    cli.add_option("-n", args.n, "Number of points")
+        ->check(CLI::Validator([](std::string& text) { return ccbn::point_count_text_problem(text); }, ""));
     cli.add_option("--seed", args.seed, "Random seed");
     cli.add_option("--view-size", args.view_size, "With --screenshot: the 3D view alone at WIDTHxHEIGHT");
     cli.add_option("--screenshot-size", args.screenshot_size,

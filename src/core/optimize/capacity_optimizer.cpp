@@ -1,6 +1,7 @@
 #include "optimize/capacity_optimizer.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -49,6 +50,19 @@ std::optional<Phase> parse_phase(const std::string& name) {
                         Phase::Done, Phase::Failed})
         if (name == to_string(phase)) return phase;
     return std::nullopt;
+}
+
+std::string point_count_text_problem(std::string_view text) {
+    const std::string_view digits = text.substr(text.rfind('+', 0) == 0 ? 1 : 0);
+    long long count = 0;
+    const auto [rest, error] = std::from_chars(digits.data(), digits.data() + digits.size(), count);
+    if (digits.empty() || rest != digits.data() + digits.size() || error == std::errc::invalid_argument)
+        return "'" + std::string(text) + "' is not a whole number";
+    const bool out_of_range = error == std::errc::result_out_of_range;
+    if (digits.front() == '-' || (!out_of_range && count < 1)) return "the number of points must be at least 1";
+    if (out_of_range || count > kMaxPointCount)
+        return std::string(text) + " points are more than ccbn takes (at most " + std::to_string(kMaxPointCount) + ")";
+    return "";
 }
 
 void validate_point_count(const SurfaceMesh& mesh, int n) {

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "features/feature_curves.h"
@@ -49,6 +51,12 @@ struct OptimizerSetup {
 /// The most points any run takes, whatever the mesh (front ends check their
 /// options against it before they read anything).
 inline constexpr int kMaxPointCount = 20'000'000;
+
+/// Why a point count as typed (an option's value, a Python int's digits) is
+/// refused before it is converted to an int: not a whole number, below 1, or
+/// more than kMaxPointCount, however many digits it has; empty if it is none
+/// of these. A leading '+' is accepted.
+std::string point_count_text_problem(std::string_view text);
 
 /// \throw InputError("-n", ...) for n < 1, more points than the mesh can hold
 /// sensibly, or points closer together than its coordinates can tell apart.

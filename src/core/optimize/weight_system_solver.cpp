@@ -93,7 +93,9 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
     // flops per factor entry up (CHOLMOD: 40). At 10K sites, 78 flops per
     // entry, the simplicial factorization took 9 ms against 26-33 ms
     // supernodal; at 100K, 261 per entry, supernodal is faster.
-    // `numbering` may be the old factor's: it is read before that goes.
+    // `numbering` may be the old factor's: it is read before that goes, and
+    // the old factor goes before the new one is made, so that at a million
+    // sites their 0.2-0.4 GB are not both held at the peak.
     auto factor = std::make_unique<Factor>();
     Cholesky& cholesky = *factor->cholesky;
     cholesky.setMode(Eigen::CholmodAuto);
@@ -104,6 +106,7 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
     const NodeNumbering breadth_first = breadth_first_numbering(L);
     const SparseMatrix lower = renumbered_lower_triangle(L, breadth_first);
     factor->numbering = numbering ? composed(*numbering, breadth_first) : breadth_first;
+    factor_.reset();
     cholesky.analyzePattern(lower);
     stats_.analysis_seconds += seconds_since(start);
     stats_.factor_entries += cholesky.cholmod().lnz;

@@ -1,5 +1,9 @@
 #version 330 core
 uniform vec3 line_color;
+in float v_alpha;
 out vec4 frag_color;
 
-void main() { frag_color = vec4(line_color, 1.0); }
+void main() {
+    if (v_alpha <= 0.0) discard;
+    frag_color = vec4(line_color, v_alpha);
+}

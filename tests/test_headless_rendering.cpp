@@ -139,6 +139,31 @@ TEST(HeadlessRendering, CellBoundariesAppearOnlyWhenDrawn) {
     EXPECT_LT(without, 50);
 }
 
+TEST(HeadlessRendering, LinesAndPointsAFewPixelsApartFadeIntoTheSurface) {
+    // 20K cells on a sphere 200 pixels across lie about 2 pixels apart: drawn
+    // a pixel wide, the boundaries and points alone would cover it.
+    SurfaceMesh sphere = test::icosphere(4);
+    render::Scene dense = sphere_cells(sphere, 20000, 5, true);
+    render::Scene unfaded = dense;
+    unfaded.cell_boundaries.spacing = unfaded.points.spacing = 0;
+    headless::SnapshotRequest request = small_request(200, 200);
+    render::Image image = headless::render_snapshot(dense, request);
+    const double covered = covered_share(image) * 200 * 200;
+    ASSERT_GT(covered, 10000);
+    EXPECT_LT(dark_pixels(image.rgba), 0.05 * covered);
+    EXPECT_GT(dark_pixels(headless::render_snapshot(unfaded, request).rgba), 0.5 * covered);
+    // Near, the same cells are tens of pixels across: the boundaries are back
+    // at full strength, as when they are not faded.
+    request.fit_camera = false;
+    request.camera.target = {0, 0, 1};
+    request.camera.yaw = request.camera.pitch = 0;
+    request.camera.distance = 0.2f;
+    request.draw.show_points = false;
+    const int near = dark_pixels(headless::render_snapshot(dense, request).rgba);
+    EXPECT_GT(near, 0.03 * 200 * 200);
+    EXPECT_EQ(near, dark_pixels(headless::render_snapshot(unfaded, request).rgba));
+}
+
 TEST(HeadlessRendering, PiecesInOrderGiveTheWholePicture) {
     // The viewer draws a new scene a bounded piece per frame; the pieces,
     // drawn in order, must make exactly the picture of one whole draw.

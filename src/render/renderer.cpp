@@ -197,6 +197,13 @@ void Renderer::use_program(const ShaderProgram& program, const Camera& camera, i
     glUniformMatrix4fv(program.uniform("projection"), 1, GL_FALSE, glm::value_ptr(projection));
 }
 
+void Renderer::set_fade(const ShaderProgram& program, const Camera& camera, int height, float spacing) const {
+    const float pixels_per_unit = 0.5f * float(height) / std::tan(0.5f * camera.fov_y);
+    glUniform1f(program.uniform("spacing"), spacing);
+    glUniform1f(program.uniform("pixels_per_unit"), pixels_per_unit);
+    glUniform2f(program.uniform("fade_pixels"), kFadeGonePixels, kFadeFullPixels);
+}
+
 void Renderer::draw_piece(const Camera& camera, int width, int height, const DrawOptions& options, int piece) {
     Gpu& g = *gpu_;
     if (piece == 0) begin_frame(width, height, options);
@@ -223,19 +230,27 @@ void Renderer::draw_piece(const Camera& camera, int width, int height, const Dra
             use_program(g.surface, camera, width, height);
         } else if (layer == kPoints) {
             use_program(g.points, camera, width, height);
+            set_fade(g.points, camera, height, scene_->points.spacing);
             glUniform1f(g.points.uniform("point_size"), options.point_size);
             glUniform1f(g.points.uniform("eye_offset"), offset);
         } else {
             const Rgb& color = layer == kWireframe  ? options.wireframe_color
                                : layer == kFeatures ? options.feature_color
                                                     : options.boundary_color;
+            const LineSet& lines = layer == kWireframe  ? scene_->wireframe
+                                   : layer == kFeatures ? scene_->feature_curves
+                                                        : scene_->cell_boundaries;
             use_program(g.lines, camera, width, height);
+            set_fade(g.lines, camera, height, lines.spacing);
             // Feature curves in front of the cell boundaries that run along them.
             const float shift = layer == kWireframe ? 0.5f : layer == kFeatures ? 1.5f : 1.0f;
             glUniform1f(g.lines.uniform("eye_offset"), shift * offset);
             glUniform3f(g.lines.uniform("line_color"), color[0], color[1], color[2]);
         }
+        // Faded lines and points are mixed into the surface under them.
+        if (layer != kSurface) glEnable(GL_BLEND), glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         array->draw(mode, first, primitives_per_piece_);
+        glDisable(GL_BLEND);
     }
     if (piece == piece_count(options) - 1 && options.show_color_bar && scene_->color_bar.visible) {
         glDisable(GL_DEPTH_TEST);

@@ -76,6 +76,8 @@ private:
     struct Gpu;
     void begin_frame(int width, int height, const DrawOptions& options) const;  ///< viewport and clear
     void use_program(const ShaderProgram& program, const Camera& camera, int width, int height) const;
+    /// The uniforms that fade a layer of lines or points `spacing` apart (scene.h).
+    void set_fade(const ShaderProgram& program, const Camera& camera, int height, float spacing) const;
     const class GpuLayer* layer_array(int layer, const DrawOptions& options) const;
     std::unique_ptr<Gpu> gpu_;
     SceneHandle scene_, staged_scene_;

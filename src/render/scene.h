@@ -22,13 +22,23 @@ struct TriangleMesh {
     std::vector<std::uint32_t> indices;  ///< three per triangle
 };
 
+/// Where the lines (cells, mesh edges) or points of a layer lie a few pixels
+/// apart on screen, one pixel each would cover the surface: at a million
+/// cells the whole picture is the boundary colour. The renderer fades such
+/// a layer where its `spacing`, the typical distance between neighbouring
+/// lines or points in world units, projects to under kFadeFullPixels
+/// (0: never faded, as feature curves are not).
+constexpr float kFadeFullPixels = 8, kFadeGonePixels = 2;
+
 struct LineSet {
     std::vector<Float3> endpoints;  ///< two per segment
+    float spacing = 0;              ///< see kFadeFullPixels
 };
 
 struct PointCloud {
     std::vector<Float3> positions;
     std::vector<Rgb> colors;
+    float spacing = 0;  ///< see kFadeFullPixels
 };
 
 /// A colour legend for the view: a ramp from `low` to `high`.

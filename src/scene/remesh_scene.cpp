@@ -57,6 +57,11 @@ render::Scene build_remesh_scene(const std::vector<Vec3>& positions, const std::
             scene.wireframe.endpoints.push_back(to_float(positions[t[(k + 1) % 3]]));
         }
     }
+    double area = 0;
+    for (const Triangle& t : triangles)
+        area += 0.5 * (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]).norm();
+    scene.wireframe.spacing = float(std::sqrt(2 * area / std::max<size_t>(1, triangles.size())));
+    scene.points.spacing = float(std::sqrt(area / positions.size()));
     scene.preview = preview ? bare_mesh(*preview, plain) : scene.surface;
     for (const Vec3& p : positions) {
         scene.points.positions.push_back(to_float(p));

@@ -191,8 +191,14 @@ render::Scene build_scene(const SceneData& data, const SceneStyle& style) {
                       style.coloring != CellColoring::Density;
     if (draw_cells) add_cell_pieces(data, std::move(bare), cell_colors(data, style, scene), scene);
     else add_mesh_surface(mesh, std::move(bare), style.coloring == CellColoring::Density, scene);
-    if (data.rpd) add_cell_boundaries(*data.rpd, scene);
+    // Cells of n points on area A are about sqrt(A / n) across.
+    const double area = surface_area(mesh);
+    if (data.rpd) {
+        add_cell_boundaries(*data.rpd, scene);
+        scene.cell_boundaries.spacing = float(std::sqrt(area / std::max(1, data.rpd->site_count())));
+    }
     add_wireframe(mesh, scene);
+    scene.wireframe.spacing = float(std::sqrt(2 * area / std::max<size_t>(1, mesh.triangles.size())));
     if (data.features) add_features(mesh, *data.features, scene);
     if (data.sites)
         for (size_t i = 0; i < data.sites->size(); ++i) {
@@ -200,6 +206,7 @@ render::Scene build_scene(const SceneData& data, const SceneStyle& style) {
             const bool pinned = data.pinned && i < data.pinned->size() && (*data.pinned)[i];
             scene.points.colors.push_back(pinned ? render::Rgb{0.85f, 0.1f, 0.1f} : render::Rgb{0.12f, 0.12f, 0.14f});
         }
+    if (data.sites && !data.sites->empty()) scene.points.spacing = float(std::sqrt(area / data.sites->size()));
     return scene;
 }
 

@@ -373,3 +373,24 @@ expect_script_refused("tab mesh\nbrowse-pick notes.txt\n" "no file dialog is ope
 expect_script_refused("tab mesh\nbrowse file\nbrowse-folder ${WORK}/browse\nbrowse-pick notes.txt\n" "shows no 'notes.txt'"
                       "the mesh dialog offered a text file")
 message(STATUS "the file dialog opened ${WORK}/browse/sub/finer.off (7392 triangles) and offered no text file")
+
+# The Load button's way: the mesh is read and its run set up in the
+# background while frames go on; the frame after, the new mesh is shown.
+get_filename_component(assets "${MESH}" DIRECTORY)
+file(WRITE "${WORK}/load.txt" "
+frames 3
+load ${assets}/eight.off
+wait-load 120
+frames 3
+save-points ${WORK}/loaded.xyz
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/load.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 180)
+file(STRINGS "${WORK}/loaded.xyz" loaded_lines)
+list(LENGTH loaded_lines loaded_count)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "loaded after [0-9]+ frames: [^\n]* mesh_triangles 634" OR NOT loaded_count EQUAL 300)
+  message(FATAL_ERROR "the background load did not show eight.off with 300 points (${rc}, ${loaded_count} points):\n${out}\n${err}")
+endif()
+expect_script_refused("load ${WORK}/no-such.off\nwait-load\n" "refused.txt: line 2: .*no-such.off"
+                      "a background load of a missing file did not fail with its reason")
+message(STATUS "a background load showed eight.off; one of a missing file failed with its reason")

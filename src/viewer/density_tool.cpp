@@ -9,12 +9,12 @@
 
 namespace ccbn::viewer {
 
-void DensityTool::attach(std::shared_ptr<const SurfaceMesh> mesh, EditHistory* history) {
+void DensityTool::attach(const SurfaceMesh& mesh, std::unique_ptr<DensityEditor> editor, EditHistory* history) {
     history_ = history;
-    Vec3 lo = mesh->positions.front(), hi = lo;
-    for (const Vec3& p : mesh->positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    Vec3 lo = mesh.positions.front(), hi = lo;
+    for (const Vec3& p : mesh.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     diagonal_ = std::max((hi - lo).norm(), 1e-300);
-    editor_ = std::make_unique<DensityEditor>(std::move(mesh));
+    editor_ = std::move(editor);
     sent_version_ = editor_->version();
     message_.clear();
     apply_brush_fields();

@@ -13,9 +13,10 @@ namespace ccbn::viewer {
 
 class DensityTool {
 public:
-    /// A new mesh: a new editor on its density; strokes and loads are
-    /// recorded in `history` (the app's, shared with its other edits).
-    void attach(std::shared_ptr<const SurfaceMesh> mesh, EditHistory* history);
+    /// A new mesh: `editor` on its density (made where the mesh is loaded:
+    /// seconds at a million faces); strokes and loads are recorded in
+    /// `history` (the app's, shared with its other edits).
+    void attach(const SurfaceMesh& mesh, std::unique_ptr<DensityEditor> editor, EditHistory* history);
     /// Whether the left button paints (instead of turning the camera).
     bool painting() const { return painting_ && editor_; }
     void set_painting(bool on) { painting_ = on; }

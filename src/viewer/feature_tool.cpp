@@ -7,11 +7,15 @@
 
 namespace ccbn::viewer {
 
-void FeatureTool::attach(std::shared_ptr<const SurfaceMesh> mesh, const FeatureCurves& initial, EditHistory* history) {
-    mesh_ = mesh;
+FeatureTool::MeshParts FeatureTool::prepare(const std::shared_ptr<const SurfaceMesh>& mesh, const FeatureCurves& initial) {
+    return {std::make_unique<FeatureEditor>(mesh, initial), std::make_unique<SurfaceProjector>(*mesh)};
+}
+
+void FeatureTool::attach(std::shared_ptr<const SurfaceMesh> mesh, MeshParts parts, EditHistory* history) {
+    mesh_ = std::move(mesh);
     history_ = history;
-    editor_ = std::make_unique<FeatureEditor>(mesh, initial);
-    projector_ = std::make_unique<SurfaceProjector>(*mesh);
+    editor_ = std::move(parts.editor);
+    projector_ = std::move(parts.projector);
     sent_version_ = edited_version_ = editor_->version();
     attached_edges_ = edges();
     edited_ = false;

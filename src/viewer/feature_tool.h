@@ -15,8 +15,16 @@ namespace ccbn::viewer {
 
 class FeatureTool {
 public:
-    /// A new mesh with its features; edits are recorded in `history`.
-    void attach(std::shared_ptr<const SurfaceMesh> mesh, const FeatureCurves& initial, EditHistory* history);
+    /// What the tool builds for a mesh (its edge editor, a closest-point
+    /// search): seconds at a million faces, so made where the mesh is loaded.
+    struct MeshParts {
+        std::unique_ptr<FeatureEditor> editor;
+        std::unique_ptr<SurfaceProjector> projector;
+    };
+    static MeshParts prepare(const std::shared_ptr<const SurfaceMesh>& mesh, const FeatureCurves& initial);
+    /// A new mesh with its features (`parts` from prepare()); edits are
+    /// recorded in `history`.
+    void attach(std::shared_ptr<const SurfaceMesh> mesh, MeshParts parts, EditHistory* history);
 
     /// A click or a drag over the surface: the first edge under the cursor
     /// decides whether the stroke adds or removes; each edge it then passes

@@ -185,6 +185,9 @@ int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerSc
     {
         ccbn::viewer::ViewerApp app(window, args.n, args.seed);
         if (!scripted) app.remember_between_runs();
+        // A person watches the window while a mesh loads; scripted runs count
+        // their frames from a loaded mesh (their `load` action loads in the background).
+        app.set_background_loads(!scripted);
         app_for_drop = &app;
         glfwSetDropCallback(window, on_drop);
         app.set_features(args.features);

@@ -5,12 +5,14 @@
 #include <imgui_internal.h>  // the window's widest item (CursorMaxPos)
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <utility>
 
@@ -41,6 +43,7 @@ ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_f
 }
 
 bool ViewerApp::load_mesh(const std::string& path) {
+    if (background_loads_) return begin_background_load(path);
     try {
         open_mesh(path, nullptr);
         recent_.add(path);
@@ -48,6 +51,35 @@ bool ViewerApp::load_mesh(const std::string& path) {
     } catch (const std::exception& e) {
         error_ = e.what();
         return false;
+    }
+}
+
+bool ViewerApp::begin_background_load(const std::string& path) {
+    if (loading_.valid()) {
+        pending_load_ = path;  // after the one in flight
+        return true;
+    }
+    try {
+        MeshRequest request = mesh_request(path, nullptr, nullptr);
+        if (live_) live_->pause();  // the cores are the load's now
+        loading_path_ = path;
+        loading_ = std::async(std::launch::async, [request = std::move(request)] { return prepare_mesh(request); });
+        error_.clear();
+        return true;
+    } catch (const std::exception& e) {
+        error_ = e.what();
+        return false;
+    }
+}
+
+void ViewerApp::finish_background_load() {
+    if (!loading_.valid() || loading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    try {
+        show_mesh(loading_.get());
+        recent_.add(loading_path_);
+    } catch (const std::exception& e) {
+        error_ = e.what();
+        std::cerr << "ccbn-viewer: " << error_ << '\n';  // also where the viewer was started from
     }
 }
 
@@ -68,48 +100,83 @@ bool ViewerApp::features_drawn() const { return mesh_ && (features_kept_ || feat
 
 void ViewerApp::open_mesh(const std::string& path, const Session* session,
                           const std::vector<std::pair<int, int>>* kept_edges) {
+    show_mesh(prepare_mesh(mesh_request(path, session, kept_edges)));
+}
+
+ViewerApp::MeshRequest ViewerApp::mesh_request(const std::string& path, const Session* session,
+                                               const std::vector<std::pair<int, int>>* kept_edges) const {
     // A session brings its density, points, weights and pins; the panels'
     // fields (density mode, features, n, seed, classes) were set from it.
-    std::string note;
-    const DensitySpec spec = session ? DensitySpec{} : density_spec();
-    LoadedMesh loaded = load_mesh_with_density(path, spec, note);
+    MeshRequest request;
+    request.path = path;
+    request.spec = session ? DensitySpec{} : density_spec();
+    if (session) request.session = *session;
+    if (kept_edges) request.kept_edges = *kept_edges;
+    request.features_field = features_field_;
+    request.settings = settings_;
+    request.settings.classes = point_classes();
+    request.settings.n = n_field_;
+    request.settings.seed = static_cast<std::uint64_t>(seed_field_);
+    request.style = style_;
+    return request;
+}
+
+ViewerApp::PreparedMesh ViewerApp::prepare_mesh(const MeshRequest& request) {
+    PreparedMesh out;
+    out.path = request.path;
+    LoadedMesh loaded = load_mesh_with_density(request.path, request.spec, out.note);
+    const Session* session = request.session ? &*request.session : nullptr;
     if (session && !session->density.empty()) {
         if (static_cast<int>(session->density.size()) != loaded.mesh.vertex_count())
-            throw InputError(path, "the session's density has " + std::to_string(session->density.size()) +
-                                       " values for the mesh's " + std::to_string(loaded.mesh.vertex_count()) + " vertices");
+            throw InputError(request.path, "the session's density has " + std::to_string(session->density.size()) +
+                                               " values for the mesh's " + std::to_string(loaded.mesh.vertex_count()) +
+                                               " vertices");
         loaded.mesh.density = session->density;
     }
-    settings_.classes = point_classes();
+    const std::vector<std::pair<int, int>>* kept_edges = request.kept_edges ? &*request.kept_edges : nullptr;
     if (session && !session->feature_edges.empty()) kept_edges = &session->feature_edges;
-    auto features = std::make_shared<const FeatureCurves>(
-        kept_edges ? feature_curves_from_edges(loaded.mesh, *kept_edges, path, [](size_t) { return std::string(); })
-                   : feature_curves_for(loaded.mesh, features_field_));
-    settings_.features = features->empty() ? nullptr : features;
-    auto mesh = std::make_shared<const SurfaceMesh>(std::move(loaded.mesh));
-    settings_.n = n_field_;
-    settings_.seed = static_cast<std::uint64_t>(seed_field_);
+    out.features = std::make_shared<const FeatureCurves>(
+        kept_edges ? feature_curves_from_edges(loaded.mesh, *kept_edges, request.path, [](size_t) { return std::string(); })
+                   : feature_curves_for(loaded.mesh, request.features_field));
+    out.features_field = request.features_field;
+    out.features_kept = kept_edges != nullptr;
+    out.settings = request.settings;
+    out.settings.features = out.features->empty() ? nullptr : out.features;
+    out.mesh = std::make_shared<const SurfaceMesh>(std::move(loaded.mesh));
     std::optional<live::WarmStart> start;
     if (session && !session->points.empty())
         start = live::WarmStart{session->points, session->weights, session->pinned, session->progress};
-    auto live = std::make_unique<live::LiveOptimization>(mesh, settings_, style_, start ? &*start : nullptr);
-    live_ = std::move(live);  // the previous run (if any) stops and joins here
-    mesh_ = mesh;
-    topology_ = analyze_topology(*mesh);
-    mesh_path_ = path;
-    std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
+    out.live = std::make_unique<live::LiveOptimization>(out.mesh, out.settings, request.style, start ? &*start : nullptr);
+    out.density_editor = std::make_unique<DensityEditor>(out.mesh);
+    out.feature_parts = FeatureTool::prepare(out.mesh, *out.features);
+    out.topology = analyze_topology(*out.mesh);
+    if (start) out.pins = start->pinned;
+    return out;
+}
+
+void ViewerApp::show_mesh(PreparedMesh prepared) {
+    settings_ = prepared.settings;
+    // The previous run stops and joins on the release thread: its step in
+    // progress may take seconds at a million points.
+    if (live_) release_.release(std::shared_ptr<const live::LiveOptimization>(std::move(live_)));
+    live_ = std::move(prepared.live);
+    mesh_ = prepared.mesh;
+    topology_ = prepared.topology;
+    mesh_path_ = prepared.path;
+    std::snprintf(path_field_, sizeof path_field_, "%s", mesh_path_.c_str());
     shown_.reset();
     remesh_.clear();
     staged_.reset();
     picked_ = -1;
-    error_ = note.empty() ? "" : "note: " + note;
+    error_ = prepared.note.empty() ? "" : "note: " + prepared.note;
     // The density as loaded is what erase returns to; a session's painted
     // density is where painting goes on from.
     history_.clear();
-    density_tool_.attach(mesh, &history_);
-    feature_tool_.attach(mesh, *features, &history_);
-    features_loaded_from_ = features_field_;
-    features_kept_ = kept_edges != nullptr;
-    pins_ = start ? start->pinned : std::vector<char>{};
+    density_tool_.attach(*mesh_, std::move(prepared.density_editor), &history_);
+    feature_tool_.attach(mesh_, std::move(prepared.feature_parts), &history_);
+    features_loaded_from_ = prepared.features_field;
+    features_kept_ = prepared.features_kept;
+    pins_ = std::move(prepared.pins);
     point_count_ = static_cast<int>(live_->latest()->points.size());
     fit_camera(*live_->latest()->scene);
 }
@@ -179,7 +246,7 @@ void ViewerApp::start_optimizer() {
 }
 
 std::string ViewerApp::status_line() const {
-    if (!live_) return "no mesh";
+    if (!live_) return loading() ? "loading" : "no mesh";
     auto s = live_->latest();
     std::ostringstream out;
     out << "phase " << to_string(s->state.phase) << " step " << s->state.step << " n " << s->points.size()
@@ -194,10 +261,8 @@ void ViewerApp::frame(int width, int height) {
     const double now = glfwGetTime();
     frame_times_.push_back(now - last_frame_);
     last_frame_ = now;
-    if (!pending_load_.empty()) {
-        load_mesh(pending_load_);
-        pending_load_.clear();
-    }
+    finish_background_load();
+    if (!pending_load_.empty() && !loading()) load_mesh(std::exchange(pending_load_, ""));
     if (live_) take_latest_snapshot();
     place_view(width, height);
     handle_input();
@@ -605,6 +670,7 @@ void ViewerApp::mesh_panel() {
     if (ImGui::Button("Load")) load_mesh(path_field_);
     ImGui::SameLine();
     ImGui::TextDisabled("(or drop a file on the window)");
+    if (loading()) ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.3f, 1), "loading %s ...", loading_path_.c_str());
     recent_files_menu();
     // The order of DensityMode: as loaded, uniform, lfs, curvature, file.
     static const char* kDensityModes[] = {"as loaded", "uniform", "lfs (1/lfs^2)", "curvature", "file"};

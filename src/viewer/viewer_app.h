@@ -3,6 +3,7 @@
 // thread (src/live), the scene snapshots and the renderer together. The
 // window and ImGui setup live in main.cpp; this class draws one frame at a time.
 #include <cstdio>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,7 +38,15 @@ public:
     void remember_between_runs();
     FileBrowser& file_browser() { return browser_; }
     /// Loads a mesh; on failure keeps the current one and shows the error.
+    /// With background loads (the interactive viewer), this only begins it
+    /// (begin_background_load) and says whether it began.
     bool load_mesh(const std::string& path);
+    void set_background_loads(bool on) { background_loads_ = on; }
+    /// Reads the mesh and sets up its run off the UI thread, which goes on
+    /// drawing (at a million points that takes 15-25 s); the frame after it
+    /// is ready shows it. A load asked for meanwhile follows this one.
+    bool begin_background_load(const std::string& path);
+    bool loading() const { return loading_.valid(); }
     /// The mesh panel's Apply: the mesh again with the panel's density and
     /// features. Edges drawn since the load are kept unless the features
     /// field was changed (it then says where the new features come from).
@@ -155,6 +164,37 @@ private:
     /// `kept_edges`: feature edges to use instead of the features field's.
     void open_mesh(const std::string& path, const Session* session,
                    const std::vector<std::pair<int, int>>* kept_edges = nullptr);
+    /// What opening a mesh reads from the panels, copied, so that the work
+    /// can go on off the UI thread. \throw InputError for a bad field.
+    struct MeshRequest {
+        std::string path;
+        DensitySpec spec;
+        std::optional<Session> session;
+        std::optional<std::vector<std::pair<int, int>>> kept_edges;
+        std::string features_field;
+        live::RunSettings settings;
+        scene::SceneStyle style;
+    };
+    MeshRequest mesh_request(const std::string& path, const Session* session,
+                             const std::vector<std::pair<int, int>>* kept_edges) const;
+    /// The mesh read, its features and its run set up: all of the work of
+    /// opening it, on any thread.
+    struct PreparedMesh {
+        std::string path, note, features_field;
+        bool features_kept = false;
+        std::shared_ptr<const SurfaceMesh> mesh;
+        std::shared_ptr<const FeatureCurves> features;
+        std::unique_ptr<live::LiveOptimization> live;
+        std::unique_ptr<DensityEditor> density_editor;
+        FeatureTool::MeshParts feature_parts;
+        MeshTopology topology;
+        live::RunSettings settings;
+        std::vector<char> pins;
+    };
+    static PreparedMesh prepare_mesh(const MeshRequest& request);
+    /// Puts a prepared mesh in place of the current one (UI thread).
+    void show_mesh(PreparedMesh prepared);
+    void finish_background_load();
     bool features_drawn() const;  ///< edges changed since the mesh was opened
     bool take_edit(const Edit* edit, bool undo);
     void point_tool_input(bool pressed, bool released, double x, double y);
@@ -195,6 +235,9 @@ private:
 
     std::string error_, message_;
     std::string pending_load_;
+    bool background_loads_ = false;
+    std::future<PreparedMesh> loading_;  ///< a background load, until shown
+    std::string loading_path_;
     char path_field_[1024] = {0};
     char view_field_[1024] = "view.json";
     char screenshot_field_[1024] = "ccbn-screenshot.png";

@@ -129,9 +129,12 @@ void ViewerScript::check(const Action& a) const {
     } else if (v == "tool") {
         arity(1, 1);
         parse_tool(a.args[0]);
-    } else if (v == "wait-file") {
-        arity(1, 2);
-        if (a.args.size() == 2 && !(number(a.args[1], "the time limit") > 0)) throw std::invalid_argument("the time limit must be positive");
+    } else if (v == "wait-file" || v == "wait-load") {
+        arity(v == "wait-file" ? 1 : 0, v == "wait-file" ? 2 : 1);
+        if (v == "wait-load" && a.args.size() == 1 && !(number(a.args[0], "the time limit") > 0))
+            throw std::invalid_argument("the time limit must be positive");
+        if (v == "wait-file" && a.args.size() == 2 && !(number(a.args[1], "the time limit") > 0))
+            throw std::invalid_argument("the time limit must be positive");
     } else if (v == "toggle-edge") {
         arity(2, 2);
         number(a.args[0], "the coordinate"), number(a.args[1], "the coordinate");
@@ -146,14 +149,14 @@ void ViewerScript::check(const Action& a) const {
         scene::parse_coloring(a.args[0]);
     } else if (v == "save-density" || v == "load-density" || v == "save-points" || v == "screenshot" ||
                v == "save-session" || v == "open-session" || v == "save-features" || v == "load-features" ||
-               v == "save-remesh") {
+               v == "save-remesh" || v == "load") {
         arity(1, 1);
     } else {
         throw std::invalid_argument("unknown action '" + v + "'");
     }
 }
 
-bool ViewerScript::waiting(ViewerApp& app) {
+bool ViewerScript::waiting(ViewerApp& app, std::ostream& log) {
     if (frames_left_ > 0) {
         --frames_left_;
         return true;
@@ -173,6 +176,18 @@ bool ViewerScript::waiting(ViewerApp& app) {
         waiting_for_remesh_ = false;
         if (!app.remesh_panel().remesh())
             throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": the remesh failed");
+    }
+    if (waiting_for_load_) {
+        if (app.loading()) {
+            ++load_frames_;
+            if (glfwGetTime() > wait_until_)
+                throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": the load did not end in time");
+            return true;
+        }
+        waiting_for_load_ = false;
+        if (!app.last_error().empty() && app.last_error().rfind("note: ", 0) != 0)
+            throw std::runtime_error(path_ + ": line " + std::to_string(wait_line_) + ": " + app.last_error());
+        log << "ccbn-viewer: loaded after " << load_frames_ << " frames: " << app.status_line() << '\n';
     }
     if (!waiting_for_file_.empty()) {
         if (!std::filesystem::exists(waiting_for_file_)) {
@@ -197,9 +212,9 @@ bool ViewerScript::waiting(ViewerApp& app) {
 }
 
 bool ViewerScript::advance(ViewerApp& app, std::ostream& log) {
-    while (next_ < actions_.size() || frames_left_ > 0 || waiting_for_end_ || waiting_for_remesh_ ||
+    while (next_ < actions_.size() || frames_left_ > 0 || waiting_for_end_ || waiting_for_remesh_ || waiting_for_load_ ||
            !waiting_for_file_.empty() || !waiting_for_dialog_.empty()) {
-        if (waiting(app)) return true;
+        if (waiting(app, log)) return true;
         if (next_ == actions_.size()) break;
         const Action& action = actions_[next_++];
         try {
@@ -266,6 +281,13 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         app.set_features(a.args[0]);
     } else if (v == "tool") {
         app.set_tool(parse_tool(a.args[0]));
+    } else if (v == "load") {
+        if (!app.begin_background_load(a.args[0])) throw std::runtime_error("load: " + app.last_error());
+    } else if (v == "wait-load") {
+        waiting_for_load_ = true;
+        load_frames_ = 0;
+        wait_until_ = glfwGetTime() + (a.args.empty() ? 60.0 : number(a.args[0], ""));
+        wait_line_ = a.line;
     } else if (v == "wait-file") {
         waiting_for_file_ = a.args[0];
         wait_until_ = glfwGetTime() + (a.args.size() == 2 ? number(a.args[1], "") : 60.0);

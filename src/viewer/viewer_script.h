@@ -36,6 +36,8 @@
 //   expect-fit               fail unless the shown tab's contents fit in the window unscrolled
 //   save-session FILE | open-session FILE
 //   save-points FILE | screenshot FILE
+//   load FILE                load a mesh as the window's Load button does, in the background
+//   wait-load [SECONDS]      let frames pass until that load is shown (default 60 s); fail with its error
 //   remesh                   remesh the shown points, and wait for it
 //   remesh-colour NAME       plain, angle, valence
 //   show-remesh on|off       the remesh in place of the cells, or not
@@ -68,7 +70,7 @@ private:
     };
     void check(const Action& action) const;
     void run(const Action& action, ViewerApp& app, std::ostream& log);
-    bool waiting(ViewerApp& app);
+    bool waiting(ViewerApp& app, std::ostream& log);
 
     std::string path_;
     std::vector<Action> actions_;
@@ -76,6 +78,8 @@ private:
     int frames_left_ = 0;
     bool waiting_for_end_ = false;
     bool waiting_for_remesh_ = false;
+    bool waiting_for_load_ = false;
+    int load_frames_ = 0;  ///< frames drawn while the load went on
     std::string waiting_for_file_;  ///< wait-file: until this exists
     std::string waiting_for_dialog_;  ///< browse: the field whose dialog should be open by now
     std::uint64_t wait_from_version_ = 0;

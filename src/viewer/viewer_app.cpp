@@ -42,11 +42,15 @@ ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_f
     started_ = last_frame_ = glfwGetTime();
 }
 
-bool ViewerApp::load_mesh(const std::string& path) {
-    if (background_loads_) return begin_background_load(path);
+bool ViewerApp::load(const std::string& path, bool in_background) {
+    if (in_background && loading()) {
+        pending_load_ = path;  // after the one in flight
+        return true;
+    }
     try {
-        open_mesh(path, nullptr);
-        recent_.add(path);
+        MeshRequest request = mesh_request(path, nullptr, nullptr);
+        request.recent_path = path;
+        open(std::move(request), in_background);
         return true;
     } catch (const std::exception& e) {
         error_ = e.what();
@@ -54,29 +58,19 @@ bool ViewerApp::load_mesh(const std::string& path) {
     }
 }
 
-bool ViewerApp::begin_background_load(const std::string& path) {
-    if (loading_.valid()) {
-        pending_load_ = path;  // after the one in flight
-        return true;
-    }
-    try {
-        MeshRequest request = mesh_request(path, nullptr, nullptr);
-        if (live_) live_->pause();  // the cores are the load's now
-        loading_path_ = path;
-        loading_ = std::async(std::launch::async, [request = std::move(request)] { return prepare_mesh(request); });
-        error_.clear();
-        return true;
-    } catch (const std::exception& e) {
-        error_ = e.what();
-        return false;
-    }
+void ViewerApp::open(MeshRequest request, bool in_background) {
+    if (!in_background) return show_mesh(prepare_mesh(std::move(request)));
+    if (loading()) throw InputError(request.path, "another mesh is still loading");
+    if (live_) live_->pause();  // the cores are the load's now
+    loading_path_ = request.path;
+    loading_ = std::async(std::launch::async, [request = std::move(request)]() mutable { return prepare_mesh(std::move(request)); });
+    error_.clear();
 }
 
 void ViewerApp::finish_background_load() {
     if (!loading_.valid() || loading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
     try {
         show_mesh(loading_.get());
-        recent_.add(loading_path_);
     } catch (const std::exception& e) {
         error_ = e.what();
         std::cerr << "ccbn-viewer: " << error_ << '\n';  // also where the viewer was started from
@@ -88,7 +82,7 @@ bool ViewerApp::apply_mesh_fields() {
     const bool keep = features_drawn() && features_loaded_from_ == features_field_;
     const std::vector<std::pair<int, int>> drawn = feature_tool_.edges();
     try {
-        open_mesh(mesh_path_, nullptr, keep ? &drawn : nullptr);
+        open(mesh_request(mesh_path_, nullptr, keep ? &drawn : nullptr), background_loads_);
         return true;
     } catch (const std::exception& e) {
         error_ = e.what();
@@ -97,11 +91,6 @@ bool ViewerApp::apply_mesh_fields() {
 }
 
 bool ViewerApp::features_drawn() const { return mesh_ && (features_kept_ || feature_tool_.edited()); }
-
-void ViewerApp::open_mesh(const std::string& path, const Session* session,
-                          const std::vector<std::pair<int, int>>* kept_edges) {
-    show_mesh(prepare_mesh(mesh_request(path, session, kept_edges)));
-}
 
 ViewerApp::MeshRequest ViewerApp::mesh_request(const std::string& path, const Session* session,
                                                const std::vector<std::pair<int, int>>* kept_edges) const {
@@ -121,9 +110,10 @@ ViewerApp::MeshRequest ViewerApp::mesh_request(const std::string& path, const Se
     return request;
 }
 
-ViewerApp::PreparedMesh ViewerApp::prepare_mesh(const MeshRequest& request) {
+ViewerApp::PreparedMesh ViewerApp::prepare_mesh(MeshRequest request_made) {
     PreparedMesh out;
-    out.path = request.path;
+    out.request = std::move(request_made);
+    const MeshRequest& request = out.request;
     LoadedMesh loaded = load_mesh_with_density(request.path, request.spec, out.note);
     const Session* session = request.session ? &*request.session : nullptr;
     if (session && !session->density.empty()) {
@@ -138,7 +128,6 @@ ViewerApp::PreparedMesh ViewerApp::prepare_mesh(const MeshRequest& request) {
     out.features = std::make_shared<const FeatureCurves>(
         kept_edges ? feature_curves_from_edges(loaded.mesh, *kept_edges, request.path, [](size_t) { return std::string(); })
                    : feature_curves_for(loaded.mesh, request.features_field));
-    out.features_field = request.features_field;
     out.features_kept = kept_edges != nullptr;
     out.settings = request.settings;
     out.settings.features = out.features->empty() ? nullptr : out.features;
@@ -162,7 +151,7 @@ void ViewerApp::show_mesh(PreparedMesh prepared) {
     live_ = std::move(prepared.live);
     mesh_ = prepared.mesh;
     topology_ = prepared.topology;
-    mesh_path_ = prepared.path;
+    mesh_path_ = prepared.request.path;
     std::snprintf(path_field_, sizeof path_field_, "%s", mesh_path_.c_str());
     shown_.reset();
     remesh_.clear();
@@ -174,11 +163,15 @@ void ViewerApp::show_mesh(PreparedMesh prepared) {
     history_.clear();
     density_tool_.attach(*mesh_, std::move(prepared.density_editor), &history_);
     feature_tool_.attach(mesh_, std::move(prepared.feature_parts), &history_);
-    features_loaded_from_ = prepared.features_field;
+    features_loaded_from_ = prepared.request.features_field;
     features_kept_ = prepared.features_kept;
     pins_ = std::move(prepared.pins);
     point_count_ = static_cast<int>(live_->latest()->points.size());
     fit_camera(*live_->latest()->scene);
+    if (prepared.request.camera) camera_ = *prepared.request.camera;
+    if (!prepared.request.session_path.empty())
+        std::snprintf(session_field_, sizeof session_field_, "%s", prepared.request.session_path.c_str());
+    if (!prepared.request.recent_path.empty()) recent_.add(prepared.request.recent_path);
 }
 
 void ViewerApp::save_session(const std::string& path) const {
@@ -212,10 +205,10 @@ void ViewerApp::open_session(const std::string& path) {
     density_mode_ = 0;  // as loaded: the session's density replaces it
     settings_.params = s.params;
     if (s.view.contains("colour")) style_.coloring = scene::parse_coloring(s.view["colour"].get<std::string>());
-    open_mesh(session_mesh_path(path, s), &s);
-    if (s.view.contains("camera")) camera_ = render::camera_from_json(s.view["camera"], path);
-    std::snprintf(session_field_, sizeof session_field_, "%s", path.c_str());
-    recent_.add(path);
+    MeshRequest request = mesh_request(session_mesh_path(path, s), &s, nullptr);
+    if (s.view.contains("camera")) request.camera = render::camera_from_json(s.view["camera"], path);
+    request.session_path = request.recent_path = path;
+    open(std::move(request), background_loads_);
 }
 
 DensitySpec ViewerApp::density_spec() const {

@@ -38,14 +38,14 @@ public:
     void remember_between_runs();
     FileBrowser& file_browser() { return browser_; }
     /// Loads a mesh; on failure keeps the current one and shows the error.
-    /// With background loads (the interactive viewer), this only begins it
-    /// (begin_background_load) and says whether it began.
-    bool load_mesh(const std::string& path);
+    /// With background loads (the interactive viewer: loads, sessions and
+    /// Apply), this only begins it and says whether it began.
+    bool load_mesh(const std::string& path) { return load(path, background_loads_); }
     void set_background_loads(bool on) { background_loads_ = on; }
     /// Reads the mesh and sets up its run off the UI thread, which goes on
     /// drawing (at a million points that takes 15-25 s); the frame after it
-    /// is ready shows it. A load asked for meanwhile follows this one.
-    bool begin_background_load(const std::string& path);
+    /// is ready shows it. A mesh asked for meanwhile follows this one.
+    bool begin_background_load(const std::string& path) { return load(path, true); }
     bool loading() const { return loading_.valid(); }
     /// The mesh panel's Apply: the mesh again with the panel's density and
     /// features. Edges drawn since the load are kept unless the features
@@ -160,12 +160,10 @@ private:
     void export_panel();
     void picked_panel();
     void painting_input(bool left, bool pressed, bool released, double x, double y);
-    /// \throw InputError. `session`: its density, points, weights and pins.
-    /// `kept_edges`: feature edges to use instead of the features field's.
-    void open_mesh(const std::string& path, const Session* session,
-                   const std::vector<std::pair<int, int>>* kept_edges = nullptr);
     /// What opening a mesh reads from the panels, copied, so that the work
-    /// can go on off the UI thread. \throw InputError for a bad field.
+    /// can go on off the UI thread. `session`: its density, points, weights
+    /// and pins; `kept_edges`: feature edges to use instead of the features
+    /// field's. \throw InputError for a bad field.
     struct MeshRequest {
         std::string path;
         DensitySpec spec;
@@ -174,13 +172,17 @@ private:
         std::string features_field;
         live::RunSettings settings;
         scene::SceneStyle style;
+        std::optional<render::Camera> camera;  ///< a session's view, else the mesh fitted
+        std::string session_path;              ///< the session opened, if one
+        std::string recent_path;               ///< what the recent list gains
     };
     MeshRequest mesh_request(const std::string& path, const Session* session,
                              const std::vector<std::pair<int, int>>* kept_edges) const;
     /// The mesh read, its features and its run set up: all of the work of
     /// opening it, on any thread.
     struct PreparedMesh {
-        std::string path, note, features_field;
+        MeshRequest request;
+        std::string note;
         bool features_kept = false;
         std::shared_ptr<const SurfaceMesh> mesh;
         std::shared_ptr<const FeatureCurves> features;
@@ -191,7 +193,11 @@ private:
         live::RunSettings settings;
         std::vector<char> pins;
     };
-    static PreparedMesh prepare_mesh(const MeshRequest& request);
+    static PreparedMesh prepare_mesh(MeshRequest request);
+    /// Opens what `request` names, off the UI thread or at once.
+    /// \throw InputError (for a background load: when it is shown).
+    void open(MeshRequest request, bool in_background);
+    bool load(const std::string& path, bool in_background);
     /// Puts a prepared mesh in place of the current one (UI thread).
     void show_mesh(PreparedMesh prepared);
     void finish_background_load();

@@ -139,6 +139,22 @@ TEST(HeadlessRendering, CellBoundariesAppearOnlyWhenDrawn) {
     EXPECT_LT(without, 50);
 }
 
+TEST(SceneBuilder, TheArraysOfACellSceneHoldNoSpareRoom) {
+    // Each array is counted before it is filled: grown a push_back at a
+    // time, a million cells' arrays would hold up to twice their size.
+    SurfaceMesh sphere = test::icosphere(3);
+    const render::Scene scene = sphere_cells(sphere, 500, 7, true);
+    ASSERT_GT(scene.surface.indices.size(), 3 * size_t(sphere.triangle_count()));
+    EXPECT_EQ(scene.surface.positions.capacity(), scene.surface.positions.size());
+    EXPECT_EQ(scene.surface.normals.capacity(), scene.surface.normals.size());
+    EXPECT_EQ(scene.surface.colors.capacity(), scene.surface.colors.size());
+    EXPECT_EQ(scene.surface.indices.capacity(), scene.surface.indices.size());
+    EXPECT_EQ(scene.cell_boundaries.endpoints.capacity(), scene.cell_boundaries.endpoints.size());
+    EXPECT_EQ(scene.wireframe.endpoints.capacity(), scene.wireframe.endpoints.size());
+    EXPECT_EQ(scene.points.positions.capacity(), scene.points.positions.size());
+    EXPECT_EQ(scene.points.colors.capacity(), scene.points.colors.size());
+}
+
 TEST(HeadlessRendering, LinesAndPointsAFewPixelsApartFadeIntoTheSurface) {
     // 20K cells on a sphere 200 pixels across lie about 2 pixels apart: drawn
     // a pixel wide, the boundaries and points alone would cover it.

@@ -110,8 +110,19 @@ void add_cell_pieces(const SceneData& data, render::TriangleMesh bare, const std
                      render::Scene& scene) {
     const RestrictedPowerDiagram& rpd = *data.rpd;
     const SurfaceMesh& mesh = *data.mesh;
+    // Counted first: grown a push_back at a time, the arrays of a million
+    // cells would hold up to twice their size while the scene is alive.
+    size_t vertex_count = mesh.positions.size(), index_count = 0;
+    for (const CellPiece& piece : rpd.pieces) {
+        if (is_whole_triangle(rpd, piece)) index_count += 3;
+        else vertex_count += piece.vertex_count, index_count += 3 * std::max(0, piece.vertex_count - 2);
+    }
     scene.surface.positions = std::move(bare.positions);  // the mesh's vertices first
     scene.surface.normals = std::move(bare.normals);
+    scene.surface.positions.reserve(vertex_count);
+    scene.surface.normals.reserve(vertex_count);
+    scene.surface.colors.reserve(vertex_count);
+    scene.surface.indices.reserve(index_count);
     scene.surface.colors.assign(mesh.positions.size(), {0.7f, 0.7f, 0.7f});
     for (const CellPiece& piece : rpd.pieces) {
         if (is_whole_triangle(rpd, piece)) {
@@ -134,10 +145,18 @@ void add_cell_pieces(const SceneData& data, render::TriangleMesh bare, const std
 }
 
 void add_cell_boundaries(const RestrictedPowerDiagram& rpd, render::Scene& scene) {
+    // Each bisector edge once, from the lower of its two sites.
+    auto drawn = [&](const CellPiece& piece, int k) {
+        const int label = rpd.piece_edge_labels[piece.first_vertex + k];
+        return label >= 0 && label >= piece.site;
+    };
+    size_t segments = 0;  // counted first, as the pieces are
+    for (const CellPiece& piece : rpd.pieces)
+        for (int k = 0; k < piece.vertex_count; ++k) segments += drawn(piece, k);
+    scene.cell_boundaries.endpoints.reserve(2 * segments);
     for (const CellPiece& piece : rpd.pieces)
         for (int k = 0; k < piece.vertex_count; ++k) {
-            int label = rpd.piece_edge_labels[piece.first_vertex + k];
-            if (label < 0 || label < piece.site) continue;  // each bisector edge once
+            if (!drawn(piece, k)) continue;
             int next = k + 1 == piece.vertex_count ? 0 : k + 1;
             scene.cell_boundaries.endpoints.push_back(to_float(rpd.piece_points[piece.first_vertex + k]));
             scene.cell_boundaries.endpoints.push_back(to_float(rpd.piece_points[piece.first_vertex + next]));
@@ -145,9 +164,14 @@ void add_cell_boundaries(const RestrictedPowerDiagram& rpd, render::Scene& scene
 }
 
 void add_wireframe(const SurfaceMesh& mesh, render::Scene& scene) {
+    // Shared edges once (manifold case), counted first.
+    size_t edges = 0;
+    for (const Triangle& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) edges += t[k] <= t[(k + 1) % 3];
+    scene.wireframe.endpoints.reserve(2 * edges);
     for (const Triangle& t : mesh.triangles)
         for (int k = 0; k < 3; ++k) {
-            if (t[k] > t[(k + 1) % 3]) continue;  // shared edges once (manifold case)
+            if (t[k] > t[(k + 1) % 3]) continue;
             scene.wireframe.endpoints.push_back(to_float(mesh.positions[t[k]]));
             scene.wireframe.endpoints.push_back(to_float(mesh.positions[t[(k + 1) % 3]]));
         }
@@ -200,12 +224,15 @@ render::Scene build_scene(const SceneData& data, const SceneStyle& style) {
     add_wireframe(mesh, scene);
     scene.wireframe.spacing = float(std::sqrt(2 * area / std::max<size_t>(1, mesh.triangles.size())));
     if (data.features) add_features(mesh, *data.features, scene);
-    if (data.sites)
+    if (data.sites) {
+        scene.points.positions.reserve(scene.points.positions.size() + data.sites->size());
+        scene.points.colors.reserve(scene.points.colors.size() + data.sites->size());
         for (size_t i = 0; i < data.sites->size(); ++i) {
             scene.points.positions.push_back(to_float((*data.sites)[i]));
             const bool pinned = data.pinned && i < data.pinned->size() && (*data.pinned)[i];
             scene.points.colors.push_back(pinned ? render::Rgb{0.85f, 0.1f, 0.1f} : render::Rgb{0.12f, 0.12f, 0.14f});
         }
+    }
     if (data.sites && !data.sites->empty()) scene.points.spacing = float(std::sqrt(area / data.sites->size()));
     return scene;
 }

@@ -394,3 +394,25 @@ endif()
 expect_script_refused("load ${WORK}/no-such.off\nwait-load\n" "refused.txt: line 2: .*no-such.off"
                       "a background load of a missing file did not fail with its reason")
 message(STATUS "a background load showed eight.off; one of a missing file failed with its reason")
+
+# The Run tab's Reset: a count the mesh can take gives that many new
+# points; one it cannot is refused with the reason (it used to be cut to
+# 2,000,000 without a word).
+file(WRITE "${WORK}/reset.txt" "
+frames 3
+reset 450
+run-to-end 120
+save-points ${WORK}/reset.xyz
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/reset.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 180)
+file(STRINGS "${WORK}/reset.xyz" reset_lines)
+list(LENGTH reset_lines reset_count)
+if(NOT rc EQUAL 0 OR NOT reset_count EQUAL 450)
+  message(FATAL_ERROR "reset 450 did not give 450 points (${rc}, ${reset_count} points):\n${out}\n${err}")
+endif()
+expect_script_refused("reset 2500000\n" "refused.txt: line 1: reset: -n: 2500000 points are more than this mesh \\([0-9]+ vertices\\) can hold"
+                      "a reset to more points than the mesh takes was not refused with its reason")
+expect_script_refused("reset 0\n" "refused.txt: line 1: reset: -n: the number of points must be at least 1"
+                      "a reset to no points was not refused with its reason")
+message(STATUS "reset 450 gave 450 points; 2500000 and 0 were refused with the reason")

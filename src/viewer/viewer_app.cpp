@@ -23,6 +23,7 @@
 #include "io/point_set_io.h"
 #include "io/sample_output.h"
 #include "io/session_file.h"
+#include "optimize/capacity_optimizer.h"
 #include "sampling/surface_location.h"
 #include "render/gl.h"
 #include "render/image.h"
@@ -334,16 +335,24 @@ bool ViewerApp::take_edit(const Edit* edit, bool undo) {
     return true;
 }
 
+bool ViewerApp::reset_points(int n) {
+    n_field_ = n;
+    reset_run();
+    return reset_error_.empty();
+}
+
 void ViewerApp::reset_run() {
-    pins_.clear();
-    history_.forget<PinEdit>();  // the pins and point edits were of the points a reset replaces
-    history_.forget<PointEdit>();
     try {
+        // Refused here, with the reason, before the old points and pins go.
+        validate_point_count(*mesh_, n_field_);
+        pins_.clear();
+        history_.forget<PinEdit>();  // the pins and point edits were of the points a reset replaces
+        history_.forget<PointEdit>();
         live_->reset(n_field_, static_cast<std::uint64_t>(seed_field_), point_classes());
         point_count_ = n_field_;
-        error_.clear();
+        reset_error_.clear();
     } catch (const std::exception& e) {
-        error_ = e.what();
+        reset_error_ = e.what();
     }
 }
 
@@ -716,7 +725,7 @@ void ViewerApp::optimizer_panel() {
     section_heading("Optimizer");
     ImGui::InputInt("n", &n_field_, 100, 1000);
     ImGui::InputInt("seed", &seed_field_);
-    n_field_ = std::clamp(n_field_, 1, 2000000);
+    n_field_ = std::max(n_field_, 1);  // too many is refused at Reset, with the reason
     if (ImGui::Button(shown_ && shown_->running ? "Pause (space)" : "Start (space)")) {
         if (shown_ && shown_->running) live_->pause();
         else live_->start();
@@ -736,6 +745,7 @@ void ViewerApp::optimizer_panel() {
     ImGui::TextDisabled("(?)");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Multi-capacity: capacity ratios like 1:2, applied at Reset");
     ImGui::InputText("shares", shares_field_, sizeof shares_field_);
+    if (!reset_error_.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", reset_error_.c_str());
     if (shown_ && !shown_->error.empty()) ImGui::TextColored(ImVec4(0.95f, 0.3f, 0.3f, 1), "%s", shown_->error.c_str());
 }
 

@@ -55,6 +55,9 @@ public:
     /// The features field, used by the next load.
     void set_features(const std::string& spec) { std::snprintf(features_field_, sizeof features_field_, "%s", spec.c_str()); }
     void start_optimizer();
+    /// The Run tab's Reset with n points: new random points. False, with
+    /// reset_error() saying why, if this mesh cannot take n points.
+    bool reset_points(int n);
     /// Draws the 3D view (and, within an ImGui frame, the panels) into the
     /// bound framebuffer of this size.
     void frame(int width, int height);
@@ -68,6 +71,7 @@ public:
     };
     std::optional<PanelScreenshot> take_panel_screenshot();
     const std::string& last_error() const { return error_; }
+    const std::string& reset_error() const { return reset_error_; }
     /// Shows a message in the export panel (a failed screenshot, say).
     void show_error(const std::string& message) { message_ = message; }
     const std::string& message() const { return message_; }
@@ -240,6 +244,7 @@ private:
     FileBrowser browser_;
 
     std::string error_, message_;
+    std::string reset_error_;  // why the last Reset was refused, under the Run tab's buttons
     std::string pending_load_;
     bool background_loads_ = false;
     std::future<PreparedMesh> loading_;  ///< a background load, until shown

@@ -2,6 +2,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -135,6 +136,9 @@ void ViewerScript::check(const Action& a) const {
             throw std::invalid_argument("the time limit must be positive");
         if (v == "wait-file" && a.args.size() == 2 && !(number(a.args[1], "the time limit") > 0))
             throw std::invalid_argument("the time limit must be positive");
+    } else if (v == "reset") {
+        arity(1, 1);
+        number(a.args[0], "the number of points");
     } else if (v == "toggle-edge") {
         arity(2, 2);
         number(a.args[0], "the coordinate"), number(a.args[1], "the coordinate");
@@ -235,6 +239,9 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         app.start_optimizer();
     } else if (v == "pause") {
         app.pause_optimizer();
+    } else if (v == "reset") {
+        if (!app.reset_points(static_cast<int>(std::clamp(number(a.args[0], ""), -1.0, 2e9))))
+            throw std::runtime_error("reset: " + app.reset_error());
     } else if (v == "run-to-end") {
         app.send_density_changes();
         wait_from_version_ = app.latest_version();

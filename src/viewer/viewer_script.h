@@ -5,6 +5,7 @@
 //
 //   frames N                 let N frames pass (the view draws, the optimizer runs)
 //   start | pause            the optimizer
+//   reset N                  the Run tab's n set to N and Reset pressed; fail with the reason it is refused
 //   run-to-end [SECONDS]     start, and wait until the run is done (default 300 s)
 //   brush MODE RADIUS STRENGTH [px]   raise|lower|smooth|erase, radius as a
 //                            fraction of the bounding-box diagonal (or in screen

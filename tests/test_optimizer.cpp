@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 
@@ -285,6 +286,19 @@ TEST(CapacityOptimizer, StepsReportStateAndTakeNewParameters) {
     optimizer.reset(5);
     EXPECT_EQ(optimizer.state().step, 0);
     EXPECT_EQ(optimizer.state().phase, Phase::Initializing);
+}
+
+TEST(CapacityOptimizer, AnAbandonedRunStopsAtItsNextDiagram) {
+    std::atomic<bool> abandon{false};
+    OptimizerSetup setup = setup_for(150);
+    setup.abandon = &abandon;
+    CapacityOptimizer optimizer(test::icosphere(3), setup);
+    for (int i = 0; i < 3; ++i) ASSERT_TRUE(optimizer.step());  // unset, it changes nothing
+    const int diagrams = optimizer.state().rpd_evaluations;
+    EXPECT_GT(diagrams, 0);
+    abandon = true;
+    EXPECT_THROW(optimizer.step(), RunAbandoned);
+    EXPECT_EQ(optimizer.state().rpd_evaluations, diagrams) << "a diagram was computed after the run was abandoned";
 }
 
 TEST(CapacityOptimizer, BadArgumentsAreRefused) {

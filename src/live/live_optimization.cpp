@@ -37,6 +37,7 @@ std::unique_ptr<CapacityOptimizer> LiveOptimization::make_optimizer(const RunSet
     setup.params = settings.params;
     setup.keep_geometry = true;  // the snapshots draw the cells
     setup.features = settings.features;
+    setup.abandon = &quitting_;
     if (start) {
         setup.initial_points = start->points;
         setup.initial_weights = start->weights;
@@ -65,6 +66,7 @@ LiveOptimization::LiveOptimization(std::shared_ptr<const SurfaceMesh> mesh, RunS
 }
 
 LiveOptimization::~LiveOptimization() {
+    quitting_ = true;
     {
         std::lock_guard<std::mutex> lock(mutex_);
         pending_.quit = true;
@@ -246,10 +248,13 @@ void LiveOptimization::thread_main() {
                         if (running_ && !optimizer_->step()) running_ = false;
                 }
             });
+        } catch (const RunAbandoned&) {
+            return;
         } catch (const std::exception& e) {
             error = e.what();
             running_ = false;
         }
+        if (quitting_) return;  // no one is left to see a snapshot, which takes seconds to build at 1M
         if (!running_) {
             // The run ended, failed or was never on. A start() that came
             // while this batch ran is newer than that: it stands.

@@ -135,6 +135,9 @@ private:
     mutable std::mutex mutex_;
     mutable std::condition_variable changed_;
     Pending pending_;  ///< guarded by mutex_
+    /// Set by the destructor: the step in progress ends at its next diagram
+    /// (OptimizerSetup::abandon) and nothing more is published.
+    std::atomic<bool> quitting_{false};
 
     // Owned by the worker thread only.
     std::unique_ptr<CapacityOptimizer> optimizer_;

@@ -224,6 +224,9 @@ int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerSc
             }
             glfwSwapBuffers(window);
         }
+        // The window goes at once; the optimizer's step and a load in
+        // progress end at their next diagram or stage while the app is taken down.
+        glfwHideWindow(window);
         app_for_drop = nullptr;
     }
     ImGui_ImplOpenGL3_Shutdown();

@@ -43,6 +43,8 @@ ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_f
     started_ = last_frame_ = glfwGetTime();
 }
 
+ViewerApp::~ViewerApp() { *abandon_load_ = true; }  // loading_ then waits for the stage in progress only
+
 bool ViewerApp::load(const std::string& path, bool in_background) {
     if (in_background && loading()) {
         pending_load_ = path;  // after the one in flight
@@ -64,7 +66,9 @@ void ViewerApp::open(MeshRequest request, bool in_background) {
     if (loading()) throw InputError(request.path, "another mesh is still loading");
     if (live_) live_->pause();  // the cores are the load's now
     loading_path_ = request.path;
-    loading_ = std::async(std::launch::async, [request = std::move(request)]() mutable { return prepare_mesh(std::move(request)); });
+    loading_ = std::async(std::launch::async, [request = std::move(request), abandon = abandon_load_]() mutable {
+        return prepare_mesh(std::move(request), abandon.get());
+    });
     error_.clear();
 }
 
@@ -111,11 +115,17 @@ ViewerApp::MeshRequest ViewerApp::mesh_request(const std::string& path, const Se
     return request;
 }
 
-ViewerApp::PreparedMesh ViewerApp::prepare_mesh(MeshRequest request_made) {
+ViewerApp::PreparedMesh ViewerApp::prepare_mesh(MeshRequest request_made, const std::atomic<bool>* abandon) {
+    // A load nobody will see (the window closed) stops between its stages,
+    // each a few seconds at a million points.
+    const auto go_on = [&] {
+        if (abandon && abandon->load()) throw RunAbandoned();
+    };
     PreparedMesh out;
     out.request = std::move(request_made);
     const MeshRequest& request = out.request;
     LoadedMesh loaded = load_mesh_with_density(request.path, request.spec, out.note);
+    go_on();
     const Session* session = request.session ? &*request.session : nullptr;
     if (session && !session->density.empty()) {
         if (static_cast<int>(session->density.size()) != loaded.mesh.vertex_count())
@@ -130,6 +140,7 @@ ViewerApp::PreparedMesh ViewerApp::prepare_mesh(MeshRequest request_made) {
         kept_edges ? feature_curves_from_edges(loaded.mesh, *kept_edges, request.path, [](size_t) { return std::string(); })
                    : feature_curves_for(loaded.mesh, request.features_field));
     out.features_kept = kept_edges != nullptr;
+    go_on();
     out.settings = request.settings;
     out.settings.features = out.features->empty() ? nullptr : out.features;
     out.mesh = std::make_shared<const SurfaceMesh>(std::move(loaded.mesh));
@@ -137,8 +148,11 @@ ViewerApp::PreparedMesh ViewerApp::prepare_mesh(MeshRequest request_made) {
     if (session && !session->points.empty())
         start = live::WarmStart{session->points, session->weights, session->pinned, session->progress};
     out.live = std::make_unique<live::LiveOptimization>(out.mesh, out.settings, request.style, start ? &*start : nullptr);
+    go_on();
     out.density_editor = std::make_unique<DensityEditor>(out.mesh);
+    go_on();
     out.feature_parts = FeatureTool::prepare(out.mesh, *out.features);
+    go_on();
     out.topology = analyze_topology(*out.mesh);
     if (start) out.pins = start->pinned;
     return out;

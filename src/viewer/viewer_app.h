@@ -2,6 +2,7 @@
 // The viewer's state and panels: wires the core (meshes), the optimizer
 // thread (src/live), the scene snapshots and the renderer together. The
 // window and ImGui setup live in main.cpp; this class draws one frame at a time.
+#include <atomic>
 #include <cstdio>
 #include <future>
 #include <memory>
@@ -32,6 +33,9 @@ namespace ccbn::viewer {
 class ViewerApp {
 public:
     ViewerApp(GLFWwindow* window, int n, int seed);
+    ~ViewerApp();
+    ViewerApp(const ViewerApp&) = delete;
+    ViewerApp& operator=(const ViewerApp&) = delete;
 
     /// Keeps the recent files and the file dialog's last folder in the config
     /// folder between runs (scripted runs keep neither).
@@ -197,7 +201,8 @@ private:
         live::RunSettings settings;
         std::vector<char> pins;
     };
-    static PreparedMesh prepare_mesh(MeshRequest request);
+    /// \throw RunAbandoned between its stages once `abandon` reads true.
+    static PreparedMesh prepare_mesh(MeshRequest request, const std::atomic<bool>* abandon = nullptr);
     /// Opens what `request` names, off the UI thread or at once.
     /// \throw InputError (for a background load: when it is shown).
     void open(MeshRequest request, bool in_background);
@@ -248,6 +253,8 @@ private:
     std::string pending_load_;
     bool background_loads_ = false;
     std::future<PreparedMesh> loading_;  ///< a background load, until shown
+    /// Set when the app goes: the background load stops at its next stage.
+    std::shared_ptr<std::atomic<bool>> abandon_load_ = std::make_shared<std::atomic<bool>>(false);
     std::string loading_path_;
     char path_field_[1024] = {0};
     char view_field_[1024] = "view.json";

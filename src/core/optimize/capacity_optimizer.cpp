@@ -417,6 +417,7 @@ void CapacityOptimizer::finish_short(const std::string& why) {
 }
 
 RestrictedPowerDiagram CapacityOptimizer::diagram_of(const std::vector<Vec3>& x, const std::vector<double>& w) {
+    if (setup_.abandon && setup_.abandon->load()) throw RunAbandoned();
     auto start_time = Clock::now();
     ++state_.rpd_evaluations;
     RpdOptions options;

@@ -7,8 +7,10 @@
 //
 // Not thread-safe: one thread owns it; others talk to that thread.
 #include <Eigen/Core>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,6 +48,16 @@ struct OptimizerSetup {
     bool keep_geometry = false;        ///< keep cell polygons in diagram() (for drawing)
     /// Sharp feature curves the points whose cells they cut move onto; none if null.
     std::shared_ptr<const FeatureCurves> features;
+    /// Optional: once it reads true, the next diagram throws RunAbandoned
+    /// instead, so that a run nobody will read (its window closed) ends
+    /// within a diagram rather than at the end of a step, which takes tens
+    /// of seconds at a million points. The optimizer is unusable after it.
+    const std::atomic<bool>* abandon = nullptr;
+};
+
+/// Thrown out of a step when OptimizerSetup::abandon is set.
+struct RunAbandoned : std::exception {
+    const char* what() const noexcept override { return "the run was abandoned"; }
 };
 
 /// The most points any run takes, whatever the mesh (front ends check their

@@ -6,6 +6,7 @@
 find_program(XVFB_RUN xvfb-run REQUIRED)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
+get_filename_component(assets "${MESH}" DIRECTORY)  # the other bundled meshes
 
 # The x y z of point `index` in the lines of an .xyz file (weights and
 # capacities, which follow, change with the neighbours).
@@ -196,6 +197,21 @@ file(SHA256 "${WORK}/reopened.xyz" reopened)
 if(NOT saved STREQUAL reopened)
   message(FATAL_ERROR "the reopened session's points, weights or capacities differ from the saved ones")
 endif()
+# The window's way, in the background, from another mesh: the same points.
+file(WRITE "${WORK}/open_bg.txt" "
+background-loads on
+open-session ${WORK}/session.json
+wait-load 120
+frames 10
+save-points ${WORK}/reopened_bg.xyz
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${assets}/eight.off -n 200 --script ${WORK}/open_bg.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 300)
+file(SHA256 "${WORK}/reopened_bg.xyz" reopened_bg)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "open-session: loading in the background.*loaded after [0-9]+ frames"
+   OR NOT saved STREQUAL reopened_bg)
+  message(FATAL_ERROR "the session reopened in the background from eight.off differs from the saved one (${rc}):\n${out}\n${err}")
+endif()
 # The run had ended: the session says so, and reopens ended, not in a new weight phase.
 file(READ "${WORK}/session.json" session)
 string(JSON saved_phase GET "${session}" progress phase)
@@ -274,7 +290,6 @@ message(STATUS "dragged point ${dragged} stayed where it was put; n 301")
 
 # Feature edges on a CAD part: detected by angle, one toggled by a click,
 # undo gives the edges back exactly, and a session keeps the drawn edges.
-get_filename_component(assets "${MESH}" DIRECTORY)
 file(WRITE "${WORK}/features.txt" "
 frames 10
 features-auto 60
@@ -376,7 +391,6 @@ message(STATUS "the file dialog opened ${WORK}/browse/sub/finer.off (7392 triang
 
 # The Load button's way: the mesh is read and its run set up in the
 # background while frames go on; the frame after, the new mesh is shown.
-get_filename_component(assets "${MESH}" DIRECTORY)
 file(WRITE "${WORK}/load.txt" "
 frames 3
 load ${assets}/eight.off
@@ -394,6 +408,24 @@ endif()
 expect_script_refused("load ${WORK}/no-such.off\nwait-load\n" "refused.txt: line 2: .*no-such.off"
                       "a background load of a missing file did not fail with its reason")
 message(STATUS "a background load showed eight.off; one of a missing file failed with its reason")
+
+# Apply in the background: the same mesh again with the panel's fields, and a new run of n points.
+file(WRITE "${WORK}/apply_bg.txt" "
+frames 3
+background-loads on
+apply
+wait-load 120
+frames 3
+save-points ${WORK}/applied.xyz
+")
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 250 --script ${WORK}/apply_bg.txt
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 180)
+file(STRINGS "${WORK}/applied.xyz" applied_lines)
+list(LENGTH applied_lines applied_count)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "apply: loading in the background.*loaded after [0-9]+ frames" OR NOT applied_count EQUAL 250)
+  message(FATAL_ERROR "Apply in the background did not show the mesh again with 250 points (${rc}, ${applied_count}):\n${out}\n${err}")
+endif()
+message(STATUS "a session reopened in the background from eight.off bit for bit; Apply in the background")
 
 # The Run tab's Reset: a count the mesh can take gives that many new
 # points; one it cannot is refused with the reason (it used to be cut to

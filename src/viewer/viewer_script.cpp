@@ -103,9 +103,9 @@ void ViewerScript::check(const Action& a) const {
         if (!pixels && !(radius > 0 && radius <= 10)) throw std::invalid_argument("the radius must be in (0, 10] diagonals");
         if (pixels && !(radius >= 1 && radius <= 10000)) throw std::invalid_argument("the radius must be 1 to 10000 pixels");
         if (!(strength > 0 && strength <= 1)) throw std::invalid_argument("the strength must be in (0, 1]");
-    } else if (v == "warm") {
+    } else if (v == "warm" || v == "background-loads") {
         arity(1, 1);
-        if (a.args[0] != "on" && a.args[0] != "off") throw std::invalid_argument("warm takes on or off");
+        if (a.args[0] != "on" && a.args[0] != "off") throw std::invalid_argument(v + " takes on or off");
     } else if (v == "paint") {
         if (a.args.empty() || a.args.size() % 2 != 0) throw std::invalid_argument("paint takes pairs of window coordinates X Y");
         for (const std::string& c : a.args) number(c, "the coordinate");
@@ -290,6 +290,8 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         app.set_tool(parse_tool(a.args[0]));
     } else if (v == "load") {
         if (!app.begin_background_load(a.args[0])) throw std::runtime_error("load: " + app.last_error());
+    } else if (v == "background-loads") {
+        app.set_background_loads(a.args[0] == "on");
     } else if (v == "wait-load") {
         waiting_for_load_ = true;
         load_frames_ = 0;
@@ -334,6 +336,7 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
             << int(spare.y) << " below\n";
     } else if (v == "apply") {
         if (!app.apply_mesh_fields()) throw std::runtime_error("apply: " + app.last_error());
+        if (app.loading()) log << "ccbn-viewer: apply: loading in the background\n";
     } else if (v == "toggle-edge") {
         const std::optional<Vec3> at = app.surface_point_at(number(a.args[0], ""), number(a.args[1], ""));
         if (!at) throw std::runtime_error("no surface at " + a.args[0] + "," + a.args[1] + " to toggle an edge on");
@@ -364,6 +367,7 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
         app.save_session(a.args[0]);
     } else if (v == "open-session") {
         app.open_session(a.args[0]);
+        if (app.loading()) log << "ccbn-viewer: open-session: loading in the background\n";
     } else if (v == "save-points") {
         app.save_points(a.args[0]);
     } else if (v == "remesh") {

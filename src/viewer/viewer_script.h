@@ -39,6 +39,8 @@
 //   save-points FILE | screenshot FILE
 //   load FILE                load a mesh as the window's Load button does, in the background
 //   wait-load [SECONDS]      let frames pass until that load is shown (default 60 s); fail with its error
+//   background-loads on|off  open-session and apply load in the background too, as in the
+//                            interactive window (scripted runs load them at once)
 //   remesh                   remesh the shown points, and wait for it
 //   remesh-colour NAME       plain, angle, valence
 //   show-remesh on|off       the remesh in place of the cells, or not

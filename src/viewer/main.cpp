@@ -6,6 +6,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -115,6 +116,16 @@ void print_frame_times(const ccbn::viewer::ViewerApp& app, int orbit_from) {
               << " first_frame_ms " << (all.size() > 1 ? 1e3 * all[1] : 0) << " first_picture_ms "
               << 1e3 * app.first_picture_seconds() << " median_frame_ms " << median_ms(times)
               << " max_frame_ms " << max_ms << " frames_over_50ms " << slow;
+    // Which they were, to tell them from the snapshots' times: frame k
+    // (all[k + 1]) at so many seconds after the load, for the first ten.
+    double at = all.empty() ? 0 : all[0];
+    int listed = 0;
+    for (size_t k = 1; k < all.size(); ++k) {
+        at += all[k];
+        if (k < 2 || all[k] <= 0.05 || listed == 10) continue;
+        std::cout << (listed++ == 0 ? " slow_frames " : ",") << k - 1 << "@" << std::fixed << std::setprecision(2) << at
+                  << "s:" << std::setprecision(1) << 1e3 * all[k] << "ms" << std::defaultfloat << std::setprecision(6);
+    }
     // Frame k is all[k + 1], after the load.
     if (orbit_from >= 0 && static_cast<size_t>(orbit_from) + 1 < all.size())
         std::cout << " orbit_median_frame_ms " << median_ms({all.begin() + orbit_from + 1, all.end()});

@@ -389,60 +389,57 @@ expect_script_refused("tab mesh\nbrowse file\nbrowse-folder ${WORK}/browse\nbrow
                       "the mesh dialog offered a text file")
 message(STATUS "the file dialog opened ${WORK}/browse/sub/finer.off (7392 triangles) and offered no text file")
 
+# Runs `script` in the viewer on MESH with -n `n`; fails with `what` unless
+# it succeeds, its output matches `pattern` and the points it saves to
+# WORK/`name`.xyz are `count`.
+function(expect_script_points name n script pattern count what)
+  file(WRITE "${WORK}/${name}.txt" "${script}")
+  execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n ${n} --script ${WORK}/${name}.txt
+                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 180)
+  set(saved 0)
+  if(EXISTS "${WORK}/${name}.xyz")
+    file(STRINGS "${WORK}/${name}.xyz" lines)
+    list(LENGTH lines saved)
+  endif()
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "${pattern}" OR NOT saved EQUAL count)
+    message(FATAL_ERROR "${what} (exit ${rc}, ${saved} points):\n${out}\n${err}")
+  endif()
+endfunction()
+
 # The Load button's way: the mesh is read and its run set up in the
 # background while frames go on; the frame after, the new mesh is shown.
-file(WRITE "${WORK}/load.txt" "
+expect_script_points(loaded 300 "
 frames 3
 load ${assets}/eight.off
 wait-load 120
 frames 3
 save-points ${WORK}/loaded.xyz
-")
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/load.txt
-                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 180)
-file(STRINGS "${WORK}/loaded.xyz" loaded_lines)
-list(LENGTH loaded_lines loaded_count)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "loaded after [0-9]+ frames: [^\n]* mesh_triangles 634" OR NOT loaded_count EQUAL 300)
-  message(FATAL_ERROR "the background load did not show eight.off with 300 points (${rc}, ${loaded_count} points):\n${out}\n${err}")
-endif()
+" "loaded after [0-9]+ frames: [^\n]* mesh_triangles 634" 300 "the background load did not show eight.off with 300 points")
 expect_script_refused("load ${WORK}/no-such.off\nwait-load\n" "refused.txt: line 2: .*no-such.off"
                       "a background load of a missing file did not fail with its reason")
 message(STATUS "a background load showed eight.off; one of a missing file failed with its reason")
 
 # Apply in the background: the same mesh again with the panel's fields, and a new run of n points.
-file(WRITE "${WORK}/apply_bg.txt" "
+expect_script_points(applied 250 "
 frames 3
 background-loads on
 apply
 wait-load 120
 frames 3
 save-points ${WORK}/applied.xyz
-")
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 250 --script ${WORK}/apply_bg.txt
-                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 180)
-file(STRINGS "${WORK}/applied.xyz" applied_lines)
-list(LENGTH applied_lines applied_count)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "apply: loading in the background.*loaded after [0-9]+ frames" OR NOT applied_count EQUAL 250)
-  message(FATAL_ERROR "Apply in the background did not show the mesh again with 250 points (${rc}, ${applied_count}):\n${out}\n${err}")
-endif()
+" "apply: loading in the background.*loaded after [0-9]+ frames" 250
+  "Apply in the background did not show the mesh again with its 250 points")
 message(STATUS "a session reopened in the background from eight.off bit for bit; Apply in the background")
 
 # The Run tab's Reset: a count the mesh can take gives that many new
 # points; one it cannot is refused with the reason (it used to be cut to
 # 2,000,000 without a word).
-file(WRITE "${WORK}/reset.txt" "
+expect_script_points(reset 300 "
 frames 3
 reset 450
 run-to-end 120
 save-points ${WORK}/reset.xyz
-")
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} ${MESH} -n 300 --script ${WORK}/reset.txt
-                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 180)
-file(STRINGS "${WORK}/reset.xyz" reset_lines)
-list(LENGTH reset_lines reset_count)
-if(NOT rc EQUAL 0 OR NOT reset_count EQUAL 450)
-  message(FATAL_ERROR "reset 450 did not give 450 points (${rc}, ${reset_count} points):\n${out}\n${err}")
-endif()
+" "phase done" 450 "reset 450 did not give 450 points")
 expect_script_refused("reset 2500000\n" "refused.txt: line 1: reset: -n: 2500000 points are more than this mesh \\([0-9]+ vertices\\) can hold"
                       "a reset to more points than the mesh takes was not refused with its reason")
 expect_script_refused("reset 0\n" "refused.txt: line 1: reset: -n: the number of points must be at least 1"

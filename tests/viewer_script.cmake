@@ -444,4 +444,19 @@ expect_script_refused("reset 2500000\n" "refused.txt: line 1: reset: -n: 2500000
                       "a reset to more points than the mesh takes was not refused with its reason")
 expect_script_refused("reset 0\n" "refused.txt: line 1: reset: -n: the number of points must be at least 1"
                       "a reset to no points was not refused with its reason")
+# With no mesh open, what needs one is refused with the reason (a reset
+# used to crash, the density and feature files were silently not written).
+foreach(action_reason "reset 100|reset: no mesh is open" "apply|apply: no mesh is open"
+                      "save-density ${WORK}/none.ply|none.ply: no mesh open" "load-density ${WORK}/none.ply|none.ply: no mesh open"
+                      "save-features ${WORK}/none.txt|none.txt: no mesh open" "load-features ${WORK}/none.txt|none.txt: no mesh open")
+  string(REPLACE "|" ";" pair "${action_reason}")
+  list(GET pair 0 action)
+  list(GET pair 1 reason)
+  file(WRITE "${WORK}/no_mesh.txt" "${action}\n")
+  execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${VIEWER} --script ${WORK}/no_mesh.txt
+                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
+  if(rc EQUAL 0 OR NOT err MATCHES "no_mesh.txt: line 1: [^\n]*${reason}")
+    message(FATAL_ERROR "'${action}' with no mesh open was not refused with its reason (${rc}):\n${err}")
+  endif()
+endforeach()
 message(STATUS "reset 450 gave 450 points; 2500000 and 0 were refused with the reason")

@@ -4,6 +4,7 @@
 
 #include "panel_layout.h"
 #include "file_action.h"
+#include "util/errors.h"
 
 #include <algorithm>
 
@@ -66,11 +67,12 @@ void DensityTool::apply(const DensityEdit& edit, bool undo) {
 }
 
 void DensityTool::save(const std::string& path) const {
-    if (editor_) editor_->save(path);
+    if (!editor_) throw OutputError(path, "no mesh open to save a density of");
+    editor_->save(path);
 }
 
 void DensityTool::load(const std::string& path) {
-    if (!editor_) return;
+    if (!editor_) throw InputError(path, "no mesh open to load a density onto");
     DensityEdit change = editor_->load(path);
     if (history_) history_->record(std::move(change));
 }

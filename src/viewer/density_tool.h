@@ -37,7 +37,7 @@ public:
     void release();
     /// An edit of the density taken back (undo) or done again.
     void apply(const DensityEdit& edit, bool undo);
-    /// \throw OutputError / InputError naming the file.
+    /// \throw OutputError / InputError naming the file (also with no mesh open).
     void save(const std::string& path) const;
     void load(const std::string& path);
 

@@ -4,6 +4,7 @@
 
 #include "panel_layout.h"
 #include "file_action.h"
+#include "util/errors.h"
 
 namespace ccbn::viewer {
 
@@ -73,11 +74,13 @@ void FeatureTool::apply(const FeatureEdit& edit, bool undo) {
 }
 
 void FeatureTool::save(const std::string& path) const {
-    if (editor_) editor_->save(path);
+    if (!editor_) throw OutputError(path, "no mesh open to save feature edges of");
+    editor_->save(path);
 }
 
 void FeatureTool::load(const std::string& path) {
-    if (editor_) record(editor_->load(path));
+    if (!editor_) throw InputError(path, "no mesh open to load feature edges onto");
+    record(editor_->load(path));
 }
 
 void FeatureTool::set_edges(const std::vector<std::pair<int, int>>& edges) {

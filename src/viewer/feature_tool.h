@@ -37,7 +37,7 @@ public:
     void detect(double angle_degrees);
     void clear();
     void apply(const FeatureEdit& edit, bool undo);
-    /// \throw OutputError / InputError naming the file.
+    /// \throw OutputError / InputError naming the file (also with no mesh open).
     void save(const std::string& path) const;
     void load(const std::string& path);
     /// Replaces the edges with these (a reopened session). Not an edit.

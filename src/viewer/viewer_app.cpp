@@ -83,7 +83,10 @@ void ViewerApp::finish_background_load() {
 }
 
 bool ViewerApp::apply_mesh_fields() {
-    if (mesh_path_.empty()) return false;
+    if (mesh_path_.empty()) {
+        error_ = "no mesh is open to apply the fields to";
+        return false;
+    }
     const bool keep = features_drawn() && features_loaded_from_ == features_field_;
     const std::vector<std::pair<int, int>> drawn = feature_tool_.edges();
     try {
@@ -357,6 +360,7 @@ bool ViewerApp::reset_points(int n) {
 
 void ViewerApp::reset_run() {
     try {
+        if (!live_) throw std::runtime_error("no mesh is open");
         // Refused here, with the reason, before the old points and pins go.
         validate_point_count(*mesh_, n_field_);
         pins_.clear();

@@ -445,8 +445,10 @@ expect_script_refused("reset 2500000\n" "refused.txt: line 1: reset: -n: 2500000
 expect_script_refused("reset 0\n" "refused.txt: line 1: reset: -n: the number of points must be at least 1"
                       "a reset to no points was not refused with its reason")
 # With no mesh open, what needs one is refused with the reason (a reset
-# used to crash, the density and feature files were silently not written).
-foreach(action_reason "reset 100|reset: no mesh is open" "apply|apply: no mesh is open"
+# used to crash, the density and feature files were silently not written,
+# a run-to-end waited its whole time limit).
+foreach(action_reason "reset 100|reset: no mesh is open" "apply|apply: no mesh is open" "start|no mesh is open to run"
+                      "run-to-end 100|no mesh is open to run"
                       "save-density ${WORK}/none.ply|none.ply: no mesh open" "load-density ${WORK}/none.ply|none.ply: no mesh open"
                       "save-features ${WORK}/none.txt|none.txt: no mesh open" "load-features ${WORK}/none.txt|none.txt: no mesh open")
   string(REPLACE "|" ";" pair "${action_reason}")

@@ -117,6 +117,8 @@ public:
     /// Sends a changed density or changed features to the optimizer; done
     /// each frame, and by scripts before they wait.
     void send_density_changes();
+    /// A mesh is open, with its run (which may be paused or ended).
+    bool has_run() const { return live_ != nullptr; }
     std::uint64_t latest_version() const { return live_ ? live_->latest()->version : 0; }
     /// The newest snapshot's error (a failed step), or "".
     std::string latest_error() const { return live_ ? live_->latest()->error : std::string(); }

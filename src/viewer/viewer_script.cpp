@@ -234,6 +234,8 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
     const std::string& v = a.verb;
     if (v == "frames") {
         frames_left_ = static_cast<int>(number(a.args[0], ""));
+    } else if ((v == "start" || v == "run-to-end") && !app.has_run()) {
+        throw std::runtime_error("no mesh is open to run");  // rather than wait for a run that cannot begin
     } else if (v == "start") {
         app.send_density_changes();
         app.start_optimizer();

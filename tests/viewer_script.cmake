@@ -442,8 +442,11 @@ save-points ${WORK}/reset.xyz
 " "phase done" 450 "reset 450 did not give 450 points")
 expect_script_refused("reset 2500000\n" "refused.txt: line 1: reset: -n: 2500000 points are more than this mesh \\([0-9]+ vertices\\) can hold"
                       "a reset to more points than the mesh takes was not refused with its reason")
-expect_script_refused("reset 0\n" "refused.txt: line 1: reset: -n: the number of points must be at least 1"
+# Counts that are no count at all are refused as the script is read, as -n is.
+expect_script_refused("reset 0\n" "refused.txt: line 1: the number of points must be at least 1"
                       "a reset to no points was not refused with its reason")
+expect_script_refused("reset 1.5\n" "refused.txt: line 1: '1.5' is not a whole number"
+                      "a reset to 1.5 points was not refused with its reason")
 # With no mesh open, what needs one is refused with the reason (a reset
 # used to crash, the density and feature files were silently not written,
 # a run-to-end waited its whole time limit).
@@ -461,4 +464,4 @@ foreach(action_reason "reset 100|reset: no mesh is open" "apply|apply: no mesh i
     message(FATAL_ERROR "'${action}' with no mesh open was not refused with its reason (${rc}):\n${err}")
   endif()
 endforeach()
-message(STATUS "reset 450 gave 450 points; 2500000 and 0 were refused with the reason")
+message(STATUS "reset 450 gave 450 points; 2500000, 0 and 1.5 were refused with the reason")

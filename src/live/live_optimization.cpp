@@ -248,13 +248,13 @@ void LiveOptimization::thread_main() {
                         if (running_ && !optimizer_->step()) running_ = false;
                 }
             });
-        } catch (const RunAbandoned&) {
-            return;
         } catch (const std::exception& e) {
             error = e.what();
             running_ = false;
         }
-        if (quitting_) return;  // no one is left to see a snapshot, which takes seconds to build at 1M
+        // Abandoned (RunAbandoned) or done: no one is left to see a
+        // snapshot, which takes seconds to build at 1M.
+        if (quitting_) return;
         if (!running_) {
             // The run ended, failed or was never on. A start() that came
             // while this batch ran is newer than that: it stands.

@@ -2,7 +2,6 @@
 
 #include <GLFW/glfw3.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -13,6 +12,7 @@
 #include "density/density_painter.h"
 #include "io/input_file.h"
 #include "io/text_lines.h"
+#include "optimize/capacity_optimizer.h"
 #include "scene/remesh_scene.h"
 #include "scene/scene_builder.h"
 #include "util/errors.h"
@@ -138,7 +138,9 @@ void ViewerScript::check(const Action& a) const {
             throw std::invalid_argument("the time limit must be positive");
     } else if (v == "reset") {
         arity(1, 1);
-        number(a.args[0], "the number of points");
+        // The same check as the command line's -n: a whole number, 1 to kMaxPointCount.
+        if (const std::string problem = point_count_text_problem(a.args[0]); !problem.empty())
+            throw std::invalid_argument(problem);
     } else if (v == "toggle-edge") {
         arity(2, 2);
         number(a.args[0], "the coordinate"), number(a.args[1], "the coordinate");
@@ -242,7 +244,7 @@ void ViewerScript::run(const Action& a, ViewerApp& app, std::ostream& log) {
     } else if (v == "pause") {
         app.pause_optimizer();
     } else if (v == "reset") {
-        if (!app.reset_points(static_cast<int>(std::clamp(number(a.args[0], ""), -1.0, 2e9))))
+        if (!app.reset_points(std::stoi(a.args[0])))
             throw std::runtime_error("reset: " + app.reset_error());
     } else if (v == "run-to-end") {
         app.send_density_changes();

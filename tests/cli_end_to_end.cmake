@@ -99,8 +99,10 @@ file(READ ${WORK}/s.json report)
 string(JSON reported GET "${report}" capacity_rel_std)
 string(JSON rows LENGTH "${report}" history)
 string(JSON converged GET "${report}" converged)
-if(NOT converged OR rows LESS 5 OR reported GREATER 1e-6)
-  message(FATAL_ERROR "report: converged=${converged} rows=${rows} capacity_rel_std=${reported}")
+# Every row of the history shows a diagram, and line-search halvings cost more.
+string(JSON diagrams GET "${report}" iterations diagrams)
+if(NOT converged OR rows LESS 5 OR reported GREATER 1e-6 OR diagrams LESS rows)
+  message(FATAL_ERROR "report: converged=${converged} rows=${rows} diagrams=${diagrams} capacity_rel_std=${reported}")
 endif()
 execute_process(COMMAND ${CCBN} rpd ${ASSETS}/sphere966.off --points ${WORK}/s.ply --json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -57,6 +57,7 @@ nlohmann::json optimizer_report(const OptimizerState& s, const OptimizerParams& 
         {"F", s.functional},
         {"iterations",
          {{"steps", s.step},
+          {"diagrams", s.rpd_evaluations},
           {"init_lloyd", s.init_iterations},
           {"outer", s.outer_iteration},
           {"weight", s.weight_iterations},

@@ -12,6 +12,7 @@
 #include "mesh/mesh_loader.h"
 #include "optimize/capacity_optimizer.h"
 #include "sampling/point_classes.h"
+#include "spatial/surface_projector.h"
 #include "test_meshes.h"
 #include "util/errors.h"
 
@@ -426,29 +427,37 @@ TEST(CapacityOptimizerRecovery, AWeightPhaseThatCannotStepRecoversFromTheBestSta
     EXPECT_LE(capacity_statistics(check.capacity, optimizer.targets()).relative_std, setup.params.capacity_tolerance);
 }
 
-// Lloyd steps with fixed weights spread the cells; a step that would leave a
-// cell more than ten times its target is shortened or undone. Fandisk, 1000
-// points, seed 3 has such a step (relative error 10.9 without the rule).
-TEST(CapacityOptimizerRecovery, VertexStepsThatBlowUpACellAreDampedOrUndone) {
+// A Lloyd step with weights goes the whole way to the projected barycenters
+// of the cells, however much a cell then holds under those weights: the next
+// weight phase starts from zero weights. Fandisk, 1000 points, seed 3 has a
+// step that leaves a cell 10.9 times its target, which a damping rule would
+// shorten.
+TEST(CapacityOptimizer, LloydStepsWithWeightsGoTheWholeWay) {
     const LoadedMesh fandisk = load_mesh(CCBN_ASSETS_DIR "/fandisk.off");
     CapacityOptimizer optimizer(fandisk.mesh, setup_for(1000, 3));
-    int vertex_steps = 0;
+    const SurfaceProjector projector(fandisk.mesh);
+    const double tolerance = 1e-9 * bounding_diagonal(fandisk.mesh);
+    int steps = 0;
+    double largest_error_after = 0;
     while (!optimizer.finished()) {
         const OptimizerState before = optimizer.state();
+        const std::vector<Vec3> points = optimizer.points();
+        const std::vector<double> weights = optimizer.weights();
         optimizer.step();
         const OptimizerState& after = optimizer.state();
         if (before.phase != Phase::Vertices || after.vertex_iterations == before.vertex_iterations) continue;
-        ++vertex_steps;
-        // The one exception: a phase's first step, if even an eighth of it
-        // blows up, goes that eighth (so that the phase moves at all).
-        const bool first_step_shortened = before.phase_iteration == 0 &&
-                                          after.recoveries.damped_vertex_steps > before.recoveries.damped_vertex_steps;
-        if (!first_step_shortened) {
-            EXPECT_LE(after.capacity_max_rel_err, std::max(9.0, 2 * before.capacity_max_rel_err)) << "step " << after.step;
-        }
+        ++steps;
+        largest_error_after = std::max(largest_error_after, after.capacity_max_rel_err);
+        const RestrictedPowerDiagram cells = compute_restricted_power_diagram(fandisk.mesh, points, weights);
+        std::vector<Vec3> barycenters;
+        for (size_t i = 0; i < points.size(); ++i) barycenters.push_back(cells.barycenter(static_cast<int>(i), points[i]));
+        const std::vector<SurfacePoint> expected = projector.closest_all(barycenters);
+        for (size_t i = 0; i < points.size(); ++i)
+            ASSERT_LE((optimizer.points()[i] - expected[i].position).norm(), tolerance)
+                << "point " << i << " of the vertex step at step " << after.step;
     }
-    EXPECT_GT(vertex_steps, 2);
-    EXPECT_GT(optimizer.state().recoveries.damped_vertex_steps + optimizer.state().recoveries.rejected_vertex_steps, 0);
+    EXPECT_GE(steps, 2);
+    EXPECT_GT(largest_error_after, 9.0) << "no step here blows a cell up: the case tests nothing";
     EXPECT_TRUE(optimizer.state().converged) << optimizer.state().message;
 }
 

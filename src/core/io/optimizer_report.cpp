@@ -84,8 +84,6 @@ nlohmann::json optimizer_report(const OptimizerState& s, const OptimizerParams& 
         {"recoveries",
          {{"gradient_steps", s.recoveries.gradient_steps},
           {"stuck_weight_phases", s.recoveries.stuck_weight_phases},
-          {"damped_vertex_steps", s.recoveries.damped_vertex_steps},
-          {"rejected_vertex_steps", s.recoveries.rejected_vertex_steps},
           {"restored_best", s.recoveries.restored_best}}},
         {"randomness", randomness_report(s)},
         {"history", history},

@@ -132,7 +132,6 @@ void CapacityOptimizer::start() {
     const int n = setup_.n;
     state_ = OptimizerState{};
     best_ = BestState{};
-    vertex_phase_blocked_ = false;
     set_params(setup_.params);
     std::vector<SurfacePoint> initial =
         setup_.initial_points.empty() ? initial_points() : projector().closest_all(setup_.initial_points);
@@ -367,8 +366,7 @@ void CapacityOptimizer::step_vertices() {
     const int max_iterations = after_noise ? p.noise_vertex_iterations : p.max_vertex_iterations;
     const bool reached = state_.position_gradient_norm <= state_.delta_x;
     const bool drifted = state_.phase_iteration > 0 && state_.capacity_rel_std > p.max_vertex_drift;
-    if (reached || drifted || vertex_phase_blocked_ || state_.phase_iteration >= max_iterations) {
-        vertex_phase_blocked_ = false;
+    if (reached || drifted || state_.phase_iteration >= max_iterations) {
         ++state_.outer_iteration;
         // Algorithm 1, line 10: the loop ends once the vertex threshold holds.
         const bool loop_done = reached || state_.outer_iteration >= (after_noise ? 1 : p.max_outer_iterations);

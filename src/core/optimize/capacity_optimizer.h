@@ -155,8 +155,8 @@ private:
     /// the next weight phase (from zero weights) undoes at once; a cell blown
     /// up far beyond that is what a warm-started final phase may not undo.
     double blow_up_error() const;
-    /// In a vertex phase: a step may not blow a cell up, or double the
-    /// largest error beyond that.
+    /// An L-BFGS step after a vertex phase's first may not blow a cell up,
+    /// or double the largest error beyond that.
     bool capacities_acceptable(const RestrictedPowerDiagram& rpd, double max_error_before) const;
     void lbfgs_iteration();
     Eigen::VectorXd tangent_gradient() const;
@@ -195,7 +195,6 @@ private:
     LbfgsMemory lbfgs_;
     WeightSystemSolver weight_solver_;  ///< keeps a factor from one Newton system to the next
     std::vector<char> on_feature_;
-    bool vertex_phase_blocked_ = false;  ///< a vertex step was undone: the phase ends
     int weight_halving_hint_ = 0;  ///< where the next weight line search starts, in halvings
     static constexpr int kStallWindow = 10;
     double stall_window_std_ = INFINITY;  ///< capacity rel std at the start of the stall window

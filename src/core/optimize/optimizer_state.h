@@ -49,11 +49,9 @@ struct OptimizerTimings {
 struct OptimizerRecoveries {
     int gradient_steps = 0;          ///< weight iterations that fell back to a scaled gradient step
     int stuck_weight_phases = 0;     ///< weight phases that could not step and went back to the best state
-    int damped_vertex_steps = 0;     ///< vertex steps shortened because they spread the capacities
-    int rejected_vertex_steps = 0;   ///< ... and undone because even a short step did
     int restored_best = 0;           ///< times the best state so far was taken up again
     int total() const {
-        return gradient_steps + stuck_weight_phases + damped_vertex_steps + rejected_vertex_steps + restored_best;
+        return gradient_steps + stuck_weight_phases + restored_best;
     }
 };
 

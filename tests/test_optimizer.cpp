@@ -427,6 +427,44 @@ TEST(CapacityOptimizerRecovery, AWeightPhaseThatCannotStepRecoversFromTheBestSta
     EXPECT_LE(capacity_statistics(check.capacity, optimizer.targets()).relative_std, setup.params.capacity_tolerance);
 }
 
+// Algorithm 1's line 6 holds for the final phase too: after a vertex phase
+// moved the points, the final weight phase starts from zero weights, whose
+// Voronoi cells are far nearer their targets than the old weights' cells.
+// Its first Newton step is that of a run started afresh from the moved
+// points with zero weights.
+TEST(CapacityOptimizer, TheFinalWeightPhaseAfterALloydStepStartsFromZeroWeights) {
+    const LoadedMesh sphere = load_mesh(CCBN_ASSETS_DIR "/sphere966.off");
+    OptimizerSetup setup = setup_for(500);
+    setup.params.max_outer_iterations = 1;
+    setup.params.max_vertex_iterations = 1;
+    setup.params.noise_sigma = 0;
+    CapacityOptimizer optimizer(sphere.mesh, setup);
+    while (!optimizer.finished() && optimizer.state().vertex_iterations == 0) optimizer.step();
+    ASSERT_EQ(optimizer.state().phase, Phase::Vertices);
+    const std::vector<Vec3> moved = optimizer.points();
+    const std::vector<double> old_weights = optimizer.weights();
+    ASSERT_EQ(optimizer.state().empty_cells, 0) << "a state with an empty cell starts from zero anyway: the case tests nothing";
+    optimizer.step();  // the round ends; the final phase takes its first Newton step
+    ASSERT_EQ(optimizer.state().phase, Phase::FinalWeights);
+    ASSERT_EQ(optimizer.points(), moved);
+
+    OptimizerSetup afresh = setup;
+    afresh.initial_points = moved;
+    afresh.initial_weights.assign(moved.size(), 0.0);
+    afresh.params.alpha1 = 1e-12;  // so that its weight phase does not end before a step
+    CapacityOptimizer from_zero(sphere.mesh, afresh);
+    from_zero.step();
+    double largest = 0, largest_old = 0;
+    for (size_t i = 0; i < moved.size(); ++i) {
+        largest = std::max(largest, std::abs(from_zero.weights()[i]));
+        largest_old = std::max(largest_old, std::abs(old_weights[i]));
+    }
+    ASSERT_GT(largest, 0);
+    for (size_t i = 0; i < moved.size(); ++i)
+        EXPECT_NEAR(optimizer.weights()[i], from_zero.weights()[i], 1e-9 * largest) << i;
+    EXPECT_GT(largest_old, 0.1 * largest) << "the case tests nothing: the old weights are nearly zero";
+}
+
 // A Lloyd step with weights goes the whole way to the projected barycenters
 // of the cells, however much a cell then holds under those weights: the next
 // weight phase starts from zero weights. Fandisk, 1000 points, seed 3 has a

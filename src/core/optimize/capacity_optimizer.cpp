@@ -280,16 +280,19 @@ void CapacityOptimizer::step_initializing() {
 }
 
 void CapacityOptimizer::start_weight_phase(Phase phase, bool keep_weights) {
-    // Algorithm 1, line 6. The final phase (and a warm start) keeps the weights unless a
-    // vertex step has hidden a cell or blown one up: the damped Newton step
-    // cannot start from an empty cell, and may not get back from a cell many
-    // times its target, while the Voronoi cells of distinct points are
-    // neither.
+    // Algorithm 1, line 6. After a Lloyd step the Voronoi cells of the moved
+    // points are far nearer their targets than the cells of the old weights
+    // (the points went to the barycenters of cells that held their shares),
+    // so the final phase after the loop starts from zero too. Kept weights
+    // are never used from a state where a cell is empty or blown up: the
+    // damped Newton step cannot start from an empty cell, and may not get
+    // back from a cell many times its target, while the Voronoi cells of
+    // distinct points are neither.
     // (rpd_ always belongs to the current points and weights: when they are
     // zero already, as after the initial Lloyd steps, there is nothing to redo.)
     const bool zero = std::all_of(weights_.begin(), weights_.end(), [](double w) { return w == 0; });
     const bool blown_up = rpd_.empty_cells() > 0 || state_.capacity_max_rel_err > blow_up_error();
-    if (((phase == Phase::Weights && !keep_weights) || blown_up) && !zero) {
+    if ((!keep_weights || blown_up) && !zero) {
         std::fill(weights_.begin(), weights_.end(), 0.0);
         update_diagram();
     }
@@ -370,7 +373,8 @@ void CapacityOptimizer::step_vertices() {
         ++state_.outer_iteration;
         // Algorithm 1, line 10: the loop ends once the vertex threshold holds.
         const bool loop_done = reached || state_.outer_iteration >= (after_noise ? 1 : p.max_outer_iterations);
-        start_weight_phase(loop_done ? Phase::FinalWeights : Phase::Weights);
+        const bool moved = state_.phase_iteration > 0;
+        start_weight_phase(loop_done ? Phase::FinalWeights : Phase::Weights, !moved);
         step_weights();
         return;
     }

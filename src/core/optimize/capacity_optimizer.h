@@ -125,7 +125,10 @@ private:
     std::vector<SurfacePoint> initial_points() const;
     /// Built on first use: a weights-only run never projects a point.
     const SurfaceProjector& projector();
-    /// Phase::Weights starts from zero weights (Algorithm 1), unless `keep_weights` (a warm start).
+    /// A weight phase, the final one too, starts from zero weights (Algorithm 1,
+    /// line 6) unless `keep_weights`: the weights belong to the points as they
+    /// stand (a warm start, a resumed run, the best state taken up again, a
+    /// vertex phase that moved no point). Even then a blown-up state starts from zero.
     void start_weight_phase(Phase phase, bool keep_weights = false);
     void step_initializing();
     void step_weights();

@@ -96,7 +96,7 @@ void CapacityOptimizer::weights_stuck() {
         // The last vertex phase took the points where the weights cannot
         // follow. Take up the best state again and finish from there.
         restore_best();
-        start_weight_phase(Phase::FinalWeights);
+        start_weight_phase(Phase::FinalWeights, true);
         return;
     }
     const std::string where = "no weight step improves the capacities";

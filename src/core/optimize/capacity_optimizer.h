@@ -158,8 +158,10 @@ private:
     /// the next weight phase (from zero weights) undoes at once; a cell blown
     /// up far beyond that is what a warm-started final phase may not undo.
     double blow_up_error() const;
-    /// An L-BFGS step after a vertex phase's first may not blow a cell up,
-    /// or double the largest error beyond that.
+    /// An L-BFGS step in a vertex phase may not blow a cell up, or double
+    /// the largest error beyond that. (Lloyd steps go the whole way; for
+    /// L-BFGS dropping the check left the camel's points closer together:
+    /// 2000 points, seeds 1-2, min spacing 0.25 -> 0.15 and 0.35 -> 0.27.)
     bool capacities_acceptable(const RestrictedPowerDiagram& rpd, double max_error_before) const;
     void lbfgs_iteration();
     Eigen::VectorXd tangent_gradient() const;

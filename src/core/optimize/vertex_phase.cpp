@@ -111,8 +111,7 @@ void CapacityOptimizer::lbfgs_iteration() {
         move_points(proposed);
         RestrictedPowerDiagram rpd = diagram_of(points_, weights_);
         if (functional(rpd, weights_) <= f0 + kArmijo * tau * g.dot(d) &&
-            (state_.phase != Phase::Vertices || state_.phase_iteration == 0 ||
-             capacities_acceptable(rpd, state_.capacity_max_rel_err))) {
+            (state_.phase != Phase::Vertices || capacities_acceptable(rpd, state_.capacity_max_rel_err))) {
             rpd_ = std::move(rpd);
             update_measures();
             lbfgs_.push(flatten(points_) - x, tangent_gradient() - g);

@@ -153,10 +153,9 @@ private:
     void lloyd_iteration();
     /// The relative error of a blown-up cell: 9 (10 times its target) with
     /// the default drift bound, 180 times max_vertex_drift in general.
-    /// Ordinary Lloyd steps with fixed weights spread the cells by tens of
-    /// percent and now and then leave one at 3 or 4 times its target, which
-    /// the next weight phase (from zero weights) undoes at once; a cell blown
-    /// up far beyond that is what a warm-started final phase may not undo.
+    /// A weight phase that would keep its weights (a warm start, a resumed
+    /// run, a vertex phase that moved nothing) starts from zero instead from
+    /// such a state, which the damped Newton step may not get back from.
     double blow_up_error() const;
     /// An L-BFGS step in a vertex phase may not blow a cell up, or double
     /// the largest error beyond that. (Lloyd steps go the whole way; for

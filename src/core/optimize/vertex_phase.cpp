@@ -65,9 +65,9 @@ bool CapacityOptimizer::capacities_acceptable(const RestrictedPowerDiagram& rpd,
 void CapacityOptimizer::lloyd_iteration() {
     // With weights, the step goes the whole way to the barycenters of the
     // cells the weight phase left, however much a cell then holds under
-    // those weights: the next weight phase starts from zero weights
-    // (Algorithm 1, line 6), as the final phase does from a blown-up state,
-    // and a vertex phase ends once the capacities drift. Shortening steps
+    // those weights: the next weight phase, the final one too, starts from
+    // zero weights (Algorithm 1, line 6), and a vertex phase ends once the
+    // capacities drift. Shortening steps
     // that blew a cell up, as the optimizer once did, kept the points from
     // following a varying density and from leaving thin necks (2000 points
     // on the hard meshes of tests/hard_meshes.py, 3 seeds: 29% fewer steps,

@@ -12,6 +12,7 @@ add_executable(ccbn_tests
   test_point_set_io.cpp
   test_optimizer.cpp
   test_newton_direction.cpp
+  test_newton_trial_weights.cpp
   test_breadth_first_numbering.cpp
   test_single_precision_factor.cpp
   test_weight_system_solver.cpp

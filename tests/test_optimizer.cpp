@@ -499,5 +499,26 @@ TEST(CapacityOptimizer, LloydStepsWithWeightsGoTheWholeWay) {
     EXPECT_TRUE(optimizer.state().converged) << optimizer.state().message;
 }
 
+TEST(CapacityOptimizer, WeightsAloneFromRandomPointsTakeLongFirstSteps) {
+    // Random points leave cells from a hundredth of their target to several
+    // times it. The first-order Newton trial let the small ones swallow
+    // their neighbours, so the first steps were cut to 1/4 and less; the
+    // shaped trials (newton_trial_weights.h) go at least half the way (here
+    // the whole way; with first-order trials, a quarter).
+    OptimizerSetup setup = setup_for(20000, 1);
+    setup.params.init_lloyd_iterations = 0;
+    setup.params.max_vertex_iterations = 0;
+    setup.params.noise_vertex_iterations = 0;
+    setup.params.max_outer_iterations = 1;
+    CapacityOptimizer optimizer(test::icosphere(5), setup);
+    ASSERT_GT(optimizer.state().capacity_max_rel_err, 2.0) << "the case has no small cells";
+    optimizer.step();
+    EXPECT_EQ(optimizer.state().phase, Phase::Weights);
+    EXPECT_LE(optimizer.state().line_search_halvings, 1);
+    while (optimizer.step()) {
+    }
+    EXPECT_TRUE(optimizer.state().converged) << optimizer.state().message;
+}
+
 }  // namespace
 }  // namespace ccbn

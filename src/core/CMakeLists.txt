@@ -41,6 +41,7 @@ add_library(ccbn_core STATIC
   optimize/capacity_optimizer.cpp
   optimize/lbfgs_memory.cpp
   optimize/newton_direction.cpp
+  optimize/newton_trial_weights.cpp
   optimize/breadth_first_numbering.cpp
   optimize/single_precision_factor.cpp
   optimize/weight_system_solver.cpp

@@ -142,7 +142,8 @@ private:
     bool newton_iteration();
     /// Moves the weights along tau * dw for the first tau = 1, 1/2, ... that
     /// `rule` accepts (and no cell falls below eps0_); false if none does.
-    bool weight_line_search(const Eigen::VectorXd& dw, StepRule rule, int max_halvings);
+    /// A Newton direction's trials are shaped by newton_trial_weights.
+    bool weight_line_search(const Eigen::VectorXd& dw, bool newton, StepRule rule, int max_halvings);
     bool bridge_separated_cells(const std::vector<int>& piece_of_site, int pieces);
     /// A weight phase that cannot step: back to the best state and on to the
     /// final weights, or (in the final phase) the end of the run.

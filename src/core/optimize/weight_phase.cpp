@@ -6,6 +6,7 @@
 
 #include "optimize/capacity_optimizer.h"
 #include "optimize/newton_direction.h"
+#include "optimize/newton_trial_weights.h"
 #include "rpd/lifted_sites.h"
 #include "util/stopwatch.h"
 
@@ -40,7 +41,7 @@ bool CapacityOptimizer::newton_iteration() {
     const double negligible =
         std::max(1e-3 * residual.norm(), 0.1 * setup_.params.capacity_tolerance * total_mass_ / setup_.n);
     if (direction.unsolvable_norm > negligible && bridge_separated_cells(direction.piece_of_site, direction.pieces)) return true;
-    if (weight_line_search(direction.dw, setup_.params.step_rule, setup_.params.max_step_halvings)) return true;
+    if (weight_line_search(direction.dw, true, setup_.params.step_rule, setup_.params.max_step_halvings)) return true;
     if (state_.capacity_rel_std < kPrecisionLimit) return false;  // rounding noise: nothing left to gain
 
     // The Newton direction found no step: where the Hessian is nearly
@@ -52,12 +53,12 @@ bool CapacityOptimizer::newton_iteration() {
     Eigen::VectorXd gradient_step = Eigen::VectorXd::Zero(setup_.n);
     for (int i = 0; i < setup_.n; ++i)
         if (diagonal[i] > 0) gradient_step[i] = residual[i] / diagonal[i];
-    if (!weight_line_search(gradient_step, StepRule::Armijo, setup_.params.max_step_halvings)) return false;
+    if (!weight_line_search(gradient_step, false, StepRule::Armijo, setup_.params.max_step_halvings)) return false;
     ++state_.recoveries.gradient_steps;
     return true;
 }
 
-bool CapacityOptimizer::weight_line_search(const Eigen::VectorXd& dw, StepRule rule, int max_halvings) {
+bool CapacityOptimizer::weight_line_search(const Eigen::VectorXd& dw, bool newton, StepRule rule, int max_halvings) {
     const Eigen::VectorXd residual = capacity_residual(targets_, rpd_.capacity);
     const double norm = residual.norm();
     const double ascent = residual.dot(dw);  // dF/dw = m^c - m
@@ -69,8 +70,9 @@ bool CapacityOptimizer::weight_line_search(const Eigen::VectorXd& dw, StepRule r
     const int first = rule == setup_.params.step_rule ? weight_halving_hint_ : 0;
     for (int halving = first; halving <= std::max(first, max_halvings); ++halving) {
         const double tau = std::ldexp(1.0, -halving);
-        std::vector<double> trial = weights_;
-        for (size_t i = 0; i < trial.size(); ++i) trial[i] += tau * dw[i];
+        std::vector<double> trial = newton ? newton_trial_weights(rpd_, weights_, dw, targets_, tau) : weights_;
+        if (!newton)
+            for (size_t i = 0; i < trial.size(); ++i) trial[i] += tau * dw[i];
         RestrictedPowerDiagram rpd = diagram_of(points_, trial);
         const double smallest = *std::min_element(rpd.capacity.begin(), rpd.capacity.end());
         bool accept = smallest >= eps0_;

@@ -1,13 +1,11 @@
 // The shaped trials of a damped Newton step: exact where a cell keeps its
-// shape as it grows or shrinks, and a second-order change near the targets.
+// shape as it grows, and first order where cells are near their targets.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "optimize/newton_trial_weights.h"
 #include "rpd/restricted_power_diagram.h"
-#include "sampling/random_surface_points.h"
 #include "test_meshes.h"
 
 namespace ccbn {
@@ -34,63 +32,53 @@ struct Hexagon {
     static double area(double inradius) { return 2 * std::sqrt(3.0) * inradius * inradius; }
 };
 
-TEST(NewtonTrialWeights, ACellThatKeepsItsShapeReachesItsTargetExactly) {
-    for (double start : {0.02, 0.16}) {  // a tenth of the target's inradius, and 1.6 times it
-        Hexagon hexagon(start);
-        const RestrictedPowerDiagram rpd = compute_restricted_power_diagram(hexagon.mesh, hexagon.sites, hexagon.weights);
-        ASSERT_NEAR(rpd.capacity[0], Hexagon::area(start), 1e-12);
-        const double target = Hexagon::area(0.1);
-        // The ring is where it should be; only the centre's weight moves, by
-        // what the first-order model says its cell needs.
-        std::vector<double> targets = rpd.capacity;
+/// The centre's cell of `hexagon` with a first-order step towards `target`:
+/// dw moves only the centre, by what the Hessian says its cell needs, and
+/// the ring's targets are what they hold.
+struct FirstOrderStep {
+    RestrictedPowerDiagram rpd;
+    std::vector<double> targets;
+    Eigen::VectorXd dw = Eigen::VectorXd::Zero(7);
+
+    FirstOrderStep(const Hexagon& hexagon, double target)
+        : rpd(compute_restricted_power_diagram(hexagon.mesh, hexagon.sites, hexagon.weights)), targets(rpd.capacity) {
         targets[0] = target;
         double diagonal = 0;
         for (const NeighbourPair& p : rpd.neighbours)
             if (p.i == 0 || p.j == 0) diagonal += p.hessian;
-        Eigen::VectorXd dw = Eigen::VectorXd::Zero(7);
         dw[0] = (target - rpd.capacity[0]) / diagonal;
-
-        for (double tau : {1.0, 0.5, 0.25}) {
-            const double trial_target = rpd.capacity[0] + tau * (target - rpd.capacity[0]);
-            const std::vector<double> shaped = newton_trial_weights(rpd, hexagon.weights, dw, targets, tau);
-            for (int j = 1; j < 7; ++j) EXPECT_EQ(shaped[j], 0.0) << "the ring's cells are at their targets";
-            const RestrictedPowerDiagram after = compute_restricted_power_diagram(hexagon.mesh, hexagon.sites, shaped);
-            EXPECT_NEAR(after.capacity[0] / trial_target, 1.0, 1e-9) << "start " << start << " tau " << tau;
-
-        }
-        std::vector<double> plain = hexagon.weights;
-        plain[0] += dw[0];
-        const RestrictedPowerDiagram first_order = compute_restricted_power_diagram(hexagon.mesh, hexagon.sites, plain);
-        EXPECT_GT(std::abs(first_order.capacity[0] / target - 1), 0.2) << "the first-order step misses by far";
     }
+};
+
+TEST(NewtonTrialWeights, ACellThatKeepsItsShapeReachesItsTargetExactly) {
+    const double start = 0.02;  // a fifth of the target's inradius: 1/25 of its area
+    Hexagon hexagon(start);
+    const double target = Hexagon::area(0.1);
+    const FirstOrderStep first(hexagon, target);
+    ASSERT_NEAR(first.rpd.capacity[0], Hexagon::area(start), 1e-12);
+    for (double tau : {1.0, 0.5, 0.25}) {  // trial targets 25, 13 and 7 times the cell
+        const double trial_target = first.rpd.capacity[0] + tau * (target - first.rpd.capacity[0]);
+        const std::vector<double> shaped = newton_trial_weights(first.rpd, hexagon.weights, first.dw, first.targets, tau);
+        for (int j = 1; j < 7; ++j) EXPECT_EQ(shaped[j], 0.0) << "the ring's cells are at their targets";
+        const RestrictedPowerDiagram after = compute_restricted_power_diagram(hexagon.mesh, hexagon.sites, shaped);
+        EXPECT_NEAR(after.capacity[0] / trial_target, 1.0, 1e-9) << "tau " << tau;
+    }
+    std::vector<double> plain = hexagon.weights;
+    plain[0] += first.dw[0];
+    const RestrictedPowerDiagram first_order = compute_restricted_power_diagram(hexagon.mesh, hexagon.sites, plain);
+    EXPECT_GT(first_order.capacity[0] / target, 2.0) << "the first-order step overshoots by far";
 }
 
-TEST(NewtonTrialWeights, NearTheTargetsTheChangeIsOfSecondOrder) {
-    const SurfaceMesh mesh = test::icosphere(3);
-    const int n = 300;
-    const std::vector<Vec3> x = random_surface_points(mesh, n, 4);
-    const std::vector<double> w(n, 0.0);
-    const RestrictedPowerDiagram rpd = compute_restricted_power_diagram(mesh, x, w);
-    std::mt19937 engine(9);
-    std::uniform_real_distribution<double> u(-1, 1);
-    Eigen::VectorXd noise(n), direction(n);
-    for (int i = 0; i < n; ++i) noise[i] = u(engine), direction[i] = u(engine);
-    const double cell = surface_area(mesh) / n;
-
-    // Targets off by eps and a step of size eps: the shaped and plain trials
-    // differ by O(eps^2), so ten times smaller eps, a hundred times closer.
-    auto largest_change = [&](double eps) {
-        std::vector<double> targets(n);
-        for (int i = 0; i < n; ++i) targets[i] = rpd.capacity[i] * (1 + eps * noise[i]);
-        const Eigen::VectorXd dw = eps * cell * direction;
-        const std::vector<double> shaped = newton_trial_weights(rpd, w, dw, targets, 1.0);
-        double largest = 0;
-        for (int i = 0; i < n; ++i) largest = std::max(largest, std::abs(shaped[i] - dw[i]));
-        return largest / cell;
-    };
-    const double coarse = largest_change(1e-2), fine = largest_change(1e-3);
-    EXPECT_GT(coarse, 0);
-    EXPECT_LT(fine, 0.02 * coarse) << coarse << " " << fine;
+TEST(NewtonTrialWeights, CellsNearTheirTargetsTakeTheFirstOrderStep) {
+    // Growing 4 times or less, or shrinking: w + tau dw, to the bit.
+    for (double start : {0.06, 0.16}) {  // 0.36 and 2.56 times the target's area
+        Hexagon hexagon(start);
+        const FirstOrderStep first(hexagon, Hexagon::area(0.1));
+        for (double tau : {1.0, 0.5}) {
+            const std::vector<double> trial = newton_trial_weights(first.rpd, hexagon.weights, first.dw, first.targets, tau);
+            for (int i = 0; i < 7; ++i) EXPECT_EQ(trial[i], hexagon.weights[i] + tau * first.dw[i]) << start << " " << tau;
+        }
+    }
 }
 
 TEST(NewtonTrialWeights, EmptyCellsTakeThePlainStep) {

@@ -20,7 +20,7 @@ std::vector<double> newton_trial_weights(const RestrictedPowerDiagram& rpd, cons
         if (held > 0 && diagonal[i] > 0) {
             const double q = 1 + tau * (targets[i] / held - 1);  // the trial's target over what the cell holds
             const double neighbours = neighbour_sum[i] / diagonal[i];
-            if (q >= 0) step = neighbours + 2 / (1 + std::sqrt(q)) * (dw[i] - neighbours);
+            if (q > kShapedGrowth) step = neighbours + 2 / (1 + std::sqrt(q)) * (dw[i] - neighbours);
         }
         trial[i] = weights[i] + tau * step;
     }

@@ -41,7 +41,8 @@ bool CapacityOptimizer::newton_iteration() {
     const double negligible =
         std::max(1e-3 * residual.norm(), 0.1 * setup_.params.capacity_tolerance * total_mass_ / setup_.n);
     if (direction.unsolvable_norm > negligible && bridge_separated_cells(direction.piece_of_site, direction.pieces)) return true;
-    if (weight_line_search(direction.dw, true, setup_.params.step_rule, setup_.params.max_step_halvings)) return true;
+    if (weight_line_search(direction.dw, /*newton=*/true, setup_.params.step_rule, setup_.params.max_step_halvings))
+        return true;
     if (state_.capacity_rel_std < kPrecisionLimit) return false;  // rounding noise: nothing left to gain
 
     // The Newton direction found no step: where the Hessian is nearly
@@ -53,7 +54,8 @@ bool CapacityOptimizer::newton_iteration() {
     Eigen::VectorXd gradient_step = Eigen::VectorXd::Zero(setup_.n);
     for (int i = 0; i < setup_.n; ++i)
         if (diagonal[i] > 0) gradient_step[i] = residual[i] / diagonal[i];
-    if (!weight_line_search(gradient_step, false, StepRule::Armijo, setup_.params.max_step_halvings)) return false;
+    if (!weight_line_search(gradient_step, /*newton=*/false, StepRule::Armijo, setup_.params.max_step_halvings))
+        return false;
     ++state_.recoveries.gradient_steps;
     return true;
 }

@@ -69,12 +69,16 @@ bool CapacityOptimizer::weight_line_search(const Eigen::VectorXd& dw, bool newto
     // start at twice the last accepted one instead of at 1, which saves a
     // diagram per halving; when that first try was accepted, the next
     // search starts at 1 again, so the step can grow at once.
+    auto trial_weights = [&](double tau) {
+        if (newton) return newton_trial_weights(rpd_, weights_, dw, targets_, tau);
+        std::vector<double> trial = weights_;
+        for (size_t i = 0; i < trial.size(); ++i) trial[i] += tau * dw[i];
+        return trial;
+    };
     const int first = rule == setup_.params.step_rule ? weight_halving_hint_ : 0;
     for (int halving = first; halving <= std::max(first, max_halvings); ++halving) {
         const double tau = std::ldexp(1.0, -halving);
-        std::vector<double> trial = newton ? newton_trial_weights(rpd_, weights_, dw, targets_, tau) : weights_;
-        if (!newton)
-            for (size_t i = 0; i < trial.size(); ++i) trial[i] += tau * dw[i];
+        std::vector<double> trial = trial_weights(tau);
         RestrictedPowerDiagram rpd = diagram_of(points_, trial);
         const double smallest = *std::min_element(rpd.capacity.begin(), rpd.capacity.end());
         bool accept = smallest >= eps0_;

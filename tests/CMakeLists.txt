@@ -16,6 +16,7 @@ add_executable(ccbn_tests
   test_breadth_first_numbering.cpp
   test_single_precision_factor.cpp
   test_weight_system_solver.cpp
+  test_two_domain_factor.cpp
   test_remesh.cpp
   test_restricted_power_diagram.cpp
   test_owner_envelope.cpp

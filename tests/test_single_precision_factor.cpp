@@ -6,6 +6,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 #include "grid_laplacian.h"
 #include "optimize/single_precision_factor.h"
@@ -65,9 +66,10 @@ TEST(SinglePrecisionFactor, CopiesOnlySupernodalFactors) {
 
 TEST(SinglePrecisionFactor, PreconditionedSolvesStillReachTheAskedResidual) {
     // Large enough for CHOLMOD to choose a supernodal factor, which the
-    // solver then keeps in single precision only.
+    // solver then keeps in single precision only (factorized whole, not in
+    // two domains: test_two_domain_factor.cpp).
     const SparseMatrix first = shuffled_grid_laplacian(320, 320, 5);
-    WeightSystemSolver solver(LinearSolver::Cholesky, 0);
+    WeightSystemSolver solver(LinearSolver::Cholesky, 0, std::numeric_limits<int>::max());
     const Eigen::VectorXd b0 = random_vector(first.rows(), 6);
     EXPECT_LE((first * solver.solve(first, b0, 1e-6) - b0).norm() / b0.norm(), 1e-10)
         << "the first solve is with the double factor";

@@ -44,6 +44,8 @@ add_library(ccbn_core STATIC
   optimize/newton_trial_weights.cpp
   optimize/breadth_first_numbering.cpp
   optimize/single_precision_factor.cpp
+  optimize/level_set_split.cpp
+  optimize/two_domain_factor.cpp
   optimize/weight_system_solver.cpp
   optimize/optimizer_param_table.cpp
   optimize/optimizer_params.cpp

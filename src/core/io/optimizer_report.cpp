@@ -68,6 +68,7 @@ nlohmann::json optimizer_report(const OptimizerState& s, const OptimizerParams& 
           {"factorizations", s.solves.factorizations},
           {"preconditioned_solves", s.solves.preconditioned_solves},
           {"single_precision_factors", s.solves.single_precision_factors},
+          {"two_domain_factors", s.solves.two_domain_factors},
           {"cg_iterations", s.solves.cg_iterations},
           {"factor_entries", s.solves.factor_entries},
           {"factor_flops", s.solves.factor_flops},

@@ -2,6 +2,8 @@
 
 #include <cholmod.h>
 
+#include <algorithm>
+
 namespace ccbn {
 
 std::optional<SinglePrecisionFactor> SinglePrecisionFactor::copy_of(const cholmod_factor_struct& L) {
@@ -34,34 +36,46 @@ void SinglePrecisionFactor::solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) 
     const int n = static_cast<int>(permutation_.size());
     Eigen::VectorXf& y = work_;
     for (int k = 0; k < n; ++k) y[k] = static_cast<float>(r[permutation_[k]]);
-    // L y' = y, supernode by supernode: the diagonal block's triangle, then
-    // its rows below update the columns further on.
-    for (const Supernode& s : supernodes_) {
-        const ColumnBlock block = values_of(s);
-        auto own = y.segment(s.first_column, s.columns);
-        block.topRows(s.columns).triangularView<Eigen::Lower>().solveInPlace(own);
-        const int below = s.rows_below();
-        if (below == 0) continue;
-        gathered_.noalias() = block.bottomRows(below) * own;
-        const int* rows = rows_below(s);
-        for (int k = 0; k < below; ++k) y[rows[k]] -= gathered_[k];
-    }
-    // L' y'' = y', in reverse.
-    for (auto it = supernodes_.rbegin(); it != supernodes_.rend(); ++it) {
-        const Supernode& s = *it;
-        const ColumnBlock block = values_of(s);
-        auto own = y.segment(s.first_column, s.columns);
-        const int below = s.rows_below();
-        if (below > 0) {
-            gathered_.resize(below);
-            const int* rows = rows_below(s);
-            for (int k = 0; k < below; ++k) gathered_[k] = y[rows[k]];
-            own.noalias() -= block.bottomRows(below).transpose() * gathered_;
-        }
-        block.topRows(s.columns).triangularView<Eigen::Lower>().transpose().solveInPlace(own);
-    }
+    forward_substitution(y, n);
+    backward_substitution(y, n);
     z.resize(n);
     for (int k = 0; k < n; ++k) z[permutation_[k]] = y[k];
+}
+
+// Supernode by supernode, each over its columns before `columns`: the
+// diagonal block's triangle, then the rows below those columns (the rest of
+// the supernode's own ones, and those listed below it) update y there.
+void SinglePrecisionFactor::forward_substitution(Eigen::VectorXf& y, int columns) const {
+    for (const Supernode& s : supernodes_) {
+        const int own = std::min(s.columns, columns - s.first_column);
+        if (own <= 0) break;
+        const ColumnBlock block = values_of(s);
+        auto solved = y.segment(s.first_column, own);
+        block.topLeftCorner(own, own).triangularView<Eigen::Lower>().solveInPlace(solved);
+        const int below = s.row_count - own;
+        if (below == 0) continue;
+        gathered_.noalias() = block.bottomLeftCorner(below, own) * solved;
+        const int* rows = rows_.data() + s.first_row + own;
+        for (int k = 0; k < below; ++k) y[rows[k]] -= gathered_[k];
+    }
+}
+
+void SinglePrecisionFactor::backward_substitution(Eigen::VectorXf& y, int columns) const {
+    for (auto it = supernodes_.rbegin(); it != supernodes_.rend(); ++it) {
+        const Supernode& s = *it;
+        const int own = std::min(s.columns, columns - s.first_column);
+        if (own <= 0) continue;
+        const ColumnBlock block = values_of(s);
+        auto solved = y.segment(s.first_column, own);
+        const int below = s.row_count - own;
+        if (below > 0) {
+            gathered_.resize(below);
+            const int* rows = rows_.data() + s.first_row + own;
+            for (int k = 0; k < below; ++k) gathered_[k] = y[rows[k]];
+            solved.noalias() -= block.bottomLeftCorner(below, own).transpose() * gathered_;
+        }
+        block.topLeftCorner(own, own).triangularView<Eigen::Lower>().transpose().solveInPlace(solved);
+    }
 }
 
 }  // namespace ccbn

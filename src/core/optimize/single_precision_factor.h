@@ -25,24 +25,33 @@ public:
     /// z with A z = r up to single precision, where P A P' = L L'.
     void solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
 
+    /// The two halves of that solve, on y in L's order (y[k] is row
+    /// permutation()[k] of A), each over L's first `columns` columns only:
+    /// forward solves L y' = y on them and leaves the rows below them updated
+    /// (that is, minus the product of those rows of L with y'); backward then
+    /// solves L' y'' = y' on them with the rows below taken as they stand.
+    /// A matrix whose last rows couple to the outside world is solved this
+    /// way with those rows' values filled in between (two_domain_factor.h).
+    void forward_substitution(Eigen::VectorXf& y, int columns) const;
+    void backward_substitution(Eigen::VectorXf& y, int columns) const;
+    /// Row k of L is row permutation()[k] of A.
+    const std::vector<int>& permutation() const { return permutation_; }
+
 private:
     struct Supernode {
         int first_column, columns;  ///< the columns [first, first + columns) of L
         std::int64_t first_row;     ///< its rows' indices in rows_, the first `columns` its own
         int row_count;
         std::int64_t first_value;   ///< its values in values_, column-major, row_count by columns
-        int rows_below() const { return row_count - columns; }
     };
     using ColumnBlock = Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>>;
     ColumnBlock values_of(const Supernode& s) const;
-    /// The indices of the rows below s's own.
-    const int* rows_below(const Supernode& s) const { return rows_.data() + s.first_row + s.columns; }
 
     std::vector<int> permutation_;  ///< row k of L is row permutation_[k] of A
     std::vector<Supernode> supernodes_;
     std::vector<int> rows_;
     std::vector<float> values_;
-    mutable Eigen::VectorXf work_, gathered_;
+    mutable Eigen::VectorXf work_, gathered_;  ///< not shared: one solve at a time per copy
 };
 
 }  // namespace ccbn

@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "optimize/breadth_first_numbering.h"
+#include "optimize/level_set_split.h"
 #include "optimize/single_precision_factor.h"
+#include "optimize/two_domain_factor.h"
 #include "util/errors.h"
 #include "util/stopwatch.h"
 
@@ -21,20 +23,53 @@ public:
     const cholmod_factor* factor() const { return m_cholmodFactor; }
 };
 
+/// Conjugate gradients from x = 0 on the system `product` (p -> L p),
+/// preconditioned by `precondition` (r, z -> z = M^-1 r). False if they have
+/// not converged within `max_iterations`, or L is not definite along the way.
+template <class Product, class Precondition>
+bool conjugate_gradients(const Product& product, const Precondition& precondition, const Eigen::VectorXd& b,
+                         double relative_residual, int max_iterations, Eigen::VectorXd& x, int& iterations) {
+    const double goal = relative_residual * b.norm();
+    x = Eigen::VectorXd::Zero(b.size());
+    Eigen::VectorXd r = b;
+    Eigen::VectorXd z;
+    precondition(r, z);
+    Eigen::VectorXd p = z, q;
+    double rz = r.dot(z);
+    for (iterations = 0; iterations < max_iterations; ++iterations) {
+        if (r.norm() <= goal) return true;
+        q = product(p);
+        const double curvature = p.dot(q);
+        if (!(curvature > 0)) return false;  // not definite in floating point: factorize afresh
+        const double alpha = rz / curvature;
+        x += alpha * p;
+        r -= alpha * q;
+        precondition(r, z);
+        const double rz_next = r.dot(z);
+        p = z + (rz_next / rz) * p;
+        rz = rz_next;
+    }
+    return r.norm() <= goal;
+}
+
 }  // namespace
 
-// The factor of the last L factorized, with its nodes renumbered breadth
-// first (breadth_first_numbering.h): CHOLMOD's, or once its first solve is
-// done, its copy in single precision when it is supernodal (large L).
+// The factor of the last L factorized: CHOLMOD's, with its nodes renumbered
+// breadth first (breadth_first_numbering.h), or once its first solve is
+// done its copy in single precision when it is supernodal (large L); or, for
+// the largest L, a two-domain factor with its nodes renumbered by halves
+// (level_set_split.h).
 struct WeightSystemSolver::Factor {
     std::unique_ptr<Cholesky> cholesky = std::make_unique<Cholesky>();
     std::optional<SinglePrecisionFactor> single;
+    std::optional<TwoDomainFactor> two_domains;
     NodeNumbering numbering;  ///< of the sites
     Eigen::Index size = 0;
 
     /// z = A^-1 r, r and z in the factor's numbering.
     void solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
-        if (single) single->solve(r, z);
+        if (two_domains) two_domains->solve(r, z);
+        else if (single) single->solve(r, z);
         else z = cholesky->solve(r);
     }
     /// The same, r and z in the sites' order or in the factor's numbering.
@@ -46,8 +81,8 @@ struct WeightSystemSolver::Factor {
     }
 };
 
-WeightSystemSolver::WeightSystemSolver(LinearSolver kind, int reuse_from_sites)
-    : kind_(kind), reuse_from_sites_(reuse_from_sites) {}
+WeightSystemSolver::WeightSystemSolver(LinearSolver kind, int reuse_from_sites, int two_domains_from_sites)
+    : kind_(kind), reuse_from_sites_(reuse_from_sites), two_domains_from_sites_(two_domains_from_sites) {}
 WeightSystemSolver::~WeightSystemSolver() = default;
 WeightSystemSolver::WeightSystemSolver(WeightSystemSolver&&) noexcept = default;
 WeightSystemSolver& WeightSystemSolver::operator=(WeightSystemSolver&&) noexcept = default;
@@ -80,7 +115,59 @@ Eigen::VectorXd WeightSystemSolver::solve(const SparseMatrix& L, const Eigen::Ve
         factor_stale_ = iterations > kIterationsBeforeRefactor;
         if (converged) return numbering ? numbering->to_old(x) : x;
     }
+    if (L.rows() >= two_domains_from_sites_)
+        if (std::optional<Eigen::VectorXd> x = factorize_in_two_domains_and_solve(L, b, relative_residual, numbering))
+            return *x;
     return factorize_and_solve(L, b, numbering);
+}
+
+std::optional<Eigen::VectorXd> WeightSystemSolver::factorize_in_two_domains_and_solve(const SparseMatrix& L,
+                                                                                      const Eigen::VectorXd& b,
+                                                                                      double relative_residual,
+                                                                                      const NodeNumbering* numbering) {
+    auto start = Clock::now();
+    const std::optional<LevelSetSplit> split = level_set_split(L, kLargestSeparator);
+    if (!split) return std::nullopt;
+    const SparseMatrix lower = renumbered_lower_triangle(L, split->numbering);
+    stats_.analysis_seconds += seconds_since(start);
+    // `numbering` may be the old factor's, which goes before the new one is
+    // made (as in factorize_and_solve): a copy serves if this one fails.
+    const std::optional<NodeNumbering> incoming = numbering ? std::optional(*numbering) : std::nullopt;
+    auto factor = std::make_unique<Factor>();
+    factor->numbering = incoming ? composed(*incoming, split->numbering) : split->numbering;
+    factor_.reset();
+    auto whole = [&] { return factorize_and_solve(L, b, incoming ? &*incoming : nullptr); };
+
+    start = Clock::now();
+    TwoDomainFactor::Cost cost;
+    std::optional<TwoDomainFactor> two_domains = TwoDomainFactor::factorize(lower, split->first, split->second, cost);
+    stats_.analysis_seconds += cost.analysis_seconds;
+    stats_.factorization_seconds += seconds_since(start) - cost.analysis_seconds;
+    if (!two_domains) return whole();
+    ++stats_.factorizations;
+    ++stats_.single_precision_factors;
+    ++stats_.two_domain_factors;
+    stats_.factor_entries += cost.factor_entries;
+    stats_.factor_flops += cost.factor_flops;
+    factor->cholesky.reset();
+    factor->two_domains = std::move(two_domains);
+    factor->size = L.rows();
+
+    // The factor is in single precision: CG on it reaches the residual asked.
+    start = Clock::now();
+    Eigen::VectorXd x;
+    int iterations = 0;
+    const bool converged = conjugate_gradients(
+        [&](const Eigen::VectorXd& p) { return Eigen::VectorXd(lower.selfadjointView<Eigen::Lower>() * p); },
+        [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { factor->solve(r, z); }, factor->numbering.to_new(b),
+        relative_residual, 2 * kIterationsBeforeRefactor, x, iterations);
+    ++stats_.preconditioned_solves;
+    stats_.cg_iterations += iterations;
+    stats_.cg_seconds += seconds_since(start);
+    if (!converged) return whole();
+    factor_ = std::move(factor);
+    factor_stale_ = false;
+    return factor_->numbering.to_old(x);
 }
 
 Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, const Eigen::VectorXd& b,
@@ -133,27 +220,11 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
 
 bool WeightSystemSolver::preconditioned_cg(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual,
                                            bool in_factor_numbering, Eigen::VectorXd& x, int& iterations) const {
-    const double goal = relative_residual * b.norm();
-    x = Eigen::VectorXd::Zero(b.size());
-    Eigen::VectorXd r = b;
-    Eigen::VectorXd z;
-    factor_->apply(r, z, in_factor_numbering);
-    Eigen::VectorXd p = z, q;
-    double rz = r.dot(z);
-    for (iterations = 0; iterations < 2 * kIterationsBeforeRefactor; ++iterations) {
-        if (r.norm() <= goal) return true;
-        q = L * p;
-        const double curvature = p.dot(q);
-        if (!(curvature > 0)) return false;  // not definite in floating point: factorize afresh
-        const double alpha = rz / curvature;
-        x += alpha * p;
-        r -= alpha * q;
-        factor_->apply(r, z, in_factor_numbering);
-        const double rz_next = r.dot(z);
-        p = z + (rz_next / rz) * p;
-        rz = rz_next;
-    }
-    return r.norm() <= goal;
+    return conjugate_gradients([&](const Eigen::VectorXd& p) { return Eigen::VectorXd(L * p); },
+                               [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+                                   factor_->apply(r, z, in_factor_numbering);
+                               },
+                               b, relative_residual, 2 * kIterationsBeforeRefactor, x, iterations);
 }
 
 Eigen::VectorXd WeightSystemSolver::iterative_solve(const SparseMatrix& L, const Eigen::VectorXd& b) const {

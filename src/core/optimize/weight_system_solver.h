@@ -9,10 +9,14 @@
 // when it is supernodal: single_precision_factor.h), and L is factorized
 // again only when that takes too many iterations. A factor is made with its
 // nodes renumbered breadth first (breadth_first_numbering.h), and the
-// systems it then preconditions are best built in that numbering.
+// systems it then preconditions are best built in that numbering. From
+// `two_domains_from_sites` sites on, L is factorized in two halves at once
+// (two_domain_factor.h), one on each core, and in single precision from the
+// start: CG on the new factor solves the first system too.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <memory>
+#include <optional>
 
 #include "optimize/optimizer_params.h"
 #include "optimize/weight_solver_stats.h"
@@ -29,13 +33,19 @@ public:
     /// 50 solves with a factor at 1M sites, 30 at 100K.)
     static constexpr int kIterationsBeforeRefactor = 15;
 
-    explicit WeightSystemSolver(LinearSolver kind = LinearSolver::Cholesky, int reuse_from_sites = 50000);
+    /// The largest separator a two-domain factorization may have.
+    static constexpr int kLargestSeparator = 4000;
+
+    /// From `two_domains_from_sites` sites on, a system is factorized in two
+    /// halves at once (two_domain_factor.h).
+    explicit WeightSystemSolver(LinearSolver kind = LinearSolver::Cholesky, int reuse_from_sites = 50000,
+                                int two_domains_from_sites = 100000);
     ~WeightSystemSolver();
     WeightSystemSolver(WeightSystemSolver&&) noexcept;
     WeightSystemSolver& operator=(WeightSystemSolver&&) noexcept;
 
     /// x with |L x - b| <= relative_residual |b| (exact up to rounding when
-    /// L is factorized afresh), where L's nodes are the sites renumbered by
+    /// L is factorized afresh whole), where L's nodes are the sites renumbered by
     /// `numbering` (nullptr: in their own order); b and x are in the sites'
     /// order.
     /// \throw SolverError if L cannot be factorized (or CG diverges).
@@ -52,6 +62,13 @@ private:
     struct Factor;
     Eigen::VectorXd factorize_and_solve(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b,
                                         const NodeNumbering* numbering);
+    /// The same with a two-domain factor, and CG on it to the residual asked:
+    /// nothing (and the old factor kept) if L does not split, and L
+    /// factorized whole if a half cannot be factorized or CG fails.
+    std::optional<Eigen::VectorXd> factorize_in_two_domains_and_solve(const Eigen::SparseMatrix<double>& L,
+                                                                      const Eigen::VectorXd& b,
+                                                                      double relative_residual,
+                                                                      const NodeNumbering* numbering);
     /// False if CG has not converged within the iteration limit. L, b and x
     /// in the factor's numbering if `in_factor_numbering`, else the sites'.
     bool preconditioned_cg(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& b, double relative_residual,
@@ -60,6 +77,7 @@ private:
 
     LinearSolver kind_;
     int reuse_from_sites_;
+    int two_domains_from_sites_;
     std::unique_ptr<Factor> factor_;
     bool factor_stale_ = false;
     WeightSolverStats stats_;

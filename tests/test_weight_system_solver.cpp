@@ -10,6 +10,7 @@
 #include "grid_laplacian.h"
 #include "optimize/breadth_first_numbering.h"
 #include "optimize/weight_system_solver.h"
+#include "util/symmetric_product.h"
 
 namespace ccbn {
 namespace {
@@ -134,6 +135,16 @@ TEST(WeightSystemSolver, SystemsBuiltInTheFactorsNumberingAreSolvedInTheSitesOrd
     EXPECT_LE(relative_residual(far, z, b), std::max(1e-8, 10 * relative_residual(far, dense, b)));
     EXPECT_EQ(solver.stats().factorizations, 2);
     EXPECT_EQ(solver.stats().preconditioned_solves, 3);
+}
+
+TEST(SymmetricProduct, MatchesEigensProductCompressedOrNot) {
+    SparseMatrix L = test::grid_laplacian({120, 90, 0.5, 2.0, 1e-6, true}, 17);
+    const Eigen::VectorXd x = random_rhs(L.rows(), 18);
+    const Eigen::VectorXd reference = L * x;
+    EXPECT_LT((symmetric_product(L, x) - reference).norm(), 1e-13 * reference.norm());
+    L.coeffRef(0, 0) += 0;  // still compressed
+    L.uncompress();
+    EXPECT_LT((symmetric_product(L, x) - reference).norm(), 1e-13 * reference.norm());
 }
 
 TEST(WeightSystemSolver, BelowTheSizeThresholdEverySystemIsFactorized) {

@@ -89,7 +89,8 @@ add_library(ccbn_core STATIC
   util/output_files.cpp
   util/huge_pages.cpp
   util/memory_reuse.cpp
-  util/parse_number.cpp)
+  util/parse_number.cpp
+  util/symmetric_product.cpp)
 add_library(ccbn::core ALIAS ccbn_core)
 set_target_properties(ccbn_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ccbn_core)
 target_include_directories(ccbn_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -9,6 +9,7 @@
 #include "optimize/single_precision_factor.h"
 #include "optimize/two_domain_factor.h"
 #include "util/errors.h"
+#include "util/symmetric_product.h"
 #include "util/stopwatch.h"
 
 namespace ccbn {
@@ -128,8 +129,6 @@ std::optional<Eigen::VectorXd> WeightSystemSolver::factorize_in_two_domains_and_
     auto start = Clock::now();
     const std::optional<LevelSetSplit> split = level_set_split(L, kLargestSeparator);
     if (!split) return std::nullopt;
-    const SparseMatrix lower = renumbered_lower_triangle(L, split->numbering);
-    stats_.analysis_seconds += seconds_since(start);
     // `numbering` may be the old factor's, which goes before the new one is
     // made (as in factorize_and_solve): a copy serves if this one fails.
     const std::optional<NodeNumbering> incoming = numbering ? std::optional(*numbering) : std::nullopt;
@@ -138,11 +137,16 @@ std::optional<Eigen::VectorXd> WeightSystemSolver::factorize_in_two_domains_and_
     factor_.reset();
     auto whole = [&] { return factorize_and_solve(L, b, incoming ? &*incoming : nullptr); };
 
-    start = Clock::now();
     TwoDomainFactor::Cost cost;
-    std::optional<TwoDomainFactor> two_domains = TwoDomainFactor::factorize(lower, split->first, split->second, cost);
-    stats_.analysis_seconds += cost.analysis_seconds;
-    stats_.factorization_seconds += seconds_since(start) - cost.analysis_seconds;
+    std::optional<TwoDomainFactor> two_domains;
+    {
+        const SparseMatrix lower = renumbered_lower_triangle(L, split->numbering);
+        stats_.analysis_seconds += seconds_since(start);
+        start = Clock::now();
+        two_domains = TwoDomainFactor::factorize(lower, split->first, split->second, cost);
+        stats_.analysis_seconds += cost.analysis_seconds;
+        stats_.factorization_seconds += seconds_since(start) - cost.analysis_seconds;
+    }
     if (!two_domains) return whole();
     ++stats_.factorizations;
     ++stats_.single_precision_factors;
@@ -153,21 +157,27 @@ std::optional<Eigen::VectorXd> WeightSystemSolver::factorize_in_two_domains_and_
     factor->two_domains = std::move(two_domains);
     factor->size = L.rows();
 
-    // The factor is in single precision: CG on it reaches the residual asked.
+    // The factor is in single precision: CG on it reaches the residual asked,
+    // on L as it comes (in `numbering`), the factor's numbering being
+    // split->numbering of that.
     start = Clock::now();
     Eigen::VectorXd x;
     int iterations = 0;
     const bool converged = conjugate_gradients(
-        [&](const Eigen::VectorXd& p) { return Eigen::VectorXd(lower.selfadjointView<Eigen::Lower>() * p); },
-        [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { factor->solve(r, z); }, factor->numbering.to_new(b),
-        relative_residual, 2 * kIterationsBeforeRefactor, x, iterations);
+        [&](const Eigen::VectorXd& p) { return symmetric_product(L, p); },
+        [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+            Eigen::VectorXd renumbered;
+            factor->solve(split->numbering.to_new(r), renumbered);
+            z = split->numbering.to_old(renumbered);
+        },
+        incoming ? incoming->to_new(b) : b, relative_residual, 2 * kIterationsBeforeRefactor, x, iterations);
     ++stats_.preconditioned_solves;
     stats_.cg_iterations += iterations;
     stats_.cg_seconds += seconds_since(start);
     if (!converged) return whole();
     factor_ = std::move(factor);
     factor_stale_ = false;
-    return factor_->numbering.to_old(x);
+    return incoming ? incoming->to_old(x) : x;
 }
 
 Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, const Eigen::VectorXd& b,
@@ -220,7 +230,7 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
 
 bool WeightSystemSolver::preconditioned_cg(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual,
                                            bool in_factor_numbering, Eigen::VectorXd& x, int& iterations) const {
-    return conjugate_gradients([&](const Eigen::VectorXd& p) { return Eigen::VectorXd(L * p); },
+    return conjugate_gradients([&](const Eigen::VectorXd& p) { return symmetric_product(L, p); },
                                [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
                                    factor_->apply(r, z, in_factor_numbering);
                                },

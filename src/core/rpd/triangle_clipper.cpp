@@ -128,7 +128,21 @@ void TriangleClipper::select_triangle_candidates(const TriangleBound& b, const V
     ctx_.power_tree->collect_from_leaves(block_leaves_, b.lo, b.hi, b.envelope, candidates_);
     use_grid_ = static_cast<int>(candidates_.size()) >= kGridCandidates &&
                 candidate_grid_.build(candidates_, ctx_.sites, ctx_.weights, normal, kGridWeightSpread);
-    if (!use_grid_) std::sort(candidates_.begin(), candidates_.end());  // by lower bound, ties by index
+    if (use_grid_) return;
+    std::sort(candidates_.begin(), candidates_.end());  // by lower bound, ties by index
+    columns_.gather(candidates_, ctx_.sites, ctx_.weights);
+}
+
+void TriangleClipper::CandidateColumns::gather(const std::vector<std::pair<double, int>>& sorted,
+                                               const std::vector<Vec3>& sites, const std::vector<double>& weights) {
+    const size_t n = sorted.size();
+    for (auto* column : {&lower, &x, &y, &z, &w}) column->resize(n);
+    site.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+        const auto& [bound, j] = sorted[k];
+        lower[k] = bound, site[k] = j;
+        x[k] = sites[j].x(), y[k] = sites[j].y(), z[k] = sites[j].z(), w[k] = weights[j];
+    }
 }
 
 inline double TriangleClipper::radius_squared(const Vec3& xs) const {
@@ -174,9 +188,36 @@ void TriangleClipper::clip_by_triangle_candidates(int s, const int* hints) {
     for (int h = 0; h < 3; ++h)
         if (hints[h] >= 0 && hints[h] != s && !clip_unless_far(s, hints[h], r2)) return;
     if (use_grid_) return clip_by_nearby_candidates(s, hints, r2);
-    for (const auto& [lower, j] : candidates_) {
-        if (lower >= r2 - ws) return;  // sorted: no later candidate can beat s on the piece
-        if (j != s && j != hints[0] && j != hints[1] && j != hints[2] && !clip_unless_far(s, j, r2)) return;
+    // Half the candidates pass the ball test, at random: as a branch it was
+    // mispredicted half the time. So it runs over a block at once into a
+    // mask, with the R of the block's start; the candidates it passes are
+    // then taken in order as before (a cut only shrinks R, so those it
+    // turns away stay away, and clip_unless_far tests the rest again).
+    const Vec3& xs = ctx_.sites[s];
+    const CandidateColumns& c = columns_;
+    const int count = static_cast<int>(c.site.size());
+    for (int first = 0; first < count; first += kBallTestBlock) {
+        const int size = std::min(kBallTestBlock, count - first);
+        unsigned near = 0;
+        for (int k = 0; k < size; ++k) {
+            const int i = first + k;
+            const double ex = c.x[i] - xs.x(), ey = c.y[i] - xs.y(), ez = c.z[i] - xs.z();
+            const double e_squared = ex * ex + ey * ey + ez * ez;
+            const double a = e_squared + ws - c.w[i];
+            const bool far = (a > 0) & (a * a > 4 * r2 * e_squared * (1 + 1e-9));
+            near |= static_cast<unsigned>(!far) << k;
+        }
+        // Sorted: once a candidate's bound reaches the piece's largest power
+        // of s, no later one can beat s on the piece. The bound is checked
+        // at the candidates the mask passes and at the block's end, which
+        // stops where the scan of each one did, and makes the same clips.
+        for (; near != 0; near &= near - 1) {
+            const int i = first + __builtin_ctz(near);
+            if (c.lower[i] >= r2 - ws) return;
+            const int j = c.site[i];
+            if (j != s && j != hints[0] && j != hints[1] && j != hints[2] && !clip_unless_far(s, j, r2)) return;
+        }
+        if (c.lower[first + size - 1] >= r2 - ws) return;
     }
 }
 

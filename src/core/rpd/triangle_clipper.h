@@ -124,6 +124,16 @@ private:
     TriangleBound block_bounds_[kBlockTriangles];
     std::vector<int> block_leaves_;
     std::vector<std::pair<double, int>> candidates_;  ///< power tree: (lower bound over the triangle, site)
+    /// The sorted candidates' sites and weights side by side, so that the
+    /// ball test runs over a block of them without a branch (see
+    /// clip_by_triangle_candidates).
+    struct CandidateColumns {
+        std::vector<double> lower, x, y, z, w;
+        std::vector<int> site;
+        void gather(const std::vector<std::pair<double, int>>& sorted, const std::vector<Vec3>& sites,
+                    const std::vector<double>& weights);
+    } columns_;
+    static constexpr int kBallTestBlock = 8;
     /// From this many candidates on, a triangle's are bucketed: callgrind,
     /// one thread, 100K random sites on the elephant (5.6K triangles, about
     /// 200 candidates each): 11% fewer instructions than sorted; 250K on the

@@ -7,8 +7,7 @@
 // from threads: 9.1 s against 8.4 s for two factorizations at a million
 // sites), so on this 2-core machine the other core sat idle through the
 // weight phase's most expensive step. With its nodes split into two halves
-// that no edge joins and the separator above them in the elimination tree
-// (elimination_tree_split.h),
+// that no edge joins and the separator between them (level_set_split.h),
 //
 //     L = [ A  0  E ]        A, B: the halves' blocks
 //         [ 0  B  F ]        C: the separator's
@@ -40,8 +39,8 @@ public:
 
     /// The factor of L (its lower triangle is read, each column's rows
     /// sorted) whose nodes are [first half, second half, separator], of
-    /// sizes `first`, `second` and the rest, each part in a fill-reducing
-    /// order, postordered; no edge may join the halves.
+    /// sizes `first`, `second` and the rest; no edge may join the halves.
+    /// Each half is ordered for its own factorization (CAMD).
     /// Nothing if that is not so or a block is not definite in floating
     /// point.
     static std::optional<TwoDomainFactor> factorize(const Eigen::SparseMatrix<double>& L, int first, int second,

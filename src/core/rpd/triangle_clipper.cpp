@@ -136,11 +136,9 @@ void TriangleClipper::select_triangle_candidates(const TriangleBound& b, const V
 void TriangleClipper::CandidateColumns::gather(const std::vector<std::pair<double, int>>& sorted,
                                                const std::vector<Vec3>& sites, const std::vector<double>& weights) {
     const size_t n = sorted.size();
-    for (auto* column : {&lower, &x, &y, &z, &w}) column->resize(n);
-    site.resize(n);
+    for (auto* column : {&x, &y, &z, &w}) column->resize(n);
     for (size_t k = 0; k < n; ++k) {
-        const auto& [bound, j] = sorted[k];
-        lower[k] = bound, site[k] = j;
+        const int j = sorted[k].second;
         x[k] = sites[j].x(), y[k] = sites[j].y(), z[k] = sites[j].z(), w[k] = weights[j];
     }
 }
@@ -151,14 +149,23 @@ inline double TriangleClipper::radius_squared(const Vec3& xs) const {
     return r;
 }
 
+namespace {
+
+/// The ball test (clip_by_triangle_candidates): a >= 2 R |e| means j cuts
+/// nothing. The margin keeps the test on the safe side of rounding.
+inline bool beyond_ball(double a, double e_squared, double radius_squared) {
+    return (a > 0) & (a * a > 4 * radius_squared * e_squared * (1 + 1e-9));
+}
+
+}  // namespace
+
 inline bool TriangleClipper::clip_unless_far(int s, int j, double& radius_squared) {
     const Vec3& xs = ctx_.sites[s];
     const double ws = ctx_.weights[s];
     const Vec3 e = ctx_.sites[j] - xs;
     const double e_squared = e.squaredNorm();
     const double a = e_squared + ws - ctx_.weights[j];
-    // The margin keeps the test on the safe side of rounding.
-    if (a > 0 && a * a > 4 * radius_squared * e_squared * (1 + 1e-9)) return true;
+    if (beyond_ball(a, e_squared, radius_squared)) return true;
     if (!clip_by_bisector(*front_, xs, ws, ctx_.sites[j], ctx_.weights[j], j, *back_)) return true;
     std::swap(front_, back_);
     if (front_->empty()) return false;
@@ -195,7 +202,7 @@ void TriangleClipper::clip_by_triangle_candidates(int s, const int* hints) {
     // turns away stay away, and clip_unless_far tests the rest again).
     const Vec3& xs = ctx_.sites[s];
     const CandidateColumns& c = columns_;
-    const int count = static_cast<int>(c.site.size());
+    const int count = static_cast<int>(candidates_.size());
     for (int first = 0; first < count; first += kBallTestBlock) {
         const int size = std::min(kBallTestBlock, count - first);
         unsigned near = 0;
@@ -204,20 +211,18 @@ void TriangleClipper::clip_by_triangle_candidates(int s, const int* hints) {
             const double ex = c.x[i] - xs.x(), ey = c.y[i] - xs.y(), ez = c.z[i] - xs.z();
             const double e_squared = ex * ex + ey * ey + ez * ez;
             const double a = e_squared + ws - c.w[i];
-            const bool far = (a > 0) & (a * a > 4 * r2 * e_squared * (1 + 1e-9));
-            near |= static_cast<unsigned>(!far) << k;
+            near |= static_cast<unsigned>(!beyond_ball(a, e_squared, r2)) << k;
         }
         // Sorted: once a candidate's bound reaches the piece's largest power
         // of s, no later one can beat s on the piece. The bound is checked
         // at the candidates the mask passes and at the block's end, which
         // stops where the scan of each one did, and makes the same clips.
         for (; near != 0; near &= near - 1) {
-            const int i = first + __builtin_ctz(near);
-            if (c.lower[i] >= r2 - ws) return;
-            const int j = c.site[i];
+            const auto& [lower, j] = candidates_[first + __builtin_ctz(near)];
+            if (lower >= r2 - ws) return;
             if (j != s && j != hints[0] && j != hints[1] && j != hints[2] && !clip_unless_far(s, j, r2)) return;
         }
-        if (c.lower[first + size - 1] >= r2 - ws) return;
+        if (candidates_[first + size - 1].first >= r2 - ws) return;
     }
 }
 

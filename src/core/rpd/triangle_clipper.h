@@ -128,8 +128,7 @@ private:
     /// ball test runs over a block of them without a branch (see
     /// clip_by_triangle_candidates).
     struct CandidateColumns {
-        std::vector<double> lower, x, y, z, w;
-        std::vector<int> site;
+        std::vector<double> x, y, z, w;  ///< of candidates_[k] at k
         void gather(const std::vector<std::pair<double, int>>& sorted, const std::vector<Vec3>& sites,
                     const std::vector<double>& weights);
     } columns_;

@@ -187,6 +187,8 @@ HalfFactorization factorize_half(const SparseMatrix& L, int offset, int size, in
     common.method[0].ordering = CHOLMOD_GIVEN;
     common.postorder = false;  // half_ordering's postorder keeps the separator last
     common.supernodal = CHOLMOD_SUPERNODAL;
+    // CAMD orders the matrix without the dense block's zeros, which only
+    // slowed it down (analysis at 1M: 2.3 s against 1.8 s for the two).
     cholmod_sparse sparse_view = Eigen::viewAsCholmod(const_cast<SparseMatrix&>(*sparse));
     sparse_view.stype = -1;
     std::vector<int> order = half_ordering(sparse_view, size, common);

@@ -503,8 +503,9 @@ TEST(CapacityOptimizer, WeightsAloneFromRandomPointsTakeLongFirstSteps) {
     // Random points leave cells from a hundredth of their target to several
     // times it. The first-order Newton trial let the small ones swallow
     // their neighbours, so the first steps were cut to 1/4 and less; the
-    // shaped trials (newton_trial_weights.h) go at least half the way (here
-    // the whole way; with first-order trials, a quarter).
+    // shaped trials (newton_trial_weights.h) go at least half the way, where
+    // a phase this far from its targets starts (with first-order trials, a
+    // quarter).
     OptimizerSetup setup = setup_for(20000, 1);
     setup.params.init_lloyd_iterations = 0;
     setup.params.max_vertex_iterations = 0;
@@ -514,10 +515,48 @@ TEST(CapacityOptimizer, WeightsAloneFromRandomPointsTakeLongFirstSteps) {
     ASSERT_GT(optimizer.state().capacity_max_rel_err, 2.0) << "the case has no small cells";
     optimizer.step();
     EXPECT_EQ(optimizer.state().phase, Phase::Weights);
-    EXPECT_LE(optimizer.state().line_search_halvings, 1);
+    EXPECT_EQ(optimizer.state().line_search_halvings, 0);
     while (optimizer.step()) {
     }
     EXPECT_TRUE(optimizer.state().converged) << optimizer.state().message;
+}
+
+/// The first Newton step of weights alone on `points_in` random points after
+/// `lloyd` Lloyd steps: the capacities' relative std before and after it, and
+/// the diagrams and halvings it took.
+struct FirstWeightStep {
+    double std_before, std_after;
+    int diagrams, halvings;
+};
+FirstWeightStep first_weight_step(int lloyd) {
+    OptimizerSetup setup = setup_for(20000, 1);
+    setup.params.init_lloyd_iterations = lloyd;
+    setup.params.max_vertex_iterations = 0;
+    setup.params.noise_vertex_iterations = 0;
+    setup.params.max_outer_iterations = 1;
+    CapacityOptimizer optimizer(test::icosphere(5), setup);
+    while (optimizer.state().phase != Phase::Weights) optimizer.step();
+    const OptimizerState before = optimizer.state();
+    optimizer.step();
+    const OptimizerState& after = optimizer.state();
+    return {before.capacity_rel_std, after.capacity_rel_std, after.rpd_evaluations - before.rpd_evaluations,
+            after.line_search_halvings - before.line_search_halvings};
+}
+
+// From random points a full first step empties cells and its diagram is
+// wasted: a phase far from its targets tries a half step first, which takes
+// the residual to about half (a full step: about 0.3).
+TEST(CapacityOptimizer, AWeightPhaseFarFromItsTargetsTriesAHalfStepFirst) {
+    const FirstWeightStep far = first_weight_step(0);
+    ASSERT_GT(far.std_before, 0.3);
+    EXPECT_EQ(far.diagrams, 1);
+    EXPECT_EQ(far.halvings, 0);
+    EXPECT_NEAR(far.std_after / far.std_before, 0.5, 0.05);
+    // Near its targets, after Lloyd steps, a phase tries the full step.
+    const FirstWeightStep near = first_weight_step(10);
+    ASSERT_LT(near.std_before, 0.2);
+    EXPECT_EQ(near.halvings, 0);
+    EXPECT_LT(near.std_after / near.std_before, 0.4);
 }
 
 }  // namespace

@@ -23,6 +23,15 @@ constexpr int kMaxPointsPerVertex = 64;
 // std of 4; at 1e14, 1000 points, 0.7 spacings, the same; 300 points, 0.38
 // spacings, still converged).
 constexpr double kMaxCoordinateStep = 0.25;  ///< in point spacings
+// A weight phase that starts with its capacities' relative std above this
+// tries a half step first. From random points (std about 0.5), a full
+// first Newton step emptied cells, and its diagram was wasted, in 33 of 36
+// runs: bunny00, elephant, knot1 and mushroom at 10K and 30K sites, and
+// those and camel, fandisk at 100K, seeds 1-3 or 1-2; also 1M on bunny00.
+// The 3 that passed took a step of 0.28 of the residual, where a half step
+// takes 0.49. After a vertex phase, with the weights reset, the std was
+// 0.07 on elephant, whose full step then passed.
+constexpr double kFarFromTargets = 0.2;
 
 std::string scientific(double value) {
     char text[32];
@@ -300,7 +309,7 @@ void CapacityOptimizer::start_weight_phase(Phase phase, bool keep_weights) {
     state_.phase = phase;
     state_.phase_iteration = 0;
     stall_window_std_ = state_.capacity_rel_std;
-    weight_halving_hint_ = 0;
+    weight_halving_hint_ = state_.capacity_rel_std > kFarFromTargets ? 1 : 0;
     // KMT: the damped step keeps every cell at least half the smallest cell
     // (or target) of the phase's start, so no cell empties.
     double smallest_cell = *std::min_element(rpd_.capacity.begin(), rpd_.capacity.end());

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <algorithm>
 #include <random>
 
 #include "grid_laplacian.h"
@@ -91,39 +90,6 @@ TEST(WeightSystemSolver, AFactorTooFarOffIsReplacedAndTheSolveStaysExact) {
     const Eigen::VectorXd bs = random_rhs(small.rows(), 12);
     EXPECT_LE(relative_residual(small, solver.solve(small, bs, 1e-6), bs), 1e-9);
     EXPECT_EQ(solver.stats().factorizations, 3);
-}
-
-// A factor serves CG until the iterations it costs beyond a fresh factor's
-// add up to its budget (the least budget, for a factor this small); then the
-// next system is factorized afresh.
-TEST(WeightSystemSolver, AFactorServesUntilItsExtraIterationsAddUpToItsBudget) {
-    WeightSystemSolver solver = solver_holding_factor_of(grid_laplacian(40, 40, 1.0, 1.0, 21));
-    EXPECT_EQ(solver.iteration_budget(), WeightSystemSolver::kLeastIterationBudget);
-    int excess = 0, served = 0, replaced = 0, served_past_a_fresh_factor = 0;
-    for (int k = 0; k < 12; ++k) {
-        const SparseMatrix L = grid_laplacian(40, 40, 0.7, 1.4, 22 + k);
-        const Eigen::VectorXd b = random_rhs(L.rows(), 40 + k);
-        const WeightSolverStats before = solver.stats();
-        const Eigen::VectorXd x = solver.solve(L, b, 1e-10);
-        EXPECT_LE(relative_residual(L, x, b), 1e-9) << "system " << k;
-        const WeightSolverStats& after = solver.stats();
-        if (excess > solver.iteration_budget()) {
-            EXPECT_EQ(after.preconditioned_solves, before.preconditioned_solves) << "system " << k;
-            EXPECT_EQ(after.factorizations, before.factorizations + 1) << "system " << k;
-            excess = 0;
-            ++replaced;
-            continue;
-        }
-        EXPECT_EQ(after.preconditioned_solves, before.preconditioned_solves + 1) << "system " << k;
-        EXPECT_EQ(after.factorizations, before.factorizations) << "system " << k << ": CG converged";
-        const int iterations = after.cg_iterations - before.cg_iterations;
-        excess += std::max(0, iterations - WeightSystemSolver::kIterationsOfAFreshFactor);
-        ++served;
-        served_past_a_fresh_factor += iterations > WeightSystemSolver::kIterationsOfAFreshFactor;
-    }
-    EXPECT_GE(replaced, 2);
-    EXPECT_GE(served, 2 * replaced) << "a factor serves more than one system";
-    EXPECT_GE(served_past_a_fresh_factor, 2) << "the budget is tested, not only the fresh factor's iterations";
 }
 
 /// L with its nodes renumbered: node i becomes numbering.new_of_old[i].

@@ -2,7 +2,6 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
-#include <algorithm>
 #include <cmath>
 
 #include "optimize/breadth_first_numbering.h"
@@ -67,14 +66,6 @@ struct WeightSystemSolver::Factor {
     std::optional<TwoDomainFactor> two_domains;
     NodeNumbering numbering;  ///< of the sites
     Eigen::Index size = 0;
-    int iteration_budget = kLeastIterationBudget;  ///< see kFactorFlopsPerIteration
-
-    void set_iteration_budget(double flops, double entries) {
-        const double budget = flops / std::max(entries, 1.0) / kFactorFlopsPerIteration;
-        iteration_budget = static_cast<int>(std::clamp(budget, double(kLeastIterationBudget), 1e6));
-    }
-    /// A solve that has not converged by then is redone with a new factor.
-    int iteration_limit() const { return std::max(2 * kLeastIterationBudget, iteration_budget); }
 
     /// z = A^-1 r, r and z in the factor's numbering.
     void solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
@@ -106,15 +97,13 @@ const NodeNumbering* WeightSystemSolver::numbering_for(Eigen::Index sites) const
     return reusable ? &factor_->numbering : nullptr;
 }
 
-int WeightSystemSolver::iteration_budget() const { return factor_ ? factor_->iteration_budget : 0; }
-
 Eigen::VectorXd WeightSystemSolver::solve(const SparseMatrix& L, const Eigen::VectorXd& b, double relative_residual,
                                           const NodeNumbering* numbering) {
     if (kind_ == LinearSolver::ConjugateGradient)
         return numbering ? numbering->to_old(iterative_solve(L, numbering->to_new(b))) : iterative_solve(L, b);
     const bool in_factor_numbering = factor_ && numbering == &factor_->numbering;
-    const bool reuse = L.rows() >= reuse_from_sites_ && factor_ && factor_->size == L.rows() &&
-                       excess_iterations_ <= factor_->iteration_budget && (in_factor_numbering || !numbering);
+    const bool reuse = L.rows() >= reuse_from_sites_ && factor_ && factor_->size == L.rows() && !factor_stale_ &&
+                       (in_factor_numbering || !numbering);
     if (reuse) {
         Eigen::VectorXd x;
         int iterations = 0;
@@ -124,7 +113,7 @@ Eigen::VectorXd WeightSystemSolver::solve(const SparseMatrix& L, const Eigen::Ve
         ++stats_.preconditioned_solves;
         stats_.cg_iterations += iterations;
         stats_.cg_seconds += seconds_since(start);
-        excess_iterations_ += std::max(0, iterations - kIterationsOfAFreshFactor);
+        factor_stale_ = iterations > kIterationsBeforeRefactor;
         if (converged) return numbering ? numbering->to_old(x) : x;
     }
     if (L.rows() >= two_domains_from_sites_)
@@ -167,9 +156,6 @@ std::optional<Eigen::VectorXd> WeightSystemSolver::factorize_in_two_domains_and_
     factor->cholesky.reset();
     factor->two_domains = std::move(two_domains);
     factor->size = L.rows();
-    // Both the factorization and the substitutions run the halves at once,
-    // so the whole factor's flops per entry say what a factorization costs.
-    factor->set_iteration_budget(cost.factor_flops, cost.factor_entries);
 
     // The factor is in single precision: CG on it reaches the residual asked,
     // on L as it comes (in `numbering`), the factor's numbering being
@@ -184,13 +170,13 @@ std::optional<Eigen::VectorXd> WeightSystemSolver::factorize_in_two_domains_and_
             factor->solve(split->numbering.to_new(r), renumbered);
             z = split->numbering.to_old(renumbered);
         },
-        incoming ? incoming->to_new(b) : b, relative_residual, factor->iteration_limit(), x, iterations);
+        incoming ? incoming->to_new(b) : b, relative_residual, 2 * kIterationsBeforeRefactor, x, iterations);
     ++stats_.preconditioned_solves;
     stats_.cg_iterations += iterations;
     stats_.cg_seconds += seconds_since(start);
     if (!converged) return whole();
     factor_ = std::move(factor);
-    excess_iterations_ = 0;
+    factor_stale_ = false;
     return incoming ? incoming->to_old(x) : x;
 }
 
@@ -230,8 +216,7 @@ Eigen::VectorXd WeightSystemSolver::factorize_and_solve(const SparseMatrix& L, c
         throw SolverError("the weight Hessian could not be factorized");
     }
     factor->size = L.rows();
-    factor->set_iteration_budget(cholesky.cholmod().fl, cholesky.cholmod().lnz);
-    excess_iterations_ = 0;
+    factor_stale_ = false;
     Eigen::VectorXd x = factor->numbering.to_old(cholesky.solve(factor->numbering.to_new(b)));
     factor->single = SinglePrecisionFactor::copy_of(*cholesky.factor());
     if (factor->single) {
@@ -249,7 +234,7 @@ bool WeightSystemSolver::preconditioned_cg(const SparseMatrix& L, const Eigen::V
                                [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
                                    factor_->apply(r, z, in_factor_numbering);
                                },
-                               b, relative_residual, factor_->iteration_limit(), x, iterations);
+                               b, relative_residual, 2 * kIterationsBeforeRefactor, x, iterations);
 }
 
 Eigen::VectorXd WeightSystemSolver::iterative_solve(const SparseMatrix& L, const Eigen::VectorXd& b) const {

@@ -7,8 +7,7 @@
 // 0.15 s, so from `reuse_from_sites` sites on, the factor of an earlier L
 // preconditions conjugate gradients on the new one (in single precision
 // when it is supernodal: single_precision_factor.h), and L is factorized
-// again only when the extra iterations have cost as much as a new factor
-// (kFactorFlopsPerIteration). A factor is made with its
+// again only when that takes too many iterations. A factor is made with its
 // nodes renumbered breadth first (breadth_first_numbering.h), and the
 // systems it then preconditions are best built in that numbering. From
 // `two_domains_from_sites` sites on, L is factorized in two halves at once
@@ -28,20 +27,11 @@ struct NodeNumbering;
 
 class WeightSystemSolver {
 public:
-    /// A factor is replaced once the CG iterations it costs beyond the first
-    /// kIterationsOfAFreshFactor of each solve add up to what a factorization
-    /// costs: its flops / entries / kFactorFlopsPerIteration iterations, and
-    /// never fewer than kLeastIterationBudget. (Weights alone at 1M sites on
-    /// bunny00: a factorization and its analysis took 4.3 s, an iteration
-    /// 46 ms, and the factor had 1,020 flops per entry; at 100K a whole
-    /// factor has 261.) So the factor is kept for as long as the extra
-    /// iterations cost less than a new one, and replaced when they have cost
-    /// as much: never more than twice the best choice in hindsight. A solve
-    /// that has not converged by twice the least budget, or by the budget
-    /// where more, is redone with a new factor.
-    static constexpr int kIterationsOfAFreshFactor = 8;
-    static constexpr int kLeastIterationBudget = 15;
-    static constexpr double kFactorFlopsPerIteration = 10;
+    /// More iterations than this mean the factor is too far from L: the next
+    /// system is factorized afresh. A solve that has not converged by twice
+    /// this many is redone with a new factor. (A factorization costs about
+    /// 50 solves with a factor at 1M sites, 30 at 100K.)
+    static constexpr int kIterationsBeforeRefactor = 15;
 
     /// The largest separator a two-domain factorization may have.
     static constexpr int kLargestSeparator = 4000;
@@ -66,8 +56,6 @@ public:
     /// else nullptr. Valid until the next solve.
     const NodeNumbering* numbering_for(Eigen::Index sites) const;
     const WeightSolverStats& stats() const { return stats_; }
-    /// The current factor's budget of extra CG iterations (0 without a factor).
-    int iteration_budget() const;
     LinearSolver kind() const { return kind_; }
 
 private:
@@ -91,7 +79,7 @@ private:
     int reuse_from_sites_;
     int two_domains_from_sites_;
     std::unique_ptr<Factor> factor_;
-    int excess_iterations_ = 0;  ///< with factor_, beyond kIterationsOfAFreshFactor per solve
+    bool factor_stale_ = false;
     WeightSolverStats stats_;
 };
 

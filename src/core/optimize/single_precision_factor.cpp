@@ -22,8 +22,7 @@ std::optional<SinglePrecisionFactor> SinglePrecisionFactor::copy_of(const cholmo
         f.supernodes_[k] = {super[k], super[k + 1] - super[k], pi[k], pi[k + 1] - pi[k], px[k]};
     f.rows_.assign(s, s + pi[L.nsuper]);
     // px[nsuper] counts the values of all supernodes (CHOLMOD's xsize may be larger).
-    f.values_.resize(static_cast<size_t>(px[L.nsuper]));
-    for (size_t k = 0; k < f.values_.size(); ++k) f.values_[k] = static_cast<float>(x[k]);
+    f.values_.assign(x, x + px[L.nsuper]);  // converted as copied: no pass to zero them first
     f.work_.resize(L.n);
     return f;
 }

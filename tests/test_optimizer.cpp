@@ -499,6 +499,17 @@ TEST(CapacityOptimizer, LloydStepsWithWeightsGoTheWholeWay) {
     EXPECT_TRUE(optimizer.state().converged) << optimizer.state().message;
 }
 
+/// Weights alone (no vertex phase) on 20K random points of icosphere(5),
+/// after `lloyd` Lloyd steps.
+OptimizerSetup weights_alone_on_the_icosphere(int lloyd) {
+    OptimizerSetup setup = setup_for(20000, 1);
+    setup.params.init_lloyd_iterations = lloyd;
+    setup.params.max_vertex_iterations = 0;
+    setup.params.noise_vertex_iterations = 0;
+    setup.params.max_outer_iterations = 1;
+    return setup;
+}
+
 TEST(CapacityOptimizer, WeightsAloneFromRandomPointsTakeLongFirstSteps) {
     // Random points leave cells from a hundredth of their target to several
     // times it. The first-order Newton trial let the small ones swallow
@@ -506,12 +517,7 @@ TEST(CapacityOptimizer, WeightsAloneFromRandomPointsTakeLongFirstSteps) {
     // shaped trials (newton_trial_weights.h) go at least half the way, where
     // a phase this far from its targets starts (with first-order trials, a
     // quarter).
-    OptimizerSetup setup = setup_for(20000, 1);
-    setup.params.init_lloyd_iterations = 0;
-    setup.params.max_vertex_iterations = 0;
-    setup.params.noise_vertex_iterations = 0;
-    setup.params.max_outer_iterations = 1;
-    CapacityOptimizer optimizer(test::icosphere(5), setup);
+    CapacityOptimizer optimizer(test::icosphere(5), weights_alone_on_the_icosphere(0));
     ASSERT_GT(optimizer.state().capacity_max_rel_err, 2.0) << "the case has no small cells";
     optimizer.step();
     EXPECT_EQ(optimizer.state().phase, Phase::Weights);
@@ -521,20 +527,15 @@ TEST(CapacityOptimizer, WeightsAloneFromRandomPointsTakeLongFirstSteps) {
     EXPECT_TRUE(optimizer.state().converged) << optimizer.state().message;
 }
 
-/// The first Newton step of weights alone on `points_in` random points after
-/// `lloyd` Lloyd steps: the capacities' relative std before and after it, and
-/// the diagrams and halvings it took.
+/// The first Newton step of weights_alone_on_the_icosphere(lloyd): the
+/// capacities' relative std before and after it, and the diagrams and
+/// halvings it took.
 struct FirstWeightStep {
     double std_before, std_after;
     int diagrams, halvings;
 };
 FirstWeightStep first_weight_step(int lloyd) {
-    OptimizerSetup setup = setup_for(20000, 1);
-    setup.params.init_lloyd_iterations = lloyd;
-    setup.params.max_vertex_iterations = 0;
-    setup.params.noise_vertex_iterations = 0;
-    setup.params.max_outer_iterations = 1;
-    CapacityOptimizer optimizer(test::icosphere(5), setup);
+    CapacityOptimizer optimizer(test::icosphere(5), weights_alone_on_the_icosphere(lloyd));
     while (optimizer.state().phase != Phase::Weights) optimizer.step();
     const OptimizerState before = optimizer.state();
     optimizer.step();

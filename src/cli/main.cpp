@@ -13,10 +13,12 @@
 #include "snapshot_command.h"
 #include "subdivide_command.h"
 #include "util/errors.h"
+#include "util/huge_pages.h"
 #include "util/interruption.h"
 #include "util/memory_reuse.h"
 
 int main(int argc, char** argv) {
+    ccbn::restart_with_huge_pages(argv);  // see huge_pages.h
     ccbn::keep_freed_memory_for_reuse();
     ccbn::install_interrupt_handlers();
     CLI::App app{"ccbn: capacity-constrained blue-noise sampling on surfaces"};

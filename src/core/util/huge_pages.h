@@ -4,14 +4,17 @@
 // most kernels back memory with huge pages only where a program asks
 // (transparent_hugepage=madvise). glibc asks for every block it maps when
 // its tunable glibc.malloc.hugetlb=1 is set, and reads tunables only at
-// start-up: so the viewer starts itself once more with it set. Measured
-// (bunny, 1M points, 2 threads): the viewer's first frame 5.2-5.4 s -> 2.3-2.9
-// s (llvmpipe allocating its buffers), its start 13.7 -> 7.5-10.2 s. The
-// command line does not: one diagram on the 1.2M-face bunny was 4% faster
-// with it, but whole runs, whose memory is reused from diagram to diagram
-// (memory_reuse.h), were 2-4% slower (1M points on that mesh: 167.9 s
-// against 160.8 s of optimizer time, the same bits).
-// Called first thing in the viewer's main; CCBN_NO_HUGE_PAGES=1 turns it off, and it is
+// start-up: so the binaries start themselves once more with it set.
+// Measured (2 threads): the viewer's first frame at 1M points 5.2-5.4 s ->
+// 2.3-2.9 s (llvmpipe allocating its buffers); on the command line, where
+// the Cholesky factors of a million-site weight phase (0.4 GB each, made
+// afresh) are the largest blocks, 1M points weights alone on the bunny 25.5
+// -> 23.5 s and the whole sample on the 1.2M-face bunny 91.3 -> 86.6 s
+// (lfs 122.9 -> 116.3 s), the same bits; 10K and 100K unchanged. (Before
+// the factors were made in two halves and kept in single precision, whole
+// command-line runs were 2-4% slower with it, so only the viewer had it.)
+// Called first thing in each binary's main (not by the Python module:
+// Python has started by then); CCBN_NO_HUGE_PAGES=1 turns it off, and it is
 // off under valgrind (whose child would otherwise run without it).
 #include <optional>
 #include <string>

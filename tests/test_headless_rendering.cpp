@@ -511,6 +511,48 @@ TEST(HeadlessRendering, TheFirstSceneIsCopiedWhileTheCameraMoves) {
     EXPECT_GT(covered_share(renderer.read_pixels(w, h)), 0.2);
 }
 
+TEST(HeadlessRendering, AFirstSceneTooLargeForAFrameShowsItsBareMeshWhileItIsDrawn) {
+    // With no picture before it, a large scene would leave the view blank
+    // for all the frames of its progressive draw (at a million cells, more
+    // than a second): its bare mesh goes on screen as soon as it is copied.
+    SurfaceMesh fine_sphere = test::icosphere(6);  // 81920 triangles
+    auto large = std::make_shared<render::Scene>(sphere_cells(fine_sphere, 150, 1, true));
+    const int w = 160, h = 120;
+    headless::OsMesaContext context(w, h);
+    render::Renderer renderer;
+    renderer.set_primitives_per_piece(3000);
+    render::Camera camera;
+    render::DrawOptions draw;
+    camera.fit(large->bounds_min, large->bounds_max);
+    renderer.set_scene(large);
+    const auto whole = cached_picture(renderer, camera, w, h, draw, true);
+    const auto preview = cached_picture(renderer, camera, w, h, draw, false);  // a fresh view's first frame
+    ASSERT_NE(preview, whole);
+    ASSERT_GT(covered_share(renderer.read_pixels(w, h)), 0.2);
+
+    render::Renderer fresh;
+    fresh.set_primitives_per_piece(3000);
+    fresh.stage_scene(large);
+    render::CachedView view;
+    int uploads = 0;
+    for (; fresh.uploading() && uploads < 1000; ++uploads) {
+        view.draw(fresh, camera, 0, w, h, draw);
+        EXPECT_FALSE(view.shows_scene_of(fresh));
+    }
+    ASSERT_FALSE(fresh.uploading());
+    const int pieces = fresh.piece_count(draw);
+    ASSERT_GT(pieces, 3);
+    for (int k = 0; k + 1 < pieces; ++k) {
+        view.draw(fresh, camera, 0, w, h, draw);
+        ASSERT_TRUE(view.busy());
+        EXPECT_FALSE(view.shows_scene_of(fresh));
+        EXPECT_EQ(fresh.read_pixels(w, h).rgba, preview) << "frame " << k << " of the draw";
+    }
+    view.draw(fresh, camera, 0, w, h, draw);
+    EXPECT_TRUE(view.shows_scene_of(fresh));
+    EXPECT_EQ(fresh.read_pixels(w, h).rgba, whole);
+}
+
 TEST(HeadlessRendering, ErrorHeatmapIsUniformAfterConvergenceAndNotBefore) {
     // Cells coloured by relative capacity error on a fixed +-1% scale: white
     // is on target. Random points give strongly coloured cells; the

@@ -29,6 +29,10 @@ bool CachedView::same_view(const Camera& camera, int width, int height, const Dr
            same_options(options, options_);
 }
 
+bool CachedView::shows_scene_of(const Renderer& renderer) const {
+    return renderer.scene() && !busy() && scene_version_ == version_of(renderer);
+}
+
 void CachedView::finish_redraw(const Renderer& renderer, const Camera& camera, const DrawOptions& options) {
     scene_version_ = version_of(renderer);
     camera_ = camera;
@@ -64,7 +68,16 @@ void CachedView::draw(Renderer& renderer, const Camera& camera, int x, int width
             next_piece_ = 0;
         }
     } else if (busy() || version_of(renderer) != scene_version_) {
-        if (!busy()) next_piece_ = 0;
+        if (!busy()) {
+            next_piece_ = 0;
+            // The screen has been blank (a mesh's first scene, still being
+            // copied): its bare mesh at once rather than nothing for the
+            // hundreds of frames the whole of a million cells takes.
+            if (scene_version_ == ~0ull && renderer.primitive_count(options) > kPrimitivesDrawnAtOnce) {
+                glBindFramebuffer(GL_FRAMEBUFFER, front_.id());
+                renderer.draw_preview(camera, width, height, options);
+            }
+        }
         glBindFramebuffer(GL_FRAMEBUFFER, back_.id());
         renderer.draw_piece(camera, width, height, options, next_piece_++);
         if (next_piece_ == renderer.piece_count(options)) {

@@ -7,7 +7,8 @@
 //
 // A new scene is drawn progressively into a second buffer, a bounded piece a
 // frame (Renderer::draw_piece), while the previous picture stays on screen;
-// the buffers swap when it is complete. So a snapshot of 100K cells, which
+// the buffers swap when it is complete (the first scene, with no picture
+// before it, puts its bare mesh on screen meanwhile). So a snapshot of 100K cells, which
 // takes llvmpipe about 300 ms to draw, costs no single frame more than a
 // piece. A change of camera, size or options redraws at once, the user is
 // looking at that frame: the whole scene when it is small, else the bare
@@ -35,6 +36,8 @@ public:
     void draw(Renderer& renderer, const Camera& camera, int x, int width, int height, const DrawOptions& options);
     /// True while a new scene is being drawn: keep the renderer's scene until then.
     bool busy() const { return next_piece_ >= 0; }
+    /// True once the picture on screen is the renderer's scene, whole.
+    bool shows_scene_of(const Renderer& renderer) const;
     int redraws() const { return redraws_; }
     /// The surface point under pixel (x, y) of the view's rectangle (rows
     /// from the bottom) of the picture on screen, from its depth; none where the
@@ -62,7 +65,7 @@ private:
     /// on this project's 2-core machine, a frame's upload of 24 MiB took
     /// 35-50 ms of llvmpipe, of 12 MiB at most 28 ms (bunny00, 7000 frames:
     /// 2 frames over 50 ms, both by under 5 ms). The run's first snapshot,
-    /// which allocates, was on screen 2.6 s after the load.
+    /// which allocates, was on the GPU 2.6 s after the load.
     size_t bytes_per_upload_ = size_t(12) << 20;
 };
 

@@ -282,7 +282,8 @@ void ViewerApp::frame(int width, int height) {
     glClearColor(0.12f, 0.12f, 0.13f, 1.0f);  // under the panels
     glClear(GL_COLOR_BUFFER_BIT);
     view_cache_.draw(renderer_, camera_, view_x_, view_width_, view_height_, draw_);  // redrawn only when something changed
-    if (first_picture_seconds_ < 0 && staged_ && renderer_.scene() == staged_->scene && !view_cache_.busy())
+    if (first_picture_seconds_ < 0 && staged_ && renderer_.scene() == staged_->scene &&
+        view_cache_.shows_scene_of(renderer_))
         first_picture_seconds_ = glfwGetTime() - started_;
     draw_panels(height);
 }

@@ -518,13 +518,9 @@ TEST(HeadlessRendering, AFirstSceneTooLargeForAFrameShowsItsBareMeshWhileItIsDra
     SurfaceMesh fine_sphere = test::icosphere(6);  // 81920 triangles
     auto large = std::make_shared<render::Scene>(sphere_cells(fine_sphere, 150, 1, true));
     const int w = 160, h = 120;
-    headless::OsMesaContext context(w, h);
-    render::Renderer renderer;
+    SceneOnScreen on_screen(large, w, h);
+    auto& [context, renderer, camera, draw] = on_screen;
     renderer.set_primitives_per_piece(3000);
-    render::Camera camera;
-    render::DrawOptions draw;
-    camera.fit(large->bounds_min, large->bounds_max);
-    renderer.set_scene(large);
     const auto whole = cached_picture(renderer, camera, w, h, draw, true);
     const auto preview = cached_picture(renderer, camera, w, h, draw, false);  // a fresh view's first frame
     ASSERT_NE(preview, whole);

@@ -8,9 +8,9 @@
 // A new scene is drawn progressively into a second buffer, a bounded piece a
 // frame (Renderer::draw_piece), while the previous picture stays on screen;
 // the buffers swap when it is complete (the first scene, with no picture
-// before it, puts its bare mesh on screen meanwhile). So a snapshot of 100K cells, which
-// takes llvmpipe about 300 ms to draw, costs no single frame more than a
-// piece. A change of camera, size or options redraws at once, the user is
+// before it, puts its bare mesh on screen meanwhile). So a snapshot of 100K
+// cells, which takes llvmpipe about 300 ms to draw, costs no single frame
+// more than a piece. A change of camera, size or options redraws at once, the user is
 // looking at that frame: the whole scene when it is small, else the bare
 // mesh (Scene::preview), with the whole scene drawn in pieces behind it once
 // the view holds still.

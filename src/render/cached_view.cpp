@@ -20,9 +20,15 @@ bool same_options(const DrawOptions& a, const DrawOptions& b) {
            a.boundary_color == b.boundary_color && a.wireframe_color == b.wireframe_color;
 }
 
-std::uint64_t version_of(const Renderer& renderer) { return renderer.scene() ? renderer.scene()->version : ~0ull; }
-
 }  // namespace
+
+std::uint64_t CachedView::version_of(const Renderer& renderer) {
+    return renderer.scene() ? renderer.scene()->version : kNoScene;
+}
+
+bool CachedView::fits_in_a_frame(const Renderer& renderer, const DrawOptions& options) {
+    return renderer.primitive_count(options) <= kPrimitivesDrawnAtOnce;
+}
 
 bool CachedView::same_view(const Camera& camera, int width, int height, const DrawOptions& options) const {
     return redraws_ > 0 && width == width_ && height == height_ && same_camera(camera, camera_) &&
@@ -57,7 +63,7 @@ void CachedView::draw(Renderer& renderer, const Camera& camera, int x, int width
         // picture meanwhile; the first has none, so it is copied regardless.
         if (!renderer.scene() && renderer.uploading()) renderer.upload_piece(bytes_per_upload_);
         glBindFramebuffer(GL_FRAMEBUFFER, front_.id());  // at once
-        if (renderer.primitive_count(options) <= kPrimitivesDrawnAtOnce) {
+        if (fits_in_a_frame(renderer, options)) {
             renderer.draw(camera, width, height, options);
             finish_redraw(renderer, camera, options);
         } else {
@@ -73,7 +79,7 @@ void CachedView::draw(Renderer& renderer, const Camera& camera, int x, int width
             // The screen has been blank (a mesh's first scene, still being
             // copied): its bare mesh at once rather than nothing for the
             // hundreds of frames the whole of a million cells takes.
-            if (scene_version_ == ~0ull && renderer.primitive_count(options) > kPrimitivesDrawnAtOnce) {
+            if (scene_version_ == kNoScene && !fits_in_a_frame(renderer, options)) {
                 glBindFramebuffer(GL_FRAMEBUFFER, front_.id());
                 renderer.draw_preview(camera, width, height, options);
             }

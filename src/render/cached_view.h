@@ -10,10 +10,10 @@
 // the buffers swap when it is complete (the first scene, with no picture
 // before it, puts its bare mesh on screen meanwhile). So a snapshot of 100K
 // cells, which takes llvmpipe about 300 ms to draw, costs no single frame
-// more than a piece. A change of camera, size or options redraws at once, the user is
-// looking at that frame: the whole scene when it is small, else the bare
-// mesh (Scene::preview), with the whole scene drawn in pieces behind it once
-// the view holds still.
+// more than a piece. A change of camera, size or options redraws at once,
+// the user is looking at that frame: the whole scene when it is small, else
+// the bare mesh (Scene::preview), with the whole scene drawn in pieces
+// behind it once the view holds still.
 //
 // Before that, a staged scene (Renderer::stage_scene) is copied to the GPU
 // a bounded amount a frame while nothing is being drawn (GpuLayer); the
@@ -48,11 +48,16 @@ public:
 private:
     bool same_view(const Camera& camera, int width, int height, const DrawOptions& options) const;
     void finish_redraw(const Renderer& renderer, const Camera& camera, const DrawOptions& options);
+    /// Whether the renderer's scene is small enough to draw whole in one frame.
+    static bool fits_in_a_frame(const Renderer& renderer, const DrawOptions& options);
+    static std::uint64_t version_of(const Renderer& renderer);
+
+    static constexpr std::uint64_t kNoScene = ~0ull;  ///< the version of no scene (a blank picture)
 
     Framebuffer front_, back_;  ///< on screen; being drawn
     Framebuffer probe_;         ///< one pixel of front_'s depth, resolved
     int width_ = 0, height_ = 0, samples_ = -1;
-    std::uint64_t scene_version_ = ~0ull;  ///< the scene in front_
+    std::uint64_t scene_version_ = kNoScene;  ///< the scene in front_
     Camera camera_;
     DrawOptions options_;
     int next_piece_ = -1;  ///< of the progressive redraw into back_, or -1

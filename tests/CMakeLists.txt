@@ -59,9 +59,9 @@ add_dependencies(ccbn_cli_tests ccbn)
 ccbn_warnings(ccbn_cli_tests)
 gtest_discover_tests(ccbn_cli_tests DISCOVERY_TIMEOUT 60)
 
-# The viewer's plain-C++ parts: its file dialog's folder listing and what it remembers.
+# The viewer's plain-C++ parts: its file dialog's folder listing, what it remembers and its frame log.
 if(TARGET ccbn_viewer_files)
-  add_executable(ccbn_viewer_tests test_folder_listing.cpp)
+  add_executable(ccbn_viewer_tests test_folder_listing.cpp test_frame_log.cpp)
   target_link_libraries(ccbn_viewer_tests PRIVATE ccbn_viewer_files GTest::gtest_main)
   ccbn_warnings(ccbn_viewer_tests)
   gtest_discover_tests(ccbn_viewer_tests DISCOVERY_TIMEOUT 60)
@@ -102,6 +102,13 @@ if(TARGET ccbn_python)
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CCBN_BINARY=$<TARGET_FILE:ccbn>;CCBN_ASSETS=${PROJECT_SOURCE_DIR}/assets"
       TIMEOUT 600)
   endforeach()
+endif()
+
+# The script that tells the viewer's slow frames from the host's freezes
+# (frame_freezes.py), on a made-up profile: Debian's Python and pytest, no module.
+if(Python_EXECUTABLE)
+  add_test(NAME frame_freezes_script
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_frame_freezes.py)
 endif()
 
 # The installed C++ package, as a user's project finds and links it (not

@@ -40,7 +40,15 @@ foreach(bad "100000000000|more than ccbn takes" "-10000000000|at least 1" "1e4|n
     message(FATAL_ERROR "-n ${n} gave rc ${rc} and: ${err}")
   endif()
 endforeach()
-if(EXISTS "${WORK}/ccbn-snapshot.png" OR EXISTS "${WORK}/ccbn-points.ply")
-  message(FATAL_ERROR "a refused -n left a file")
+# Without a display there are no frames: --frame-log is refused, not ignored.
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${VIEWER} ${MESH}
+                        --frame-log "${WORK}/frames.csv"
+                WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 60)
+string(STRIP "${err}" err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "^ccbn-viewer: --frame-log: without a display" OR err MATCHES "\n")
+  message(FATAL_ERROR "--frame-log without a display gave rc ${rc} and: ${err}")
+endif()
+if(EXISTS "${WORK}/ccbn-snapshot.png" OR EXISTS "${WORK}/ccbn-points.ply" OR EXISTS "${WORK}/frames.csv")
+  message(FATAL_ERROR "a refused -n or --frame-log left a file")
 endif()
 message(STATUS "headless fallback wrote its snapshot and point set")

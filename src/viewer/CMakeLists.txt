@@ -1,8 +1,9 @@
-# What the viewer keeps between runs and reads of folders: plain C++, no GL
-# or ImGui, so the tests link it too.
+# What the viewer keeps between runs, reads of folders and writes of its
+# frame times: plain C++, no GL or ImGui, so the tests link it too.
 add_library(ccbn_viewer_files STATIC
   config_folder.cpp
   folder_listing.cpp
+  frame_log.cpp
   recent_files.cpp)
 target_include_directories(ccbn_viewer_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ccbn_viewer_files PUBLIC ccbn_core)

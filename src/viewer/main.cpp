@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "config_folder.h"
+#include "frame_log.h"
 #include "headless_fallback.h"
 #include "optimize/capacity_optimizer.h"
 #include "render/image.h"
@@ -43,6 +44,7 @@ struct Arguments {
     std::vector<double> pick;  ///< x, y: a click after the last frame
     float orbit = 0;           ///< radians the camera turns each frame of the second half
     std::string script;        ///< UI actions to replay (viewer_script.h)
+    std::string frame_log;     ///< where the frame times go at the end (frame_log.h)
 };
 
 std::string glfw_error_text;
@@ -132,6 +134,17 @@ void print_frame_times(const ccbn::viewer::ViewerApp& app, int orbit_from) {
     std::cout << '\n';
 }
 
+/// The frame log at the end of a run; false (the reason printed) if it could not be written.
+bool write_frame_log(ccbn::viewer::FrameLog& log, const ccbn::viewer::ViewerApp& app) {
+    try {
+        log.write(app.made_at(), app.frame_times());
+        return true;
+    } catch (const std::exception& e) {
+        std::cerr << "ccbn-viewer: " << e.what() << '\n';
+        return false;
+    }
+}
+
 /// A scripted click: the cell picked and how long the pick took.
 void print_pick(ccbn::viewer::ViewerApp& app, double x, double y) {
     const double start = glfwGetTime();
@@ -150,6 +163,7 @@ ccbn::viewer::HeadlessRequest headless_request(const Arguments& args) {
     if (!args.pick.empty()) throw ccbn::InputError("--pick", "without a display there is no window to click in");
     if (args.orbit != 0) throw ccbn::InputError("--orbit", "without a display there is no window to turn");
     if (!args.script.empty()) throw ccbn::InputError(args.script, "a viewer script needs a display (run it under xvfb-run)");
+    if (!args.frame_log.empty()) throw ccbn::InputError("--frame-log", "without a display there are no frames to log");
     if (args.frames > 0 && args.screenshot.empty())
         throw ccbn::InputError("--frames", "without a display the run goes to its end; add --screenshot FILE for its picture");
     ccbn::viewer::HeadlessRequest request;
@@ -182,7 +196,8 @@ bool advance_script(ccbn::viewer::ViewerScript& script, ccbn::viewer::ViewerApp&
     return false;
 }
 
-int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerScript* script) {
+int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerScript* script,
+               ccbn::viewer::FrameLog* frame_log) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     // Scripted runs start from the default layout and leave none behind.
@@ -238,6 +253,7 @@ int run_window(GLFWwindow* window, const Arguments& args, ccbn::viewer::ViewerSc
         // The window goes at once; the optimizer's step and a load in
         // progress end at their next diagram or stage while the app is taken down.
         glfwHideWindow(window);
+        if (frame_log && !write_frame_log(*frame_log, app)) status = 1;
         app_for_drop = nullptr;
     }
     ImGui_ImplOpenGL3_Shutdown();
@@ -272,6 +288,8 @@ int main(int argc, char** argv) {
     cli.add_option("--orbit", args.orbit, "With --frames: turn the camera by this many radians each frame of the second half");
     cli.add_flag("--paused", args.paused, "With --frames: do not start the optimizer");
     cli.add_option("--script", args.script, "Replay the UI actions in this file (see viewer_script.h), then exit");
+    cli.add_option("--frame-log", args.frame_log,
+                   "At the end: each frame's start (CLOCK_MONOTONIC) and length to this CSV (see tests/frame_freezes.py)");
     cli.add_option("--width", args.width, "Window width");
     cli.add_option("--height", args.height, "Window height");
     try {
@@ -287,6 +305,8 @@ int main(int argc, char** argv) {
         if (!args.view_size.empty()) args.screenshot_pixels = ccbn::render::parse_image_size(args.view_size, "--view-size");
         std::optional<ccbn::viewer::ViewerScript> script;
         if (!args.script.empty()) script.emplace(args.script);  // its errors before any window opens
+        std::optional<ccbn::viewer::FrameLog> frame_log;
+        if (!args.frame_log.empty()) frame_log.emplace(args.frame_log);
         GLFWwindow* window = open_window(args);
         if (!window) {
             if (args.mesh.empty()) {
@@ -295,7 +315,7 @@ int main(int argc, char** argv) {
             }
             return ccbn::viewer::run_headless_fallback(headless_request(args), glfw_error_text);
         }
-        return run_window(window, args, script ? &*script : nullptr);
+        return run_window(window, args, script ? &*script : nullptr, frame_log ? &*frame_log : nullptr);
     } catch (const std::exception& e) {
         std::cerr << "ccbn-viewer: " << e.what() << '\n';
         return 1;

@@ -18,6 +18,7 @@
 
 #include "config_folder.h"
 #include "file_action.h"
+#include "frame_log.h"
 #include "history_plot.h"
 #include "io/optimizer_report.h"
 #include "io/point_set_io.h"
@@ -41,6 +42,7 @@ const char* kColorings[] = {"plain", "cells", "error", "valence", "density", "cl
 ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_field_(n), seed_field_(seed) {
     settings_.n = n_field_;
     started_ = last_frame_ = glfwGetTime();
+    made_at_ = monotonic_seconds();
 }
 
 ViewerApp::~ViewerApp() { *abandon_load_ = true; }  // loading_ then waits for the stage in progress only

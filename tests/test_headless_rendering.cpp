@@ -538,7 +538,9 @@ TEST(HeadlessRendering, AFirstSceneTooLargeForAFrameShowsItsBareMeshWhileItIsDra
     ASSERT_FALSE(fresh.uploading());
     const int pieces = fresh.piece_count(draw);
     ASSERT_GT(pieces, 3);
-    for (int k = 0; k + 1 < pieces; ++k) {
+    // The preview's frame draws no piece (the session's first draws compile
+    // software GL's shaders); then a frame a piece.
+    for (int k = 0; k < pieces; ++k) {
         view.draw(fresh, camera, 0, w, h, draw);
         ASSERT_TRUE(view.busy());
         EXPECT_FALSE(view.shows_scene_of(fresh));

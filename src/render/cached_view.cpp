@@ -74,22 +74,21 @@ void CachedView::draw(Renderer& renderer, const Camera& camera, int x, int width
             next_piece_ = 0;
         }
     } else if (busy() || version_of(renderer) != scene_version_) {
+        bool preview_drawn = false;
         if (!busy()) {
             next_piece_ = 0;
             // The screen has been blank (a mesh's first scene, still being
             // copied): its bare mesh at once rather than nothing for the
-            // hundreds of frames the whole of a million cells takes.
+            // hundreds of frames the whole of a million cells takes. The
+            // pieces start at the next frame: these are the session's first
+            // draws, which software GL compiles its shaders for.
             if (scene_version_ == kNoScene && !fits_in_a_frame(renderer, options)) {
                 glBindFramebuffer(GL_FRAMEBUFFER, front_.id());
                 renderer.draw_preview(camera, width, height, options);
+                preview_drawn = true;
             }
         }
-        glBindFramebuffer(GL_FRAMEBUFFER, back_.id());
-        renderer.draw_piece(camera, width, height, options, next_piece_++);
-        if (next_piece_ == renderer.piece_count(options)) {
-            std::swap(front_, back_);
-            finish_redraw(renderer, camera, options);
-        }
+        if (!preview_drawn) draw_next_piece(renderer, camera, width, height, options);
     } else if (renderer.uploading()) {
         renderer.upload_piece(bytes_per_upload_);
     }
@@ -97,6 +96,16 @@ void CachedView::draw(Renderer& renderer, const Camera& camera, int x, int width
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
     glBlitFramebuffer(0, 0, width, height, x, 0, x + width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+}
+
+void CachedView::draw_next_piece(Renderer& renderer, const Camera& camera, int width, int height,
+                                 const DrawOptions& options) {
+    glBindFramebuffer(GL_FRAMEBUFFER, back_.id());
+    renderer.draw_piece(camera, width, height, options, next_piece_++);
+    if (next_piece_ == renderer.piece_count(options)) {
+        std::swap(front_, back_);
+        finish_redraw(renderer, camera, options);
+    }
 }
 
 std::optional<glm::vec3> CachedView::surface_point(int x, int y) {

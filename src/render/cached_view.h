@@ -48,6 +48,8 @@ public:
 private:
     bool same_view(const Camera& camera, int width, int height, const DrawOptions& options) const;
     void finish_redraw(const Renderer& renderer, const Camera& camera, const DrawOptions& options);
+    /// One piece of the progressive redraw into back_; the buffers swap after the last.
+    void draw_next_piece(Renderer& renderer, const Camera& camera, int width, int height, const DrawOptions& options);
     /// Whether the renderer's scene is small enough to draw whole in one frame.
     static bool fits_in_a_frame(const Renderer& renderer, const DrawOptions& options);
     static std::uint64_t version_of(const Renderer& renderer);

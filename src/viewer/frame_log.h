@@ -1,14 +1,15 @@
 #pragma once
 // The viewer's frame times as a file (--frame-log), to line them up with a
 // system-wide profile. On a shared virtual machine the slowest frames can be
-// moments when the whole machine was stopped by its host, which no program
-// can draw through; tests/frame_freezes.py tells them apart by comparing this
-// log with `perf record -a -k CLOCK_MONOTONIC`, whose clock the starts are on.
+// moments when the host stopped the machine's CPUs, or the one a thread of
+// the frame was on, which no program can draw through; tests/frame_freezes.py
+// tells them apart by comparing this log with `perf record -a -k
+// CLOCK_MONOTONIC`, whose clock the starts are on.
 //
 //     # ccbn-viewer frames: start_s on CLOCK_MONOTONIC, ms long, frame -1 is the load
 //     frame,start_s,ms
-//     -1,24162.093325,6460.81
-//     0,24168.554135,102.20
+//     -1,24162.093325,6460.810
+//     0,24168.554135,102.200
 #include <string>
 #include <vector>
 

@@ -12,6 +12,7 @@
 #include "frame_log.h"
 #include "temp_dir.h"
 #include "util/errors.h"
+#include "util/stopwatch.h"
 
 namespace ccbn::viewer {
 namespace {
@@ -70,6 +71,7 @@ TEST(FrameLog, AMissingFolderIsRefusedBeforeTheRunAndNothingIsWrittenUntilTheEnd
     EXPECT_TRUE(std::filesystem::is_empty(dir.path(".")));
 }
 
+// The clock the log and the viewer's frame times are on (util/stopwatch.h).
 TEST(FrameLog, TheMonotonicClockMovesForward) {
     const double before = monotonic_seconds();
     const double after = monotonic_seconds();

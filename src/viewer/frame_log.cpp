@@ -1,6 +1,5 @@
 #include "frame_log.h"
 
-#include <chrono>
 #include <iomanip>
 #include <ostream>
 
@@ -24,11 +23,6 @@ void FrameLog::write(double origin, const std::vector<double>& intervals) {
         }
     });
     output_.commit();
-}
-
-double monotonic_seconds() {
-    // libstdc++'s steady_clock reads CLOCK_MONOTONIC, as glfwGetTime does.
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace ccbn::viewer

@@ -32,7 +32,4 @@ private:
     OutputFiles output_;
 };
 
-/// Seconds on the monotonic clock (CLOCK_MONOTONIC on Linux).
-double monotonic_seconds();
-
 }  // namespace ccbn::viewer

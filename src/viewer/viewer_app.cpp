@@ -18,7 +18,6 @@
 
 #include "config_folder.h"
 #include "file_action.h"
-#include "frame_log.h"
 #include "history_plot.h"
 #include "io/optimizer_report.h"
 #include "io/point_set_io.h"
@@ -31,6 +30,7 @@
 #include "report/color_bar_labels.h"
 #include "util/errors.h"
 #include "util/output_files.h"
+#include "util/stopwatch.h"
 
 namespace ccbn::viewer {
 namespace {
@@ -41,8 +41,7 @@ const char* kColorings[] = {"plain", "cells", "error", "valence", "density", "cl
 
 ViewerApp::ViewerApp(GLFWwindow* window, int n, int seed) : window_(window), n_field_(n), seed_field_(seed) {
     settings_.n = n_field_;
-    started_ = last_frame_ = glfwGetTime();
-    made_at_ = monotonic_seconds();
+    started_ = last_frame_ = monotonic_seconds();  // the frame log's clock
 }
 
 ViewerApp::~ViewerApp() { *abandon_load_ = true; }  // loading_ then waits for the stage in progress only
@@ -271,7 +270,7 @@ std::string ViewerApp::status_line() const {
 }
 
 void ViewerApp::frame(int width, int height) {
-    const double now = glfwGetTime();
+    const double now = monotonic_seconds();
     frame_times_.push_back(now - last_frame_);
     last_frame_ = now;
     finish_background_load();
@@ -286,7 +285,7 @@ void ViewerApp::frame(int width, int height) {
     view_cache_.draw(renderer_, camera_, view_x_, view_width_, view_height_, draw_);  // redrawn only when something changed
     if (first_picture_seconds_ < 0 && staged_ && renderer_.scene() == staged_->scene &&
         view_cache_.shows_scene_of(renderer_))
-        first_picture_seconds_ = glfwGetTime() - started_;
+        first_picture_seconds_ = monotonic_seconds() - started_;
     draw_panels(height);
 }
 

@@ -96,7 +96,7 @@ public:
     /// frame from its start to the next one's, in seconds.
     const std::vector<double>& frame_times() const { return frame_times_; }
     /// When the app was made, in seconds on the monotonic clock: frame_times()'s origin.
-    double made_at() const { return made_at_; }
+    double made_at() const { return started_; }
     /// Seconds from the app's construction to the first snapshot's picture
     /// complete on screen (negative until then).
     double first_picture_seconds() const { return first_picture_seconds_; }
@@ -291,8 +291,7 @@ private:
     PanelSpare panel_spare_;
     int view_x_ = 0, view_width_ = 1, view_height_ = 1;  ///< the 3D view's rectangle, in framebuffer pixels
     std::vector<double> frame_times_;
-    double started_ = 0, last_frame_ = 0;
-    double made_at_ = 0;  ///< started_, on the monotonic clock (frame_log.h)
+    double started_ = 0, last_frame_ = 0;  ///< on the monotonic clock (util/stopwatch.h)
     double first_picture_seconds_ = -1;
 };
 

@@ -10,4 +10,10 @@ inline double seconds_since(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+/// Seconds on Clock from its epoch: on Linux CLOCK_MONOTONIC, the clock of
+/// `perf record -k CLOCK_MONOTONIC` (and of glfwGetTime, from another origin).
+inline double monotonic_seconds() {
+    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
 }  // namespace ccbn
